@@ -1,0 +1,23 @@
+//! The discrete element model of the seed paper (§2–3).
+//!
+//! Data flow: a YAML [`scene`] is read raw and resolved into validated
+//! [`params`]; [`deposit`] builds a settled bed (reusable by any box at least as
+//! tall as it); [`engine::Simulation`] integrates spheres and the primary mass
+//! together with velocity Verlet, evaluating the [`contact`] law over
+//! [`neighbor`] lists; [`record`] samples the time series and the summary that
+//! [`crate::io`] writes as Parquet.
+
+pub mod checks;
+pub mod contact;
+pub mod deposit;
+pub mod engine;
+pub mod error;
+pub mod neighbor;
+pub mod params;
+pub mod record;
+pub mod scene;
+pub mod state;
+
+pub use engine::Simulation;
+pub use error::DemError;
+pub use params::{ContactLaw, Drive, Material, Params, StiffnessModel};

@@ -1,0 +1,187 @@
+//! Contact search: a cell list in the box frame builds Verlet lists of
+//! candidate sphere pairs and of spheres near each of the six walls, with a
+//! skin so the lists stay valid until some sphere has moved half the skin
+//! relative to the box. Cost is linear in N for any box height (cells are only
+//! as many as the box holds) and for beds that fly (the lists follow the
+//! particles, not the floor). Consumed by the contact loop in
+//! [`super::engine`].
+
+use super::params::BoxGeom;
+
+/// The six walls, in the order of [`WALLS`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Wall {
+    /// Axis of the wall normal: 0 = x, 1 = y, 2 = z.
+    pub axis: usize,
+    /// true for the upper wall (x = Lx, y = Ly, ceiling), whose inward normal is −axis.
+    pub upper: bool,
+}
+
+/// Walls: x = 0, x = Lx, y = 0, y = Ly, floor, ceiling.
+pub const WALLS: [Wall; 6] = [
+    Wall { axis: 0, upper: false },
+    Wall { axis: 0, upper: true },
+    Wall { axis: 1, upper: false },
+    Wall { axis: 1, upper: true },
+    Wall { axis: 2, upper: false },
+    Wall { axis: 2, upper: true },
+];
+
+/// Verlet lists and the reference positions they were built at.
+#[derive(Debug, Clone, Default)]
+pub struct NeighborLists {
+    /// Candidate pairs (i < j), as two parallel arrays.
+    pub pi: Vec<u32>,
+    pub pj: Vec<u32>,
+    /// Spheres within reach of each wall, per wall of [`WALLS`].
+    pub walls: [Vec<u32>; 6],
+    /// Upper bound of any sphere's displacement relative to the box since the
+    /// last build, m.
+    pub drift: f64,
+    /// Half the skin, m: rebuild when `drift` exceeds it.
+    pub half_skin: f64,
+    /// Number of builds so far.
+    pub builds: u64,
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    cell_of: Vec<u32>,
+}
+
+impl NeighborLists {
+    /// Rebuild from box-frame coordinates (x, y, z − z_box). `radius` R, `skin` in m.
+    pub fn build(&mut self, x: &[f64], y: &[f64], z: &[f64], z_box: f64, radius: f64, skin: f64, geom: &BoxGeom) {
+        let n = x.len();
+        let cut = 2.0 * radius + skin;
+        let dims = [geom.lx, geom.ly, geom.lz];
+        let nc: [usize; 3] = dims.map(|l| ((l / cut).floor() as usize).clamp(1, 1 << 20));
+        let cs: [f64; 3] = [dims[0] / nc[0] as f64, dims[1] / nc[1] as f64, dims[2] / nc[2] as f64];
+        let ncell = nc[0] * nc[1] * nc[2];
+        let cidx = |p: f64, a: usize| -> usize { ((p / cs[a]).floor().max(0.0) as usize).min(nc[a] - 1) };
+
+        // counting sort of particles into cells
+        self.cell_start.clear();
+        self.cell_start.resize(ncell + 1, 0);
+        self.cell_of.clear();
+        for i in 0..n {
+            let c = (cidx(z[i] - z_box, 2) * nc[1] + cidx(y[i], 1)) * nc[0] + cidx(x[i], 0);
+            self.cell_of.push(c as u32);
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..ncell {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.cell_items.clear();
+        self.cell_items.resize(n, 0);
+        let mut fill = self.cell_start.clone();
+        for i in 0..n {
+            let c = self.cell_of[i] as usize;
+            self.cell_items[fill[c] as usize] = i as u32;
+            fill[c] += 1;
+        }
+
+        self.pi.clear();
+        self.pj.clear();
+        let cut2 = cut * cut;
+        for i in 0..n {
+            let c = self.cell_of[i] as usize;
+            let (cx, cy, cz) = (c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1]));
+            let zi = z[i] - z_box;
+            for dz in -1i64..=1 {
+                let kz = cz as i64 + dz;
+                if kz < 0 || kz >= nc[2] as i64 {
+                    continue;
+                }
+                for dy in -1i64..=1 {
+                    let ky = cy as i64 + dy;
+                    if ky < 0 || ky >= nc[1] as i64 {
+                        continue;
+                    }
+                    for dx in -1i64..=1 {
+                        let kx = cx as i64 + dx;
+                        if kx < 0 || kx >= nc[0] as i64 {
+                            continue;
+                        }
+                        let cc = ((kz as usize * nc[1] + ky as usize) * nc[0]) + kx as usize;
+                        for s in self.cell_start[cc]..self.cell_start[cc + 1] {
+                            let j = self.cell_items[s as usize] as usize;
+                            if j <= i {
+                                continue;
+                            }
+                            let (ddx, ddy, ddz) = (x[i] - x[j], y[i] - y[j], zi - (z[j] - z_box));
+                            if ddx * ddx + ddy * ddy + ddz * ddz < cut2 {
+                                self.pi.push(i as u32);
+                                self.pj.push(j as u32);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // sort pairs by (i, j) so the loop streams through memory in order
+        let mut order: Vec<usize> = (0..self.pi.len()).collect();
+        order.sort_unstable_by_key(|&k| (self.pi[k], self.pj[k]));
+        self.pi = order.iter().map(|&k| self.pi[k]).collect();
+        self.pj = order.iter().map(|&k| self.pj[k]).collect();
+
+        let reach = radius + skin;
+        for (w, wall) in WALLS.iter().enumerate() {
+            let list = &mut self.walls[w];
+            list.clear();
+            let l = dims[wall.axis];
+            for i in 0..n {
+                let p = match wall.axis {
+                    0 => x[i],
+                    1 => y[i],
+                    _ => z[i] - z_box,
+                };
+                let d = if wall.upper { l - p } else { p };
+                if d < reach {
+                    list.push(i as u32);
+                }
+            }
+        }
+        self.drift = 0.0;
+        self.half_skin = 0.5 * skin;
+        self.builds += 1;
+    }
+
+    /// Number of candidate sphere–wall entries.
+    pub fn wall_candidates(&self) -> usize {
+        self.walls.iter().map(|w| w.len()).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The cell-list pairs equal the brute-force pairs within the cutoff.
+    #[test]
+    fn cell_list_matches_brute_force() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for &lz in &[0.013, 0.05, 0.372] {
+            let geom = BoxGeom { lx: 0.03675, ly: 0.03675, lz };
+            let n = 300;
+            let x: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.lx)).collect();
+            let y: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.ly)).collect();
+            let z: Vec<f64> = (0..n).map(|_| 0.2 + rng.gen_range(0.0..lz)).collect();
+            let mut nl = NeighborLists::default();
+            nl.build(&x, &y, &z, 0.2, 0.003, 0.0003, &geom);
+            let cut2 = 0.0063f64.powi(2);
+            let mut brute = Vec::new();
+            for i in 0..n {
+                for j in i + 1..n {
+                    let d2 = (x[i] - x[j]).powi(2) + (y[i] - y[j]).powi(2) + (z[i] - z[j]).powi(2);
+                    if d2 < cut2 {
+                        brute.push((i as u32, j as u32));
+                    }
+                }
+            }
+            let got: Vec<(u32, u32)> = nl.pi.iter().zip(&nl.pj).map(|(&a, &b)| (a, b)).collect();
+            assert_eq!(got, brute, "lz = {lz}");
+            let floor: Vec<u32> = (0..n as u32).filter(|&i| z[i as usize] - 0.2 < 0.0033).collect();
+            assert_eq!(nl.walls[4], floor);
+        }
+    }
+}

@@ -1,0 +1,275 @@
+//! Resolved, validated simulation parameters (SI units) and the constants the
+//! contact loop derives from them. Built by [`super::scene`] from YAML or by
+//! code directly; consumed by [`super::engine`] and [`super::deposit`].
+
+use super::error::DemError;
+
+/// Grain material (paper Table 1); the walls are made of the same material.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    /// Young's modulus E, Pa.
+    pub young: f64,
+    /// Poisson's ratio ν, dimensionless, in (−1, 0.5).
+    pub poisson: f64,
+    /// Dynamic friction coefficient μ_d (Eq. 2).
+    pub friction: f64,
+    /// Normal damping γ_n, kg s⁻¹ m⁻¹ᐟ² (Eq. 1).
+    pub gamma_n: f64,
+    /// Shear damping γ_s, kg s⁻¹ m⁻¹ᐟ² (Eq. 2).
+    pub gamma_s: f64,
+}
+
+impl Material {
+    /// The paper's steel (Table 1).
+    pub fn paper() -> Self {
+        Material { young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3.660e3, gamma_s: 1.098e4 }
+    }
+}
+
+/// How k_n of Eq. 1 is read. The paper prints k_n = (2/3) E √(R/2)/(1−ν²) but
+/// defines R by R⁻¹ = R_i⁻¹ + R_j⁻¹; the two disagree by √2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StiffnessModel {
+    /// k_n = (2/3) E √R_eff /(1−ν²), R_eff the reduced radius (R_i against a
+    /// wall). This is Hertz's law for two bodies of the same material and equals
+    /// the paper's printed formula when its R is the particle radius. Default.
+    Hertz,
+    /// k_n = (2/3) E √(R_eff/2) /(1−ν²): the printed formula with the printed
+    /// definition of R taken literally (√2 softer).
+    PaperLiteral,
+}
+
+/// Contact-law options that change results.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactLaw {
+    pub stiffness: StiffnessModel,
+    /// Clamp the normal force at zero (never attractive). Default true; the
+    /// unclamped Kuwabara–Kono law pulls the spheres together as they separate.
+    pub clamp_normal: bool,
+}
+
+impl Default for ContactLaw {
+    fn default() -> Self {
+        ContactLaw { stiffness: StiffnessModel::Hertz, clamp_normal: true }
+    }
+}
+
+/// Prismatic box (paper §3): floor at z_box, walls at x = 0, Lx and y = 0, Ly.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxGeom {
+    /// Inner side along x, m.
+    pub lx: f64,
+    /// Inner side along y, m.
+    pub ly: f64,
+    /// Inner height, m.
+    pub lz: f64,
+}
+
+/// Primary system (paper Eq. 3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sdof {
+    /// Primary mass M, kg (box included).
+    pub m: f64,
+    /// Spring K, N/m.
+    pub k: f64,
+    /// Dashpot C, N s/m.
+    pub c: f64,
+}
+
+impl Sdof {
+    pub fn paper(c: f64) -> Self {
+        Sdof { m: 2.37, k: 21500.0, c }
+    }
+}
+
+/// How the box moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive {
+    /// Box on the primary mass, base u = U cos ωt (paper Eq. 3). `f` in Hz, `u` in m.
+    Coupled { f: f64, u: f64 },
+    /// Prescribed box motion z = A sin ωt (shaker test, no spring). `f` Hz, `a` m.
+    Shaker { f: f64, a: f64 },
+    /// The box does not move.
+    Fixed,
+}
+
+impl Drive {
+    /// Drive angular frequency ω, rad/s (0 for a fixed box).
+    pub fn omega(&self) -> f64 {
+        match *self {
+            Drive::Coupled { f, .. } | Drive::Shaker { f, .. } => 2.0 * std::f64::consts::PI * f,
+            Drive::Fixed => 0.0,
+        }
+    }
+}
+
+/// Run-time guards (stated fractions; see [`super::checks`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Guards {
+    /// Largest allowed overlap as a fraction of the radius; the run stops above it.
+    pub max_overlap: f64,
+    /// Minimum steps per Hertz contact time at `max_impact_speed`.
+    pub min_steps_per_contact: f64,
+    /// Largest expected impact speed, m/s; `None` = estimate from the drive.
+    pub max_impact_speed: Option<f64>,
+}
+
+impl Default for Guards {
+    fn default() -> Self {
+        Guards { max_overlap: 0.1, min_steps_per_contact: 30.0, max_impact_speed: None }
+    }
+}
+
+/// Everything a run needs, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Params {
+    /// Number of spheres.
+    pub n: usize,
+    /// Sphere radius R, m.
+    pub radius: f64,
+    /// Sphere density, kg/m³.
+    pub density: f64,
+    pub material: Material,
+    pub law: ContactLaw,
+    pub geom: BoxGeom,
+    pub sdof: Sdof,
+    pub drive: Drive,
+    /// Gravity g, m/s², acting along −z.
+    pub gravity: f64,
+    /// Time step δt, s.
+    pub dt: f64,
+    /// Verlet-list skin as a fraction of R.
+    pub skin: f64,
+    /// Track orientations (unit quaternions); forces never depend on them.
+    pub orientations: bool,
+    pub guards: Guards,
+}
+
+impl Params {
+    /// The paper's scene (250 spheres, Table 1) with the given box height,
+    /// dashpot and drive.
+    pub fn paper(lz: f64, c: f64, drive: Drive) -> Self {
+        Params {
+            n: 250,
+            radius: 0.003,
+            density: 8030.0,
+            material: Material::paper(),
+            law: ContactLaw::default(),
+            geom: BoxGeom { lx: 0.03675, ly: 0.03675, lz },
+            sdof: Sdof::paper(c),
+            drive,
+            gravity: 9.8,
+            dt: 8.75e-8,
+            skin: 0.1,
+            orientations: false,
+            guards: Guards::default(),
+        }
+    }
+
+    /// Mass of one sphere, kg.
+    pub fn particle_mass(&self) -> f64 {
+        self.density * 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3)
+    }
+
+    /// Total particle mass m_p, kg.
+    pub fn total_particle_mass(&self) -> f64 {
+        self.n as f64 * self.particle_mass()
+    }
+
+    /// Normal stiffness k_n, N m⁻³ᐟ², for reduced radius `r_eff` (Eq. 1).
+    pub fn stiffness(&self, r_eff: f64) -> f64 {
+        let e = self.material.young / (1.0 - self.material.poisson.powi(2));
+        let r = match self.law.stiffness {
+            StiffnessModel::Hertz => r_eff,
+            StiffnessModel::PaperLiteral => r_eff / 2.0,
+        };
+        2.0 / 3.0 * e * r.sqrt()
+    }
+
+    /// Sphere–sphere k_n (R_eff = R/2).
+    pub fn kn_pair(&self) -> f64 {
+        self.stiffness(self.radius / 2.0)
+    }
+
+    /// Sphere–wall k_n (R_eff = R, the infinite-radius limit).
+    pub fn kn_wall(&self) -> f64 {
+        self.stiffness(self.radius)
+    }
+
+    /// Checks every field; the error names the field, the value and the fix.
+    pub fn validate(&self) -> Result<(), DemError> {
+        let pos = |field: &str, v: f64| -> Result<(), DemError> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(DemError::invalid(field, v, "must be a finite number > 0"))
+            }
+        };
+        let nonneg = |field: &str, v: f64| -> Result<(), DemError> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(DemError::invalid(field, v, "must be a finite number >= 0"))
+            }
+        };
+        pos("particles.radius", self.radius)?;
+        pos("particles.density", self.density)?;
+        pos("material.young", self.material.young)?;
+        let nu = self.material.poisson;
+        if !(nu > -1.0 && nu < 0.5) {
+            return Err(DemError::invalid("material.poisson", nu, "must lie in (-1, 0.5)"));
+        }
+        nonneg("material.friction", self.material.friction)?;
+        nonneg("material.gamma_n", self.material.gamma_n)?;
+        nonneg("material.gamma_s", self.material.gamma_s)?;
+        pos("box.lx", self.geom.lx)?;
+        pos("box.ly", self.geom.ly)?;
+        pos("box.lz", self.geom.lz)?;
+        pos("sdof.m", self.sdof.m)?;
+        pos("sdof.k", self.sdof.k)?;
+        nonneg("sdof.c", self.sdof.c)?;
+        nonneg("gravity", self.gravity)?;
+        pos("time.dt", self.dt)?;
+        pos("neighbor.skin", self.skin)?;
+        pos("checks.max_overlap", self.guards.max_overlap)?;
+        pos("checks.min_steps_per_contact", self.guards.min_steps_per_contact)?;
+        if let Some(v) = self.guards.max_impact_speed {
+            pos("time.max_impact_speed", v)?;
+        }
+        match self.drive {
+            Drive::Coupled { f, u } => {
+                pos("drive.f", f)?;
+                nonneg("drive.u", u)?;
+            }
+            Drive::Shaker { f, a } => {
+                pos("drive.f", f)?;
+                nonneg("drive.a", a)?;
+            }
+            Drive::Fixed => {}
+        }
+        let d = 2.0 * self.radius;
+        for (field, l) in [("box.lx", self.geom.lx), ("box.ly", self.geom.ly), ("box.lz", self.geom.lz)] {
+            if self.n > 0 && l <= d {
+                return Err(DemError::invalid(field, l, &format!("must exceed the sphere diameter {d} m")));
+            }
+        }
+        let capacity = self.capacity(self.geom.lz);
+        if self.n > capacity {
+            return Err(DemError::TooManyParticles {
+                n: self.n,
+                radius: self.radius,
+                capacity,
+                what: format!("box {} x {} x {} m", self.geom.lx, self.geom.ly, self.geom.lz),
+            });
+        }
+        Ok(())
+    }
+
+    /// How many spheres fit in a box of height `lz` at random close packing
+    /// (φ = 0.64 of the volume the centres can reach, plus the wall shell).
+    pub fn capacity(&self, lz: f64) -> usize {
+        let v = self.geom.lx * self.geom.ly * lz;
+        let vs = 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3);
+        (0.64 * v / vs).floor() as usize
+    }
+}

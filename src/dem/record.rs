@@ -1,0 +1,226 @@
+//! What a run writes: the sampled [`TimeSeries`], an optional particle
+//! [`Snapshot`] and the [`Summary`]. [`run_scene`] drives a
+//! [`Simulation`] over a [`RunSpec`] and collects all three; the Parquet
+//! writing lives in [`crate::io`]. The summary's wall time is the only
+//! clock-dependent number and is kept out of the Parquet tables.
+
+use serde::Serialize;
+
+use super::engine::Simulation;
+use super::error::DemError;
+use super::params::Params;
+
+/// How long to run and what to record.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSpec {
+    /// Simulated time, s.
+    pub duration: f64,
+    /// Samples per second of simulated time, Hz.
+    pub sample_rate: f64,
+    /// Record only samples with t in [start, end], s.
+    pub window: (f64, f64),
+    /// Write a particle snapshot at the end.
+    pub snapshot: bool,
+}
+
+/// Time series at the sample rate. `f_part` is the mean over the interval
+/// ending at the sample (impulse / interval), so that impacts far shorter than
+/// the interval are not missed; the other columns are instantaneous.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TimeSeries {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// Box (primary mass) displacement, m.
+    pub z: Vec<f64>,
+    /// Box velocity, m/s.
+    pub zdot: Vec<f64>,
+    /// Base displacement u, m (0 unless coupled).
+    pub u: Vec<f64>,
+    /// Force of the particles on the box along z, N (interval mean).
+    pub f_part: Vec<f64>,
+    /// Lowest particle centre above the floor, m.
+    pub z_low: Vec<f64>,
+    /// Highest particle centre above the floor, m.
+    pub z_high: Vec<f64>,
+    /// Particle kinetic energy (translation and rotation), J.
+    pub ke: Vec<f64>,
+}
+
+/// Particle state at the end of a run (box frame: floor at z = 0).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Snapshot {
+    pub t: f64,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub z: Vec<f64>,
+    pub vx: Vec<f64>,
+    pub vy: Vec<f64>,
+    pub vz: Vec<f64>,
+    pub wx: Vec<f64>,
+    pub wy: Vec<f64>,
+    pub wz: Vec<f64>,
+    /// Orientations (w, i, j, k), present only when tracked.
+    pub q: Option<[Vec<f64>; 4]>,
+}
+
+/// Summary of a run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Summary {
+    pub steps: u64,
+    /// Simulated time, s.
+    pub t_end: f64,
+    /// Wall-clock time of the stepping, s (not deterministic).
+    pub wall_time_s: f64,
+    /// Largest overlap over the radius.
+    pub max_overlap_rel: f64,
+    /// Largest impact (approach) speed, m/s.
+    pub max_impact_speed: f64,
+    /// Energy dissipated in contacts, J.
+    pub e_dissipated_contacts: f64,
+    /// Energy dissipated in the dashpot, J.
+    pub e_dissipated_dashpot: f64,
+    /// Work done by the drive, J.
+    pub w_drive: f64,
+    /// Change of the mechanical energy over the run, J.
+    pub delta_energy: f64,
+    /// Energy balance residual ΔE + dissipated − work, J.
+    pub energy_residual: f64,
+    /// Contact evaluations per step, mean.
+    pub contacts_per_step: f64,
+    /// Neighbour-list builds.
+    pub list_builds: u64,
+}
+
+/// Everything a run produces.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunOutput {
+    pub series: TimeSeries,
+    pub snapshot: Option<Snapshot>,
+    pub summary: Summary,
+}
+
+/// Collects samples inside the window.
+struct Recorder {
+    window: (f64, f64),
+    last_impulse: f64,
+    last_t: f64,
+    series: TimeSeries,
+}
+
+impl Recorder {
+    fn sample(&mut self, sim: &Simulation) {
+        let interval = sim.t - self.last_t;
+        let f = if interval > 0.0 { (sim.acc.impulse_part - self.last_impulse) / interval } else { sim.f_part };
+        self.last_t = sim.t;
+        self.last_impulse = sim.acc.impulse_part;
+        if sim.t < self.window.0 - 1e-12 || sim.t > self.window.1 + 1e-12 {
+            return;
+        }
+        let s = &mut self.series;
+        s.t.push(sim.t);
+        s.z.push(sim.boxs.z);
+        s.zdot.push(sim.boxs.v);
+        s.u.push(sim.base(sim.t).0);
+        s.f_part.push(f);
+        let (lo, hi) = if sim.particles.is_empty() { (f64::NAN, f64::NAN) } else { sim.bed_extent() };
+        s.z_low.push(lo);
+        s.z_high.push(hi);
+        let e = kinetic(sim);
+        s.ke.push(e);
+    }
+}
+
+fn kinetic(sim: &Simulation) -> f64 {
+    let p = &sim.particles;
+    let m = sim.params.particle_mass();
+    let i = 0.4 * m * sim.params.radius.powi(2);
+    let mut e = 0.0;
+    for k in 0..p.len() {
+        e += 0.5 * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k]);
+        e += 0.5 * i * (p.wx[k] * p.wx[k] + p.wy[k] * p.wy[k] + p.wz[k] * p.wz[k]);
+    }
+    e
+}
+
+/// Takes a snapshot of the current particle state.
+pub fn snapshot(sim: &Simulation) -> Snapshot {
+    let p = &sim.particles;
+    let q = if p.q.is_empty() {
+        None
+    } else {
+        Some([
+            p.q.iter().map(|q| q.w).collect(),
+            p.q.iter().map(|q| q.i).collect(),
+            p.q.iter().map(|q| q.j).collect(),
+            p.q.iter().map(|q| q.k).collect(),
+        ])
+    };
+    Snapshot {
+        t: sim.t,
+        x: p.x.clone(),
+        y: p.y.clone(),
+        z: p.z.iter().map(|z| z - sim.boxs.z).collect(),
+        vx: p.vx.clone(),
+        vy: p.vy.clone(),
+        vz: p.vz.clone(),
+        wx: p.wx.clone(),
+        wy: p.wy.clone(),
+        wz: p.wz.clone(),
+        q,
+    }
+}
+
+/// Runs `params` from the bed `positions` over `spec`. `progress` gets the
+/// completed fraction about every 1% of the run.
+pub fn run_scene(
+    params: &Params,
+    positions: &[[f64; 3]],
+    spec: &RunSpec,
+    mut progress: impl FnMut(f64),
+) -> Result<RunOutput, DemError> {
+    for (f, v) in [("run.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(DemError::invalid(f, v, "must be a finite number > 0"));
+        }
+    }
+    let mut sim = Simulation::new(params.clone(), positions)?;
+    let n_steps = (spec.duration / params.dt).round() as u64;
+    let every = ((1.0 / (spec.sample_rate * params.dt)).round() as u64).max(1);
+    let e0 = sim.energy().total();
+    let mut rec = Recorder { window: spec.window, last_impulse: 0.0, last_t: 0.0, series: TimeSeries::default() };
+    let chunk = (n_steps / 100).max(every);
+    let chunk = chunk - chunk % every;
+    let start = std::time::Instant::now();
+    rec.sample(&sim);
+    let mut done = 0;
+    while done < n_steps {
+        let k = chunk.min(n_steps - done);
+        for _ in 0..k {
+            sim.step()?;
+            if sim.steps % every == 0 {
+                rec.sample(&sim);
+            }
+        }
+        done += k;
+        progress(done as f64 / n_steps as f64);
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let e1 = sim.energy().total();
+    let a = sim.acc;
+    let summary = Summary {
+        steps: sim.steps,
+        t_end: sim.t,
+        wall_time_s: wall,
+        max_overlap_rel: a.max_overlap / params.radius,
+        max_impact_speed: a.max_impact_speed,
+        e_dissipated_contacts: a.e_contacts,
+        e_dissipated_dashpot: a.e_dashpot,
+        w_drive: a.w_drive,
+        delta_energy: e1 - e0,
+        energy_residual: (e1 - e0) + a.e_contacts + a.e_dashpot - a.w_drive,
+        contacts_per_step: a.contact_evals as f64 / sim.steps.max(1) as f64,
+        list_builds: sim.list_builds(),
+    };
+    let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
+    Ok(RunOutput { series: rec.series, snapshot: snap, summary })
+}

@@ -1,0 +1,317 @@
+//! A scene file for `pdlab sim`, read in two stages: [`RawScene`] mirrors the
+//! YAML (serde, unknown keys rejected, every key optional with the paper's
+//! value as default), then [`RawScene::resolve`] validates it into a
+//! [`Scene`] of [`Params`], deposition settings and a [`RunSpec`].
+//!
+//! Keys (SI units; default — reason):
+//! - `particles.n` 250, `radius` 0.003 m, `density` 8030 kg/m³ — paper Table 1;
+//!   `positions` (list of [x, y, z], box frame) replaces the deposition.
+//! - `material.young` 2.03e11 Pa, `poisson` 0.28, `friction` 0.3,
+//!   `gamma_n` 3660, `gamma_s` 10980 kg s⁻¹ m⁻¹ᐟ² — Table 1.
+//! - `contact.stiffness` `hertz` | `paper-literal` (default `hertz`: Hertz's law
+//!   for equal materials, equal to the printed k_n when its R is the particle
+//!   radius); `contact.clamp_normal` true — the normal force is never attractive.
+//! - `box.lx`, `box.ly` 0.03675 m, `box.lz` 0.1225 m — §3 (the optimal Lz).
+//! - `sdof.m` 2.37 kg, `k` 21500 N/m, `c` 7.6 N s/m — §3.
+//! - `drive.mode` `coupled` | `shaker` | `empty` | `fixed` (default coupled);
+//!   `drive.f` 15 Hz; `drive.u` 0.0045 m (base, coupled/empty); `drive.a`
+//!   0.02 m (box, shaker). `empty` is the coupled system with no particles.
+//! - `gravity` 9.8 m/s².
+//! - `time.dt` 8.75e-8 s — Table 1; `time.duration` 13.12 s — Table 1;
+//!   `time.max_impact_speed` (m/s, default estimated from the drive);
+//!   `time.min_steps_per_contact` 30.
+//! - `deposition.seed` 1, `fill_fraction` 0.15, `v_rest` 2e-3 m/s,
+//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default time.dt).
+//! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
+//!   whole run); `output.snapshot` false; `output.orientations` false.
+//! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
+//! - `neighbor.skin` 0.1 (fraction of R).
+
+use serde::Deserialize;
+
+use super::deposit::DepositionParams;
+use super::error::DemError;
+use super::params::{BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
+use super::record::RunSpec;
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawScene {
+    #[serde(default)]
+    pub particles: RawParticles,
+    #[serde(default)]
+    pub material: RawMaterial,
+    #[serde(default)]
+    pub contact: RawContact,
+    #[serde(default, rename = "box")]
+    pub geom: RawBox,
+    #[serde(default)]
+    pub sdof: RawSdof,
+    #[serde(default)]
+    pub drive: RawDrive,
+    pub gravity: Option<f64>,
+    #[serde(default)]
+    pub time: RawTime,
+    #[serde(default)]
+    pub deposition: RawDeposition,
+    #[serde(default)]
+    pub output: RawOutput,
+    #[serde(default)]
+    pub checks: RawChecks,
+    #[serde(default)]
+    pub neighbor: RawNeighbor,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawParticles {
+    pub n: Option<usize>,
+    pub radius: Option<f64>,
+    pub density: Option<f64>,
+    pub positions: Option<Vec<[f64; 3]>>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMaterial {
+    pub young: Option<f64>,
+    pub poisson: Option<f64>,
+    pub friction: Option<f64>,
+    pub gamma_n: Option<f64>,
+    pub gamma_s: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawContact {
+    pub stiffness: Option<String>,
+    pub clamp_normal: Option<bool>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawBox {
+    pub lx: Option<f64>,
+    pub ly: Option<f64>,
+    pub lz: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSdof {
+    pub m: Option<f64>,
+    pub k: Option<f64>,
+    pub c: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDrive {
+    pub mode: Option<String>,
+    pub f: Option<f64>,
+    pub u: Option<f64>,
+    pub a: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTime {
+    pub dt: Option<f64>,
+    pub duration: Option<f64>,
+    pub max_impact_speed: Option<f64>,
+    pub min_steps_per_contact: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDeposition {
+    pub seed: Option<u64>,
+    pub fill_fraction: Option<f64>,
+    pub v_rest: Option<f64>,
+    pub check_interval: Option<f64>,
+    pub hold: Option<u32>,
+    pub max_time: Option<f64>,
+    pub dt: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawOutput {
+    pub sample_rate: Option<f64>,
+    pub window: Option<[f64; 2]>,
+    pub snapshot: Option<bool>,
+    pub orientations: Option<bool>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawChecks {
+    pub max_overlap: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawNeighbor {
+    pub skin: Option<f64>,
+}
+
+/// A validated scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    pub params: Params,
+    pub deposition: DepositionParams,
+    pub run: RunSpec,
+    /// Given initial positions (box frame); `None` = deposit.
+    pub positions: Option<Vec<[f64; 3]>>,
+}
+
+/// Scene-file errors: YAML syntax or types (with line and column), or a
+/// validation error naming the field.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    #[error("{0}")]
+    Yaml(#[from] serde_yaml::Error),
+    #[error(transparent)]
+    Invalid(#[from] DemError),
+}
+
+impl RawScene {
+    pub fn parse(text: &str) -> Result<Self, SceneError> {
+        Ok(serde_yaml::from_str(text)?)
+    }
+
+    pub fn resolve(self) -> Result<Scene, SceneError> {
+        let d = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
+        let pm = Material::paper();
+        let m = self.material;
+        let stiffness = match self.contact.stiffness.as_deref() {
+            None | Some("hertz") => StiffnessModel::Hertz,
+            Some("paper-literal") => StiffnessModel::PaperLiteral,
+            Some(other) => {
+                return Err(DemError::invalid("contact.stiffness", other, "use `hertz` or `paper-literal`").into())
+            }
+        };
+        let f = self.drive.f.unwrap_or(15.0);
+        let mode = self.drive.mode.as_deref().unwrap_or("coupled");
+        let mut n = self.particles.n.unwrap_or(250);
+        if let Some(p) = &self.particles.positions {
+            if self.particles.n.is_some() && n != p.len() {
+                return Err(DemError::invalid(
+                    "particles.n",
+                    n,
+                    &format!("must equal the number of particles.positions ({}) or be left out", p.len()),
+                )
+                .into());
+            }
+            n = p.len();
+        }
+        let drive = match mode {
+            "coupled" => Drive::Coupled { f, u: self.drive.u.unwrap_or(0.0045) },
+            "empty" => {
+                n = 0;
+                Drive::Coupled { f, u: self.drive.u.unwrap_or(0.0045) }
+            }
+            "shaker" => Drive::Shaker { f, a: self.drive.a.unwrap_or(0.02) },
+            "fixed" => Drive::Fixed,
+            other => {
+                return Err(DemError::invalid("drive.mode", other, "use `coupled`, `shaker`, `empty` or `fixed`").into())
+            }
+        };
+        let params = Params {
+            n,
+            radius: self.particles.radius.unwrap_or(d.radius),
+            density: self.particles.density.unwrap_or(d.density),
+            material: Material {
+                young: m.young.unwrap_or(pm.young),
+                poisson: m.poisson.unwrap_or(pm.poisson),
+                friction: m.friction.unwrap_or(pm.friction),
+                gamma_n: m.gamma_n.unwrap_or(pm.gamma_n),
+                gamma_s: m.gamma_s.unwrap_or(pm.gamma_s),
+            },
+            law: ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) },
+            geom: BoxGeom {
+                lx: self.geom.lx.unwrap_or(d.geom.lx),
+                ly: self.geom.ly.unwrap_or(d.geom.ly),
+                lz: self.geom.lz.unwrap_or(d.geom.lz),
+            },
+            sdof: Sdof {
+                m: self.sdof.m.unwrap_or(d.sdof.m),
+                k: self.sdof.k.unwrap_or(d.sdof.k),
+                c: self.sdof.c.unwrap_or(d.sdof.c),
+            },
+            drive,
+            gravity: self.gravity.unwrap_or(9.8),
+            dt: self.time.dt.unwrap_or(d.dt),
+            skin: self.neighbor.skin.unwrap_or(d.skin),
+            orientations: self.output.orientations.unwrap_or(false),
+            guards: Guards {
+                max_overlap: self.checks.max_overlap.unwrap_or(0.1),
+                min_steps_per_contact: self.time.min_steps_per_contact.unwrap_or(30.0),
+                max_impact_speed: self.time.max_impact_speed,
+            },
+        };
+        params.validate()?;
+        let dd = DepositionParams::default();
+        let r = self.deposition;
+        let deposition = DepositionParams {
+            seed: r.seed.unwrap_or(dd.seed),
+            fill_fraction: r.fill_fraction.unwrap_or(dd.fill_fraction),
+            v_rest: r.v_rest.unwrap_or(dd.v_rest),
+            check_interval: r.check_interval.unwrap_or(dd.check_interval),
+            hold: r.hold.unwrap_or(dd.hold),
+            max_time: r.max_time.unwrap_or(dd.max_time),
+            dt: r.dt,
+        };
+        let duration = self.time.duration.unwrap_or(13.12);
+        let window = self.output.window.unwrap_or([0.0, duration]);
+        if !(window[0] <= window[1]) {
+            return Err(DemError::invalid("output.window", format!("{window:?}"), "use [start, end] with start <= end").into());
+        }
+        let run = RunSpec {
+            duration,
+            sample_rate: self.output.sample_rate.unwrap_or(2000.0),
+            window: (window[0], window[1]),
+            snapshot: self.output.snapshot.unwrap_or(false),
+        };
+        let positions = if n == 0 { Some(Vec::new()) } else { self.particles.positions };
+        Ok(Scene { params, deposition, run, positions })
+    }
+}
+
+/// Reads and resolves a scene from YAML text.
+pub fn parse_scene(text: &str) -> Result<Scene, SceneError> {
+    RawScene::parse(text)?.resolve()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_paper() {
+        let s = parse_scene("{}").unwrap();
+        assert_eq!(s.params, Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }));
+    }
+
+    #[test]
+    fn unknown_key_is_rejected_with_location() {
+        let e = parse_scene("box:\n  lz: 0.1\n  height: 3\n").unwrap_err().to_string();
+        assert!(e.contains("height") && e.contains("line 3"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        for (y, field) in [
+            ("particles: {radius: -1}", "particles.radius"),
+            ("material: {poisson: 0.5}", "material.poisson"),
+            ("time: {dt: 0}", "time.dt"),
+            ("sdof: {m: 0}", "sdof.m"),
+            ("contact: {stiffness: soft}", "contact.stiffness"),
+        ] {
+            let e = parse_scene(y).unwrap_err().to_string();
+            assert!(e.contains(field), "{y}: {e}");
+        }
+        let e = parse_scene("particles: {n: 100000}").unwrap_err().to_string();
+        assert!(e.contains("do not fit"), "{e}");
+    }
+}

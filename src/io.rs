@@ -1,0 +1,95 @@
+//! The one module that talks to polars: run outputs to Parquet tables and
+//! back. Every write goes to a temporary file in the target directory and is
+//! renamed into place, so a crash or kill never leaves a half-written table.
+//! Tables hold only deterministic columns (no clock, no paths).
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+
+use polars::prelude::*;
+
+use crate::dem::record::{Snapshot, TimeSeries};
+
+/// Errors of reading or writing a table, with the path.
+#[derive(Debug, thiserror::Error)]
+pub enum IoError {
+    #[error("cannot write {path}: {source}")]
+    Write { path: PathBuf, source: Box<dyn std::error::Error + Send + Sync> },
+    #[error("cannot read {path}: {source}")]
+    Read { path: PathBuf, source: Box<dyn std::error::Error + Send + Sync> },
+}
+
+fn col(name: &str, v: &[f64]) -> Column {
+    Column::new(name.into(), v)
+}
+
+/// The time series as a DataFrame (columns t, z, zdot, u, f_part, z_low, z_high, ke).
+pub fn timeseries_frame(s: &TimeSeries) -> PolarsResult<DataFrame> {
+    DataFrame::new(vec![
+        col("t", &s.t),
+        col("z", &s.z),
+        col("zdot", &s.zdot),
+        col("u", &s.u),
+        col("f_part", &s.f_part),
+        col("z_low", &s.z_low),
+        col("z_high", &s.z_high),
+        col("ke", &s.ke),
+    ])
+}
+
+/// The snapshot as a DataFrame (one row per particle; q_* only when tracked).
+pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
+    let ids: Vec<u32> = (0..s.x.len() as u32).collect();
+    let mut cols = vec![
+        Column::new("id".into(), ids),
+        col("x", &s.x),
+        col("y", &s.y),
+        col("z", &s.z),
+        col("vx", &s.vx),
+        col("vy", &s.vy),
+        col("vz", &s.vz),
+        col("wx", &s.wx),
+        col("wy", &s.wy),
+        col("wz", &s.wz),
+    ];
+    if let Some(q) = &s.q {
+        for (name, v) in ["q_w", "q_i", "q_j", "q_k"].iter().zip(q.iter()) {
+            cols.push(col(name, v));
+        }
+    }
+    DataFrame::new(cols)
+}
+
+/// Writes `df` to `path` atomically (temporary file, then rename).
+pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
+    let werr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Write { path: path.to_path_buf(), source: e };
+    if let Some(dir) = path.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| werr(e.into()))?;
+        }
+    }
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let res = (|| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        let f = File::create(&tmp)?;
+        ParquetWriter::new(f).finish(df)?;
+        std::fs::rename(&tmp, path)?;
+        Ok(())
+    })();
+    if res.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    res.map_err(werr)
+}
+
+/// Reads a Parquet table.
+pub fn read_parquet(path: &Path) -> Result<DataFrame, IoError> {
+    let rerr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Read { path: path.to_path_buf(), source: e };
+    let f = File::open(path).map_err(|e| rerr(e.into()))?;
+    ParquetReader::new(f).finish().map_err(|e| rerr(e.into()))
+}
+
+/// A float column of a frame as a vector.
+pub fn f64_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<f64>> {
+    Ok(df.column(name)?.f64()?.into_no_null_iter().collect())
+}

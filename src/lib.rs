@@ -1,0 +1,17 @@
+//! pdlab: a particle-damper DEM and reproducible experiment runner.
+//!
+//! The crate reproduces Sánchez & Pugnaloni, *Effective mass overshoot in single
+//! degree of freedom mechanical systems with a particle damper* (J. Sound Vib.).
+//! The module tree follows the pipeline:
+//! - [`dem`]: the discrete element model — scene, contact law, neighbour lists,
+//!   integrator, deposition, recording. Its output (time series, snapshot,
+//!   summary) goes to [`io`] and, later, to the analysis stages.
+//! - [`io`]: the one place that talks to polars/Parquet.
+//! - [`validation`]: physics checks against analytic or independent results,
+//!   shared by `cargo test` and `pdlab validate`.
+//! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
+
+pub mod bench;
+pub mod dem;
+pub mod io;
+pub mod validation;

@@ -1,0 +1,146 @@
+//! Two-body cases on the engine: head-on elastic collisions against Hertz
+//! theory (contact time, peak overlap, ε = 1), viscoelastic restitution
+//! against [`super::theory`], and a sphere sliding on the floor that must end
+//! rolling at 5/7 of its launch speed.
+
+use super::theory::{damping_parameter, restitution};
+use super::{Check, Resolution};
+use crate::dem::checks::{hertz_contact_time, hertz_peak_overlap};
+use crate::dem::{DemError, Drive, Material, Params, Simulation};
+
+/// A fixed 0.1 m box without gravity, one or two paper spheres.
+fn two_body(n: usize, material: Material, v: f64, dt: f64) -> Params {
+    let mut p = Params::paper(0.1, 7.6, Drive::Fixed);
+    p.n = n;
+    p.geom.lx = 0.1;
+    p.geom.ly = 0.1;
+    p.material = material;
+    p.gravity = 0.0;
+    p.dt = dt;
+    p.guards.max_impact_speed = Some(v);
+    p
+}
+
+/// Outcome of one head-on collision.
+struct Collision {
+    contact_time: f64,
+    peak_overlap: f64,
+    restitution: f64,
+    m_eff: f64,
+    kn: f64,
+}
+
+/// Collides two spheres head-on (`wall` = false) or a sphere with the floor
+/// at relative speed `v`, with `steps` steps per Hertz contact time.
+fn collide(material: Material, wall: bool, v: f64, steps: f64) -> Result<Collision, DemError> {
+    let probe = two_body(1, material, v, 1.0);
+    let m = probe.particle_mass();
+    let (m_eff, kn) = if wall { (m, probe.kn_wall()) } else { (0.5 * m, probe.kn_pair()) };
+    let dt = hertz_contact_time(m_eff, kn, v) / steps;
+    let r = probe.radius;
+    let gap = 5.0 * v * dt;
+    let (p, pos, vel) = if wall {
+        (two_body(1, material, v, dt), vec![[0.05, 0.05, r + gap]], vec![[0.0, 0.0, -v]])
+    } else {
+        (
+            two_body(2, material, v, dt),
+            vec![[0.05 - r - gap / 2.0, 0.05, 0.05], [0.05 + r + gap / 2.0, 0.05, 0.05]],
+            vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]],
+        )
+    };
+    let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
+    let overlap = |s: &Simulation| -> f64 {
+        let q = &s.particles;
+        if wall {
+            r - q.z[0]
+        } else {
+            2.0 * r - (q.x[1] - q.x[0]).abs()
+        }
+    };
+    let (mut inside, mut n_in, mut peak) = (false, 0u64, 0.0f64);
+    for _ in 0..(10.0 * steps) as u64 {
+        sim.step()?;
+        let a = overlap(&sim);
+        if a > 0.0 {
+            inside = true;
+            n_in += 1;
+            peak = peak.max(a);
+        } else if inside {
+            break;
+        }
+    }
+    let q = &sim.particles;
+    let e = if wall { q.vz[0] / v } else { (q.vx[1] - q.vx[0]) / v };
+    Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn })
+}
+
+/// Elastic head-on collisions at 1 m/s: t_c and α_max within 0.5%, ε = 1 within 1e-5.
+pub fn elastic(res: Resolution) -> Result<Vec<Check>, DemError> {
+    let mut mat = Material::paper();
+    mat.gamma_n = 0.0;
+    mat.gamma_s = 0.0;
+    mat.friction = 0.0;
+    let steps = if res == Resolution::Full { 5000.0 } else { 1000.0 };
+    let mut out = Vec::new();
+    for (wall, what) in [(false, "sphere-sphere"), (true, "sphere-wall")] {
+        for v in [0.1, 1.0] {
+            let c = collide(mat, wall, v, steps)?;
+            out.push(Check::rel(
+                format!("elastic {what} v={v}: contact time [s]"),
+                c.contact_time,
+                hertz_contact_time(c.m_eff, c.kn, v),
+                5e-3,
+            ));
+            out.push(Check::rel(
+                format!("elastic {what} v={v}: peak overlap [m]"),
+                c.peak_overlap,
+                hertz_peak_overlap(c.m_eff, c.kn, v),
+                5e-3,
+            ));
+            out.push(Check::abs(format!("elastic {what} v={v}: restitution"), c.restitution, 1.0, 1e-5));
+        }
+    }
+    Ok(out)
+}
+
+/// Viscoelastic (paper Table 1) restitution at 0.01, 0.1, 1 and 5 m/s against
+/// the converged dimensionless collision, within 1e-3.
+pub fn viscoelastic(res: Resolution) -> Result<Vec<Check>, DemError> {
+    let mut mat = Material::paper();
+    mat.gamma_s = 0.0;
+    mat.friction = 0.0;
+    let steps = if res == Resolution::Full { 2000.0 } else { 400.0 };
+    let mut out = Vec::new();
+    for (wall, what) in [(false, "sphere-sphere"), (true, "sphere-wall")] {
+        for v in [0.01, 0.1, 1.0, 5.0] {
+            let c = collide(mat, wall, v, steps)?;
+            let d = damping_parameter(mat.gamma_n, c.kn, c.m_eff, v);
+            out.push(Check::abs(
+                format!("viscoelastic {what} v={v} (D={d:.4}): restitution"),
+                c.restitution,
+                restitution(d, true),
+                1e-3,
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// A sphere launched sliding without spin on the floor at v₀ = 0.5 m/s ends
+/// rolling at 5/7 v₀ (within 1%).
+pub fn rolling(res: Resolution) -> Result<Vec<Check>, DemError> {
+    let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
+    p.n = 1;
+    p.geom.lx = 0.1;
+    p.dt = if res == Resolution::Full { 8.75e-8 } else { 5e-7 };
+    p.guards.max_impact_speed = Some(0.05);
+    let m = p.particle_mass();
+    let a_eq = (m * p.gravity / p.kn_wall()).powf(2.0 / 3.0);
+    let v0 = 0.5;
+    let pos = [[0.005, p.geom.ly / 2.0, p.radius - a_eq]];
+    let mut sim = Simulation::with_velocities(p.clone(), &pos, Some(&[[v0, 0.0, 0.0]]))?;
+    let t_slide = 2.0 * v0 / (7.0 * p.material.friction * p.gravity);
+    let n = (1.5 * t_slide / p.dt) as u64;
+    sim.run(n, u64::MAX, |_| {})?;
+    Ok(vec![Check::rel("rolling after sliding: v / v0", sim.particles.vx[0] / v0, 5.0 / 7.0, 1e-2)])
+}
