@@ -70,7 +70,8 @@ pub fn time_case(case: &str, params: Params, bed: &Bed, warmup: f64, segments: u
 pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
     let base = Params::paper(0.1225, 7.6, Drive::Fixed);
     let t0 = Instant::now();
-    let bed = deposit(&base, &DepositionParams::default())?;
+    // the bed is a static equilibrium: settle it at a coarser step, time at the paper's
+    let bed = deposit(&base, &DepositionParams { dt: Some(4e-7), ..DepositionParams::default() })?;
     let dep = t0.elapsed().as_secs_f64();
     let (warm, seg, steps) = if quick { (0.01, 3, 20_000) } else { (0.2, 7, 100_000) };
     let rows = vec![

@@ -298,7 +298,9 @@ impl Simulation {
         if !p.q.is_empty() {
             for i in 0..n {
                 let w = Vector3::new(p.wx[i], p.wy[i], p.wz[i]);
-                p.q[i] = UnitQuaternion::from_scaled_axis(w * dt) * p.q[i];
+                let mut q = UnitQuaternion::from_scaled_axis(w * dt) * p.q[i];
+                q.renormalize_fast();
+                p.q[i] = q;
             }
         }
         self.t = (self.steps + 1) as f64 * dt;

@@ -57,14 +57,18 @@ impl Check {
     }
 }
 
-/// The deposited bed the bed cases use: 250 spheres at the paper's δt for
-/// `Full`, 60 spheres settled at δt = 4e-7 s for `Quick`.
+/// The deposited bed the bed cases use: 250 spheres settled at δt = 2e-7 s
+/// for `Full`, 60 spheres settled at δt = 4e-7 s for `Quick`. A settled bed
+/// is a static equilibrium, independent of the settling step; the cases then
+/// run at the paper's δt.
 pub fn bed(res: Resolution) -> Result<(Params, Bed), DemError> {
     let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
     let mut dp = DepositionParams::default();
     if res == Resolution::Quick {
         p.n = 60;
         dp.dt = Some(4e-7);
+    } else {
+        dp.dt = Some(2e-7);
     }
     let b = deposit(&p, &dp)?;
     Ok((p, b))

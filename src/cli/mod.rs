@@ -1,0 +1,6 @@
+//! Command implementations of the `pdlab` binary (the only place that uses
+//! clap, indicatif and anyhow).
+
+pub mod bench;
+pub mod sim;
+pub mod validate;

@@ -1,0 +1,78 @@
+//! `pdlab sim SCENE.yaml [--out run.parquet]`: deposit (unless positions are
+//! given), run, write `run.parquet` (time series), `run.snapshot.parquet`
+//! (when `output.snapshot`) and `run.summary.json`, print the summary.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use pdlab::dem::deposit::deposit;
+use pdlab::dem::record::run_scene;
+use pdlab::dem::scene::parse_scene;
+use pdlab::io;
+
+#[derive(Args)]
+pub struct SimArgs {
+    /// Scene file (see experiments/scene-paper.yaml).
+    pub scene: PathBuf,
+    /// Time-series output; the snapshot and summary go beside it.
+    #[arg(long, default_value = "run.parquet")]
+    pub out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn bar(quiet: bool, msg: &str) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(1000);
+    b.set_style(
+        ProgressStyle::with_template("{msg:12} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}")
+            .unwrap()
+            .progress_chars("=> "),
+    );
+    b.set_message(msg.to_string());
+    b
+}
+
+pub fn run(a: SimArgs) -> anyhow::Result<()> {
+    let text = std::fs::read_to_string(&a.scene).with_context(|| format!("cannot read scene {}", a.scene.display()))?;
+    let scene = parse_scene(&text).with_context(|| format!("in scene {}", a.scene.display()))?;
+    let positions = match &scene.positions {
+        Some(p) => p.clone(),
+        None => {
+            eprintln!("depositing {} spheres (seed {}) ...", scene.params.n, scene.deposition.seed);
+            let t = std::time::Instant::now();
+            let bed = deposit(&scene.params, &scene.deposition).context("deposition failed")?;
+            eprintln!(
+                "bed at rest after {:.3} s simulated ({} steps, {:.1} s wall): top {:.4} m, packing height {:.4} m",
+                bed.settle_time,
+                bed.steps,
+                t.elapsed().as_secs_f64(),
+                bed.top,
+                bed.height
+            );
+            bed.positions
+        }
+    };
+    let pb = bar(a.quiet, "simulating");
+    let out = run_scene(&scene.params, &positions, &scene.run, |f| pb.set_position((f * 1000.0) as u64))
+        .context("simulation stopped")?;
+    pb.finish_and_clear();
+    let mut df = io::timeseries_frame(&out.series)?;
+    io::write_parquet(&a.out, &mut df)?;
+    if let Some(s) = &out.snapshot {
+        let mut sdf = io::snapshot_frame(s)?;
+        io::write_parquet(&a.out.with_extension("snapshot.parquet"), &mut sdf)?;
+    }
+    let summary = serde_json::to_string_pretty(&out.summary)?;
+    let spath = a.out.with_extension("summary.json");
+    std::fs::write(&spath, &summary).with_context(|| format!("cannot write {}", spath.display()))?;
+    println!("{summary}");
+    println!("wrote {} ({} samples)", a.out.display(), out.series.t.len());
+    Ok(())
+}

@@ -1,0 +1,191 @@
+//! Engine properties that are not physics: determinism across thread counts,
+//! orientations that change nothing else, bed reuse across box heights, and
+//! clear errors for bad input and unstable runs.
+
+use std::sync::OnceLock;
+
+use pdlab::dem::deposit::Bed;
+use pdlab::dem::record::{run_scene, RunOutput, RunSpec};
+use pdlab::dem::{DemError, Drive, Params, Simulation};
+use pdlab::io;
+use pdlab::validation::{bed, Resolution};
+
+fn quick_bed() -> &'static (Params, Bed) {
+    static B: OnceLock<(Params, Bed)> = OnceLock::new();
+    B.get_or_init(|| bed(Resolution::Quick).unwrap())
+}
+
+fn coupled(f: f64) -> Params {
+    let mut p = quick_bed().0.clone();
+    p.drive = Drive::Coupled { f, u: 0.0045 };
+    p
+}
+
+fn spec(snapshot: bool) -> RunSpec {
+    RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot }
+}
+
+fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>) {
+    let dir = std::env::temp_dir().join(format!("pdlab-test-{}-{tag}", std::process::id()));
+    let ts = dir.join("run.parquet");
+    let sn = dir.join("run.snapshot.parquet");
+    io::write_parquet(&ts, &mut io::timeseries_frame(&out.series).unwrap()).unwrap();
+    io::write_parquet(&sn, &mut io::snapshot_frame(out.snapshot.as_ref().unwrap()).unwrap()).unwrap();
+    let r = (std::fs::read(&ts).unwrap(), std::fs::read(&sn).unwrap());
+    std::fs::remove_dir_all(&dir).unwrap();
+    r
+}
+
+#[test]
+fn parquet_output_is_bit_identical_on_one_and_two_threads() {
+    use rayon::prelude::*;
+    let b = &quick_bed().1;
+    let freqs = [12.0, 15.0, 18.0];
+    let go = |threads: usize| -> Vec<(Vec<u8>, Vec<u8>)> {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            freqs
+                .par_iter()
+                .map(|&f| {
+                    let out = run_scene(&coupled(f), &b.positions, &spec(true), |_| {}).unwrap();
+                    parquet_bytes(&out, &format!("{threads}-{f}"))
+                })
+                .collect()
+        })
+    };
+    let one = go(1);
+    let two = go(2);
+    assert_eq!(one.len(), 3);
+    for (a, b) in one.iter().zip(&two) {
+        assert!(a.0.len() > 1000);
+        assert!(a == b, "outputs differ between 1 and 2 threads");
+    }
+    // and the outputs are not all the same (the test can tell runs apart)
+    assert_ne!(one[0].0, one[1].0);
+}
+
+#[test]
+fn orientations_change_no_other_output_bit() {
+    let b = &quick_bed().1;
+    let off = run_scene(&coupled(15.0), &b.positions, &spec(true), |_| {}).unwrap();
+    let mut p = coupled(15.0);
+    p.orientations = true;
+    let on = run_scene(&p, &b.positions, &spec(true), |_| {}).unwrap();
+    assert_eq!(off.series, on.series);
+    let (so, sn) = (off.snapshot.unwrap(), on.snapshot.unwrap());
+    assert!(so.q.is_none());
+    let q = sn.q.clone().unwrap();
+    // quaternions stay unit
+    for k in 0..q[0].len() {
+        let n2 = q[0][k].powi(2) + q[1][k].powi(2) + q[2][k].powi(2) + q[3][k].powi(2);
+        assert!((n2 - 1.0).abs() < 1e-12);
+    }
+    let strip = |mut s: pdlab::dem::record::Snapshot| {
+        s.q = None;
+        s
+    };
+    assert_eq!(strip(so), strip(sn));
+    let mut sum_off = off.summary.clone();
+    let mut sum_on = on.summary.clone();
+    sum_off.wall_time_s = 0.0;
+    sum_on.wall_time_s = 0.0;
+    assert_eq!(sum_off, sum_on);
+}
+
+#[test]
+fn tracked_orientation_follows_the_spin() {
+    // a sphere rolling about y: the quaternion angle equals the integral of ω
+    let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
+    p.n = 1;
+    p.geom.lx = 0.1;
+    p.dt = 5e-7;
+    p.orientations = true;
+    p.guards.max_impact_speed = Some(0.05);
+    let a_eq = (p.particle_mass() * p.gravity / p.kn_wall()).powf(2.0 / 3.0);
+    let mut sim =
+        Simulation::with_velocities(p.clone(), &[[0.005, 0.018, p.radius - a_eq]], Some(&[[0.5, 0.0, 0.0]])).unwrap();
+    let mut angle = 0.0;
+    for _ in 0..40_000 {
+        sim.step().unwrap();
+        angle += sim.particles.wy[0] * p.dt;
+    }
+    let q = sim.particles.q[0];
+    let got = q.angle() * q.axis().map(|a| a.y.signum()).unwrap_or(1.0);
+    assert!(angle > 0.3, "the sphere rolled {angle} rad");
+    assert!((got - angle).abs() < 1e-3 * angle, "quaternion {got} vs integral {angle}");
+}
+
+#[test]
+fn one_bed_serves_every_box_at_least_as_tall() {
+    let (p, b) = quick_bed();
+    for lz in [b.top + 1e-4, 0.057, 0.372] {
+        let mut q = p.clone();
+        q.geom.lz = lz;
+        q.drive = Drive::Coupled { f: 15.0, u: 0.0045 };
+        let mut sim = Simulation::new(q, &b.positions).unwrap();
+        sim.run(20_000, u64::MAX, |_| {}).unwrap();
+    }
+    let mut q = p.clone();
+    q.geom.lz = b.top - 0.002;
+    let e = Simulation::new(q, &b.positions).err().unwrap();
+    assert!(matches!(e, DemError::LidBelowBed { .. }), "{e}");
+    assert!(e.to_string().contains("box.lz"));
+}
+
+#[test]
+fn bed_height_is_the_papers() {
+    // 250 spheres: the paper quotes h ≈ 0.039 m; the quick 60-sphere bed
+    // scales with N: 0.039 × 60/250 ≈ 0.0094 m plus the first layer.
+    let (p, b) = quick_bed();
+    assert_eq!(b.positions.len(), p.n);
+    assert!(b.top > 0.010 && b.top < 0.016, "top {}", b.top);
+}
+
+#[test]
+fn overlapping_positions_are_rejected() {
+    let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
+    p.n = 2;
+    let e = Simulation::new(p, &[[0.01, 0.01, 0.01], [0.014, 0.01, 0.01]]).err().unwrap();
+    assert!(matches!(e, DemError::OverlappingPositions { i: 0, j: 1, .. }), "{e}");
+}
+
+#[test]
+fn too_many_particles_and_bad_fields_are_named() {
+    let mut p = Params::paper(0.05, 7.6, Drive::Fixed);
+    p.n = 5000;
+    assert!(matches!(p.validate(), Err(DemError::TooManyParticles { .. })));
+    let mut p = Params::paper(0.05, 7.6, Drive::Fixed);
+    p.sdof.k = -1.0;
+    assert!(p.validate().unwrap_err().to_string().contains("sdof.k"));
+    p.sdof.k = 1.0;
+    p.material.poisson = -1.5;
+    assert!(p.validate().unwrap_err().to_string().contains("material.poisson"));
+}
+
+#[test]
+fn too_large_a_step_is_refused_before_running() {
+    let (p, b) = quick_bed();
+    let mut q = p.clone();
+    q.drive = Drive::Coupled { f: 15.0, u: 0.0045 };
+    q.dt = 2e-6;
+    let e = Simulation::new(q, &b.positions).err().unwrap();
+    assert!(matches!(e, DemError::TimeStepTooLarge { .. }), "{e}");
+    assert!(e.to_string().contains("time.dt <="));
+}
+
+#[test]
+fn an_unstable_run_stops_with_an_error_not_numbers() {
+    // Bypass the pre-run check: a fast sphere on a floor with far too large a step.
+    let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
+    p.n = 1;
+    p.gravity = 0.0;
+    p.dt = 1e-5;
+    p.guards.min_steps_per_contact = 0.1;
+    p.guards.max_impact_speed = Some(0.1);
+    let mut sim = Simulation::with_velocities(p, &[[0.018, 0.018, 0.0031]], Some(&[[0.0, 0.0, -50.0]])).unwrap();
+    let e = sim.run(10_000, u64::MAX, |_| {}).unwrap_err();
+    assert!(
+        matches!(e, DemError::OverlapTooLarge { .. } | DemError::ParticleEscaped { .. } | DemError::NonFinite { .. }),
+        "{e}"
+    );
+}

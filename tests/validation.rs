@@ -1,0 +1,48 @@
+//! The physics validation cases of `pdlab validate`, at the test suite's
+//! resolution. Each case compares the engine with an analytic or independent
+//! result; the tolerances are stated in `src/validation`.
+
+use pdlab::validation::{collisions, system, table, Check, Resolution};
+
+fn assert_all(name: &str, checks: Vec<Check>) {
+    assert!(!checks.is_empty(), "{name}: no checks");
+    let failed: Vec<&Check> = checks.iter().filter(|c| !c.pass()).collect();
+    assert!(failed.is_empty(), "{name} failed:\n{}", table(&checks));
+}
+
+#[test]
+fn empty_box_matches_eq5() {
+    assert_all("empty box", system::empty_box(Resolution::Quick).unwrap());
+}
+
+#[test]
+fn elastic_collisions_match_hertz() {
+    assert_all("elastic", collisions::elastic(Resolution::Quick).unwrap());
+}
+
+#[test]
+fn viscoelastic_restitution_matches_theory() {
+    assert_all("viscoelastic", collisions::viscoelastic(Resolution::Quick).unwrap());
+}
+
+#[test]
+fn energy_is_conserved_and_balanced() {
+    assert_all("energy", system::energy(Resolution::Quick).unwrap());
+}
+
+#[test]
+fn static_bed_weighs_its_weight() {
+    assert_all("static bed", system::static_bed(Resolution::Quick).unwrap());
+}
+
+#[test]
+fn sliding_sphere_ends_rolling_at_five_sevenths() {
+    assert_all("rolling", collisions::rolling(Resolution::Quick).unwrap());
+}
+
+/// The checks can fail: a wrong reference is caught.
+#[test]
+fn a_wrong_reference_fails() {
+    let c = Check::rel("x", 1.0, 1.01, 1e-3);
+    assert!(!c.pass());
+}
