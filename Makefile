@@ -15,7 +15,7 @@ test:
 	$(CARGO) test --release
 
 bench: build
-	RAYON_NUM_THREADS=1 taskset -c 0 ./target/release/pdlab bench 2>/dev/null || RAYON_NUM_THREADS=1 ./target/release/pdlab bench
+	RAYON_NUM_THREADS=1 ./target/release/pdlab bench
 
 validate: build
 	./target/release/pdlab validate
