@@ -133,12 +133,14 @@ fn one_bed_serves_every_box_at_least_as_tall() {
 }
 
 #[test]
-fn bed_height_is_the_papers() {
-    // 250 spheres: the paper quotes h ≈ 0.039 m; the quick 60-sphere bed
-    // scales with N: 0.039 × 60/250 ≈ 0.0094 m plus the first layer.
+fn quick_bed_is_settled_and_plausibly_high() {
+    // 60 spheres in a 36.75 mm square: under two layers of 6 mm spheres
+    // (the 250-sphere bed's height is checked against the paper's 0.039 m by
+    // `pdlab validate`).
     let (p, b) = quick_bed();
     assert_eq!(b.positions.len(), p.n);
     assert!(b.top > 0.010 && b.top < 0.016, "top {}", b.top);
+    assert!(b.final_speed < 2e-3);
 }
 
 #[test]

@@ -75,7 +75,8 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
 }
 
 /// A deposited bed at rest in a fixed box: mean F_part over 0.01 s equals
-/// minus its weight within 0.1%.
+/// minus its weight within 0.1%; at full resolution (250 spheres) the bed
+/// height is within 5% of the paper's "about 0.039 m".
 pub fn static_bed(res: Resolution) -> Result<Vec<Check>, DemError> {
     let (p, b) = bed(res)?;
     let mut sim = Simulation::new(p.clone(), &b.positions)?;
@@ -83,5 +84,10 @@ pub fn static_bed(res: Resolution) -> Result<Vec<Check>, DemError> {
     sim.run((t / p.dt).round() as u64, u64::MAX, |_| {})?;
     let mean = sim.acc.impulse_part / sim.t;
     let weight = p.total_particle_mass() * p.gravity;
-    Ok(vec![Check::rel(format!("static bed of {}: mean F_part / (-m_p g)", p.n), -mean / weight, 1.0, 1e-3)])
+    let mut out = vec![Check::rel(format!("static bed of {}: mean F_part / (-m_p g)", p.n), -mean / weight, 1.0, 1e-3)];
+    if p.n == 250 {
+        // the paper: "h = 0.039 m the approximate height of the granular bed at rest"
+        out.push(Check::rel("bed of 250: height (2 x mean centre height) vs paper h [m]", b.height, 0.039, 0.05));
+    }
+    Ok(out)
 }
