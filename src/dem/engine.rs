@@ -362,41 +362,34 @@ impl Simulation {
         let mut amax: f64 = 0.0;
         let mut vimp: f64 = 0.0;
         let mut nc = 0usize;
-        // phase 1: which candidate pairs touch (cheap, predictable)
+        // phase 1: which candidate pairs touch. A pair seen apart is skipped
+        // until the displacement bound could have closed its gap.
         let (li, lj) = (&self.lists.pi, &self.lists.pj);
+        let recheck = &mut self.lists.precheck;
+        let drift = self.lists.drift;
         let active = &mut self.active;
         active.clear();
         for k in 0..li.len() {
+            if drift < recheck[k] {
+                continue;
+            }
             let i = li[k] as usize;
             let j = lj[k] as usize;
             let dx = p.x[i] - p.x[j];
             let dy = p.y[i] - p.y[j];
             let dz = p.z[i] - p.z[j];
-            if dx * dx + dy * dy + dz * dz < d2 {
+            let r2 = dx * dx + dy * dy + dz * dz;
+            if r2 < d2 {
                 active.push(k as u32);
+            } else {
+                recheck[k] = drift + 0.5 * (r2.sqrt() - d);
             }
         }
-        // phase 2: the contact law on touching pairs only; forces on i are
-        // summed in registers while i repeats (pairs are sorted by i)
-        let mut cur = usize::MAX;
-        let (mut fi, mut ti) = (Vector3::zeros(), Vector3::zeros());
+        // phase 2: the contact law on touching pairs only
         for &ku in active.iter() {
             let k = ku as usize;
             let i = li[k] as usize;
             let j = lj[k] as usize;
-            if i != cur {
-                if cur != usize::MAX {
-                    s.fx[cur] += fi.x;
-                    s.fy[cur] += fi.y;
-                    s.fz[cur] += fi.z;
-                    s.tx[cur] += ti.x;
-                    s.ty[cur] += ti.y;
-                    s.tz[cur] += ti.z;
-                }
-                cur = i;
-                fi = Vector3::zeros();
-                ti = Vector3::zeros();
-            }
             let dx = p.x[i] - p.x[j];
             let dy = p.y[i] - p.y[j];
             let dz = p.z[i] - p.z[j];
@@ -410,8 +403,12 @@ impl Simulation {
             let cf = contact::evaluate(&pc, alpha, nv, vc);
             let f = cf.fn_total() * nv + cf.ft;
             let tq = -r * nv.cross(&cf.ft);
-            fi += f;
-            ti += tq;
+            s.fx[i] += f.x;
+            s.fy[i] += f.y;
+            s.fz[i] += f.z;
+            s.tx[i] += tq.x;
+            s.ty[i] += tq.y;
+            s.tz[i] += tq.z;
             s.fx[j] -= f.x;
             s.fy[j] -= f.y;
             s.fz[j] -= f.z;
@@ -421,14 +418,6 @@ impl Simulation {
             diss += cf.dissipation;
             amax = amax.max(alpha);
             vimp = vimp.max(cf.alpha_dot);
-        }
-        if cur != usize::MAX {
-            s.fx[cur] += fi.x;
-            s.fy[cur] += fi.y;
-            s.fz[cur] += fi.z;
-            s.tx[cur] += ti.x;
-            s.ty[cur] += ti.y;
-            s.tz[cur] += ti.z;
         }
         nc += active.len();
         let g = self.params.geom;
@@ -440,7 +429,11 @@ impl Simulation {
             let sign = if wall.upper { -1.0 } else { 1.0 };
             let mut nv = Vector3::zeros();
             nv[wall.axis] = sign;
-            for &iu in &self.lists.walls[w] {
+            let wre = &mut self.lists.wrecheck[w];
+            for (e, &iu) in self.lists.walls[w].iter().enumerate() {
+                if drift < wre[e] {
+                    continue;
+                }
                 let i = iu as usize;
                 let q = match wall.axis {
                     0 => p.x[i],
@@ -450,6 +443,7 @@ impl Simulation {
                 let dist = if wall.upper { l - q } else { q };
                 let alpha = r - dist;
                 if alpha <= 0.0 {
+                    wre[e] = drift - alpha;
                     continue;
                 }
                 let wv = Vector3::new(s.ewx[i], s.ewy[i], s.ewz[i]);

@@ -30,11 +30,18 @@ pub const WALLS: [Wall; 6] = [
 /// Verlet lists and the reference positions they were built at.
 #[derive(Debug, Clone, Default)]
 pub struct NeighborLists {
-    /// Candidate pairs (i < j), as two parallel arrays.
+    /// Candidate pairs (i < j), as parallel arrays sorted by (i, j).
     pub pi: Vec<u32>,
     pub pj: Vec<u32>,
-    /// Spheres within reach of each wall, per wall of [`WALLS`].
+    /// Drift at which each pair must next be looked at, m. A pair found
+    /// apart by a surface gap g at drift D cannot touch before every sphere
+    /// may have moved g/2, so it is skipped until `drift >= D + g/2`; the
+    /// skip uses the same guaranteed displacement bound as the lists.
+    pub precheck: Vec<f64>,
+    /// Spheres within reach of each wall, per wall of [`WALLS`], in index order.
     pub walls: [Vec<u32>; 6],
+    /// Drift at which each wall entry must next be looked at, m (D + g).
+    pub wrecheck: [Vec<f64>; 6],
     /// Upper bound of any sphere's displacement relative to the box since the
     /// last build, m.
     pub drift: f64,
@@ -79,9 +86,9 @@ impl NeighborLists {
             fill[c] += 1;
         }
 
-        self.pi.clear();
-        self.pj.clear();
+        let mut cand: Vec<(f64, u32, u32)> = Vec::new();
         let cut2 = cut * cut;
+        let d = 2.0 * radius;
         for i in 0..n {
             let c = self.cell_of[i] as usize;
             let (cx, cy, cz) = (c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1]));
@@ -108,25 +115,30 @@ impl NeighborLists {
                                 continue;
                             }
                             let (ddx, ddy, ddz) = (x[i] - x[j], y[i] - y[j], zi - (z[j] - z_box));
-                            if ddx * ddx + ddy * ddy + ddz * ddz < cut2 {
-                                self.pi.push(i as u32);
-                                self.pj.push(j as u32);
+                            let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+                            if r2 < cut2 {
+                                cand.push((r2.sqrt() - d, i as u32, j as u32));
                             }
                         }
                     }
                 }
             }
         }
-        // sort pairs by (i, j) so the loop streams through memory in order
-        let mut order: Vec<usize> = (0..self.pi.len()).collect();
-        order.sort_unstable_by_key(|&k| (self.pi[k], self.pj[k]));
-        self.pi = order.iter().map(|&k| self.pi[k]).collect();
-        self.pj = order.iter().map(|&k| self.pj[k]).collect();
+        // (i, j) order: the contact loop then sums forces in an order that
+        // does not depend on the skin or on when the lists were built
+        cand.sort_unstable_by(|a, b| a.1.cmp(&b.1).then(a.2.cmp(&b.2)));
+        self.pi.clear();
+        self.pj.clear();
+        self.precheck.clear();
+        for (g, i, j) in cand {
+            self.precheck.push(0.5 * g);
+            self.pi.push(i);
+            self.pj.push(j);
+        }
 
         let reach = radius + skin;
         for (w, wall) in WALLS.iter().enumerate() {
-            let list = &mut self.walls[w];
-            list.clear();
+            let mut list: Vec<(f64, u32)> = Vec::new();
             let l = dims[wall.axis];
             for i in 0..n {
                 let p = match wall.axis {
@@ -136,9 +148,11 @@ impl NeighborLists {
                 };
                 let d = if wall.upper { l - p } else { p };
                 if d < reach {
-                    list.push(i as u32);
+                    list.push((d - radius, i as u32));
                 }
             }
+            self.walls[w] = list.iter().map(|e| e.1).collect();
+            self.wrecheck[w] = list.iter().map(|e| e.0).collect();
         }
         self.drift = 0.0;
         self.half_skin = 0.5 * skin;
