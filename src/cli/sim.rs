@@ -42,6 +42,8 @@ fn bar(quiet: bool, msg: &str) -> ProgressBar {
 pub fn run(a: SimArgs) -> anyhow::Result<()> {
     let text = std::fs::read_to_string(&a.scene).with_context(|| format!("cannot read scene {}", a.scene.display()))?;
     let scene = parse_scene(&text).with_context(|| format!("in scene {}", a.scene.display()))?;
+    // refuse a bad time step before spending minutes on the deposition
+    pdlab::dem::checks::check_time_step(&scene.params, 0.0).with_context(|| format!("in scene {}", a.scene.display()))?;
     let positions = match &scene.positions {
         Some(p) => p.clone(),
         None => {

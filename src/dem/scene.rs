@@ -169,7 +169,7 @@ pub struct Scene {
 /// validation error naming the field.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{0}")]
+    #[error(transparent)]
     Yaml(#[from] serde_yaml::Error),
     #[error(transparent)]
     Invalid(#[from] DemError),
