@@ -28,8 +28,10 @@ pub struct DepositionParams {
     pub hold: u32,
     /// Give up after this long, s (default 3).
     pub max_time: f64,
-    /// Time step of the settling, s; `None` = the run's δt. The settled bed is
-    /// a static equilibrium, which does not depend on δt.
+    /// Time step of the settling, s. `None`: the larger of the run's δt and
+    /// 1/50 of the Hertz contact time at the free-fall speed from the top of
+    /// the dilute fill (within the run's friction guard). The settled bed is a
+    /// static equilibrium, which does not depend on δt.
     pub dt: Option<f64>,
 }
 
@@ -85,6 +87,24 @@ pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64
     Ok(pos)
 }
 
+/// 1/50 of the shortest Hertz contact time at the free-fall speed over
+/// `height` (sphere–sphere and sphere–wall), capped by the tangential damping
+/// time; the default settling step.
+fn auto_step(p: &Params, height: f64) -> f64 {
+    use super::checks::{hertz_contact_time, hertz_peak_overlap};
+    let v = (2.0 * p.gravity * height).sqrt().max(1e-3);
+    let m = p.particle_mass();
+    let mut dt = f64::INFINITY;
+    for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
+        dt = dt.min(hertz_contact_time(m_eff, kn, v) / 50.0);
+        let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
+        if gs > 0.0 {
+            dt = dt.min(0.5 * 2.0 / 7.0 * m_eff / gs);
+        }
+    }
+    dt
+}
+
 /// Deposits the particles of `p` (its box height, drive and orientation
 /// options are ignored) and returns the settled bed.
 pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
@@ -102,9 +122,10 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     q.geom.lz = height;
     q.drive = Drive::Fixed;
     q.orientations = false;
-    if let Some(dt) = dp.dt {
-        q.dt = dt;
-    }
+    q.dt = match dp.dt {
+        Some(dt) => dt,
+        None => p.dt.max(auto_step(&q, height)),
+    };
     let pos = dilute_arrangement(&q, height, dp.seed)?;
     let mut sim = Simulation::new(q.clone(), &pos)?;
     let every = ((dp.check_interval / q.dt).round() as u64).max(1);

@@ -98,6 +98,8 @@ pub struct Simulation {
     f_box: f64,
     /// Spring force at the current step, N (for the base-work trapezoid).
     f_spring: f64,
+    /// Base velocity u̇ at the current step, m/s.
+    du_now: f64,
     /// Active contacts at the current step.
     contacts: usize,
     /// Indices of touching candidate pairs (scratch of the contact loop).
@@ -163,6 +165,7 @@ impl Simulation {
             k,
             f_box: 0.0,
             f_spring: 0.0,
+            du_now: 0.0,
             contacts: 0,
             active: Vec::new(),
         };
@@ -331,7 +334,7 @@ impl Simulation {
         match self.params.drive {
             Drive::Coupled { .. } => {
                 self.boxs.v += h * self.f_box / self.params.sdof.m;
-                let (_, du) = self.base(self.t);
+                let du = self.du_now;
                 let c = self.params.sdof.c;
                 let f_dash = -c * (vb_eval - du);
                 self.acc.e_dashpot -= f_dash * (self.boxs.v - du) * dt;
@@ -489,10 +492,10 @@ impl Simulation {
             let f_spring = -sd.k * (self.boxs.z - u);
             // base work through the spring: trapezoid of F_s u̇
             if self.steps > 0 {
-                let (_, du0) = self.base(self.t - dt);
-                self.acc.w_drive += 0.5 * (self.f_spring * du0 + f_spring * du) * dt;
+                self.acc.w_drive += 0.5 * (self.f_spring * self.du_now + f_spring * du) * dt;
             }
             self.f_spring = f_spring;
+            self.du_now = du;
             self.f_box = f_spring - sd.c * (vb_eval - du) + self.f_part;
         }
         Ok(())
