@@ -1,5 +1,6 @@
 //! `pdlab bench [--quick]`: the paper's scene on one core; prints medians.
 
+use anyhow::Context;
 use clap::Args;
 
 #[derive(Args)]
@@ -7,10 +8,23 @@ pub struct BenchArgs {
     /// Shorter warm-up and segments.
     #[arg(long)]
     pub quick: bool,
+    /// Also write the deposited bed as a LAMMPS data file (bench/lammps/run.sh).
+    #[arg(long)]
+    pub lammps_data: Option<std::path::PathBuf>,
 }
 
 pub fn run(a: BenchArgs) -> anyhow::Result<()> {
     let (bed, dep, rows) = pdlab::bench::run(a.quick)?;
+    if let Some(path) = &a.lammps_data {
+        let mut s = format!(
+            "pdlab bed\n\n{} atoms\n1 atom types\n\n0 0.03675 xlo xhi\n0 0.03675 ylo yhi\n-0.03 0.16 zlo zhi\n\nAtoms # sphere\n\n",
+            bed.positions.len()
+        );
+        for (i, p) in bed.positions.iter().enumerate() {
+            s += &format!("{} 1 0.006 8030 {:.12e} {:.12e} {:.12e}\n", i + 1, p[0], p[1], p[2]);
+        }
+        std::fs::write(path, s).with_context(|| format!("cannot write {}", path.display()))?;
+    }
     println!(
         "deposition of 250 spheres (settled at dt = 4e-7 s): {:.1} s wall, {} steps, at rest after {:.3} s, top {:.4} m",
         dep, bed.steps, bed.settle_time, bed.top

@@ -21,7 +21,8 @@
 //!   `time.max_impact_speed` (m/s, default estimated from the drive);
 //!   `time.min_steps_per_contact` 30.
 //! - `deposition.seed` 1, `fill_fraction` 0.15, `v_rest` 2e-3 m/s,
-//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default time.dt).
+//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default: the larger of
+//!   time.dt and 1/50 of the contact time at the fill's free-fall speed).
 //! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
 //!   whole run); `output.snapshot` false; `output.orientations` false.
 //! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
