@@ -1,7 +1,7 @@
 # One run of the paper's scene (Sánchez & Pugnaloni, Table 1 and §3):
 # 250 steel spheres, Lz = 0.1225 m (the optimal box), C = 7.6 N s/m,
 # base driven at 15 Hz with U = 4.5 mm, dt = 8.75e-8 s for 13.12 s.
-# At ~15-35 us per step on this machine this is about one hour of one core;
+# At 3.6 us per step (this Lz, bed mostly in flight) this is ~10 min of one core;
 # experiments/scene-short.yaml runs the same scene for 0.2 s.
 particles: {n: 250, radius: 0.003, density: 8030}
 material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
