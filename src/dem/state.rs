@@ -4,7 +4,7 @@
 //! lab frame; the box floor sits at `z_box`, its side walls at x = 0, Lx and
 //! y = 0, Ly.
 
-use nalgebra::UnitQuaternion;
+use nalgebra::{UnitQuaternion, Vector3};
 
 /// Struct-of-arrays particle state. All lengths equal `n`.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -83,6 +83,17 @@ pub struct Scratch {
 }
 
 impl Scratch {
+    /// Adds force `f` (N) and torque `t` (N m) on particle `i`.
+    #[inline(always)]
+    pub fn add(&mut self, i: usize, f: Vector3<f64>, t: Vector3<f64>) {
+        self.fx[i] += f.x;
+        self.fy[i] += f.y;
+        self.fz[i] += f.z;
+        self.tx[i] += t.x;
+        self.ty[i] += t.y;
+        self.tz[i] += t.z;
+    }
+
     pub fn new(n: usize) -> Self {
         let z = || vec![0.0; n];
         Scratch {
