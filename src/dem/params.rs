@@ -273,3 +273,28 @@ impl Params {
         (0.64 * v / vs).floor() as usize
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stiffness_readings_differ_by_root_two() {
+        let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
+        let e = p.material.young / (1.0 - p.material.poisson.powi(2));
+        // hertz: the printed formula with R the particle radius, for two spheres
+        assert!((p.kn_pair() - 2.0 / 3.0 * e * (p.radius / 2.0).sqrt()).abs() < 1e-6 * p.kn_pair());
+        assert!((p.kn_wall() / p.kn_pair() - 2f64.sqrt()).abs() < 1e-12);
+        let h = (p.kn_pair(), p.kn_wall());
+        p.law.stiffness = StiffnessModel::PaperLiteral;
+        assert!((h.0 / p.kn_pair() - 2f64.sqrt()).abs() < 1e-12);
+        assert!((h.1 / p.kn_wall() - 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn paper_particle_mass() {
+        let p = Params::paper(0.1225, 7.6, Drive::Fixed);
+        // Table 1: m_p = 0.227 kg
+        assert!((p.total_particle_mass() - 0.227).abs() < 0.001, "{}", p.total_particle_mass());
+    }
+}
