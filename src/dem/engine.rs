@@ -486,26 +486,37 @@ impl Simulation {
         Ok(())
     }
 
-    fn worst_overlap_particle(&self) -> usize {
+    /// Visits every positive overlap in the current lists and at the walls:
+    /// `f(i, alpha, wall)`, α in m. Diagnostics only; the contact loop does
+    /// its own, faster pass.
+    fn for_each_overlap(&self, mut f: impl FnMut(usize, f64, bool)) {
         let p = &self.particles;
         let r = self.params.radius;
-        let mut best = (0usize, f64::MIN);
         for k in 0..self.lists.pi.len() {
             let (i, j) = (self.lists.pi[k] as usize, self.lists.pj[k] as usize);
             let a = 2.0 * r - ((p.x[i] - p.x[j]).powi(2) + (p.y[i] - p.y[j]).powi(2) + (p.z[i] - p.z[j]).powi(2)).sqrt();
-            if a > best.1 {
-                best = (i, a);
+            if a > 0.0 {
+                f(i, a, false);
             }
         }
         let g = self.params.geom;
         for i in 0..p.len() {
             let zr = p.z[i] - self.boxs.z;
             for d in [p.x[i], g.lx - p.x[i], p.y[i], g.ly - p.y[i], zr, g.lz - zr] {
-                if r - d > best.1 {
-                    best = (i, r - d);
+                if d < r {
+                    f(i, r - d, true);
                 }
             }
         }
+    }
+
+    fn worst_overlap_particle(&self) -> usize {
+        let mut best = (0usize, f64::MIN);
+        self.for_each_overlap(|i, a, _| {
+            if a > best.1 {
+                best = (i, a);
+            }
+        });
         best.0
     }
 
@@ -526,14 +537,9 @@ impl Simulation {
 
     /// Energy of the current state (whole-step velocities).
     pub fn energy(&self) -> Energy {
-        let p = &self.particles;
-        let (m, i) = (self.k.m, self.k.i);
         let mut e = Energy::default();
-        for k in 0..p.len() {
-            e.kinetic += 0.5 * m * (p.vx[k].powi(2) + p.vy[k].powi(2) + p.vz[k].powi(2));
-            e.rotational += 0.5 * i * (p.wx[k].powi(2) + p.wy[k].powi(2) + p.wz[k].powi(2));
-            e.gravity += m * self.params.gravity * p.z[k];
-        }
+        (e.kinetic, e.rotational) = self.kinetic_energy();
+        e.gravity = self.particles.z.iter().map(|z| self.k.m * self.params.gravity * z).sum();
         e.elastic = self.elastic_energy();
         if let Drive::Coupled { .. } = self.params.drive {
             let (u, _) = self.base(self.t);
@@ -544,26 +550,22 @@ impl Simulation {
     }
 
     fn elastic_energy(&self) -> f64 {
-        let p = &self.particles;
-        let r = self.params.radius;
+        let (kp, kw) = (self.k.pair.kn, self.k.wall.kn);
         let mut e = 0.0;
-        for k in 0..self.lists.pi.len() {
-            let (i, j) = (self.lists.pi[k] as usize, self.lists.pj[k] as usize);
-            let a = 2.0 * r - ((p.x[i] - p.x[j]).powi(2) + (p.y[i] - p.y[j]).powi(2) + (p.z[i] - p.z[j]).powi(2)).sqrt();
-            if a > 0.0 {
-                e += contact::elastic_energy(self.k.pair.kn, a);
-            }
-        }
-        let g = self.params.geom;
-        for i in 0..p.len() {
-            let zr = p.z[i] - self.boxs.z;
-            for d in [p.x[i], g.lx - p.x[i], p.y[i], g.ly - p.y[i], zr, g.lz - zr] {
-                if d < r {
-                    e += contact::elastic_energy(self.k.wall.kn, r - d);
-                }
-            }
-        }
+        self.for_each_overlap(|_, a, wall| e += contact::elastic_energy(if wall { kw } else { kp }, a));
         e
+    }
+
+    /// Translational and rotational kinetic energy of the particles, J.
+    pub fn kinetic_energy(&self) -> (f64, f64) {
+        let p = &self.particles;
+        let (m, i) = (self.k.m, self.k.i);
+        let (mut t, mut r) = (0.0, 0.0);
+        for k in 0..p.len() {
+            t += 0.5 * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k]);
+            r += 0.5 * i * (p.wx[k] * p.wx[k] + p.wy[k] * p.wy[k] + p.wz[k] * p.wz[k]);
+        }
+        (t, r)
     }
 
     /// Runs `n_steps` steps, calling `on_sample` every `every` steps (and at

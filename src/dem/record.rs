@@ -125,21 +125,9 @@ impl Recorder {
         let (lo, hi) = if sim.particles.is_empty() { (f64::NAN, f64::NAN) } else { sim.bed_extent() };
         s.z_low.push(lo);
         s.z_high.push(hi);
-        let e = kinetic(sim);
-        s.ke.push(e);
+        let (t, rot) = sim.kinetic_energy();
+        s.ke.push(t + rot);
     }
-}
-
-fn kinetic(sim: &Simulation) -> f64 {
-    let p = &sim.particles;
-    let m = sim.params.particle_mass();
-    let i = 0.4 * m * sim.params.radius.powi(2);
-    let mut e = 0.0;
-    for k in 0..p.len() {
-        e += 0.5 * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k]);
-        e += 0.5 * i * (p.wx[k] * p.wx[k] + p.wy[k] * p.wy[k] + p.wz[k] * p.wz[k]);
-    }
-    e
 }
 
 /// Takes a snapshot of the current particle state.
