@@ -11,6 +11,7 @@
 //!   shared by `cargo test` and `pdlab validate`.
 //! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
 
+pub mod analysis;
 pub mod bench;
 pub mod dem;
 pub mod io;

@@ -1,7 +1,10 @@
 //! The one module that talks to polars: run outputs to Parquet tables and
 //! back. Every write goes to a temporary file in the target directory and is
 //! renamed into place, so a crash or kill never leaves a half-written table.
-//! Tables hold only deterministic columns (no clock, no paths).
+//! Tables hold only deterministic columns (no clock, no paths). The analysis
+//! tables (`frf`, `fits`) are in [`analysis`].
+
+pub mod analysis;
 
 use std::fs::File;
 use std::path::{Path, PathBuf};

@@ -1,0 +1,309 @@
+//! The FRF fit (paper §4, Eq. 5): least squares of X(ω) for M_eff and C_eff
+//! with K and U fixed, by argmin's Gauss–Newton with a backtracking (Armijo)
+//! line search. This is the one module that uses argmin.
+//!
+//! - Parameters are solved for as θ = (ln M_eff/M_s, ln C_eff/C_s), which keeps
+//!   both positive; residuals are (X_model − X)/U, unweighted as in the paper.
+//! - The start, unless given: M_eff from the peak frequency (parabola through
+//!   the largest point and its neighbours), C_eff from the peak height
+//!   (Eq. 5 at resonance), then the best of a coarse log grid around it.
+//! - Standard errors: s²(JᵀJ)⁻¹ in (M_eff, C_eff) at the optimum, s² = SSR/(n−2).
+//!
+//! Input: an [`FrfData`] curve (the `frf` table of one (C, Lz)); output: a
+//! [`FitResult`], one row of the `fits` table.
+
+use std::f64::consts::PI;
+
+use argmin::core::{
+    CostFunction, Error as ArgminError, Executor, Jacobian, LineSearch, Operator, Problem as ArgminProblem, Solver,
+    State, TerminationReason, TerminationStatus, KV,
+};
+use argmin::solver::gaussnewton::GaussNewtonLS;
+use argmin::solver::linesearch::condition::ArmijoCondition;
+use argmin::solver::linesearch::BacktrackingLineSearch;
+use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
+use serde::Serialize;
+
+use super::error::AnalysisError;
+use super::model::{FrfModel, Numerator};
+
+/// One FRF curve: amplitudes X (m) at drive frequencies f (Hz).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FrfData {
+    pub f: Vec<f64>,
+    pub x: Vec<f64>,
+}
+
+/// Options of the fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitOptions {
+    pub model: FrfModel,
+    /// A start (M_eff kg, C_eff N s/m) instead of the automatic one.
+    pub start: Option<(f64, f64)>,
+    /// Iteration limit of the Gauss–Newton solver. Default 200.
+    pub max_iters: u64,
+}
+
+impl FitOptions {
+    pub fn new(model: FrfModel) -> Self {
+        FitOptions { model, start: None, max_iters: 200 }
+    }
+}
+
+/// The fitted equivalent system of one FRF curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitResult {
+    /// Effective mass, kg, and its asymptotic standard error.
+    pub m_eff: f64,
+    pub m_eff_se: f64,
+    /// Effective damping, N s/m, and its asymptotic standard error.
+    pub c_eff: f64,
+    pub c_eff_se: f64,
+    /// √(SSR/n), m.
+    pub rms_residual: f64,
+    pub n_points: usize,
+    pub iterations: u64,
+    /// Why the solver stopped (argmin's termination reason).
+    pub termination: String,
+    /// The solver reported convergence.
+    pub converged: bool,
+    /// The start the solver was given (M kg, C N s/m).
+    pub start: (f64, f64),
+}
+
+/// Checks a curve: ≥ 3 points, finite, f > 0 and distinct, x ≥ 0, not all zero.
+pub fn check_data(d: &FrfData) -> Result<(), AnalysisError> {
+    if d.f.len() != d.x.len() {
+        return Err(AnalysisError::option("frf", format!("{} f, {} x", d.f.len(), d.x.len()), "give one amplitude per frequency"));
+    }
+    if d.f.len() < 3 {
+        return Err(AnalysisError::TooFewPoints {
+            what: "FRF curve".into(),
+            n: d.f.len(),
+            min: 3,
+            fix: "two parameters need at least three frequencies; add frequencies to the sweep".into(),
+        });
+    }
+    for (name, v) in [("f", &d.f), ("x", &d.x)] {
+        if let Some(i) = v.iter().position(|v| !v.is_finite()) {
+            return Err(AnalysisError::NonFinite { what: name.into(), index: i, value: v[i] });
+        }
+    }
+    if let Some(i) = d.f.iter().position(|&f| f <= 0.0) {
+        return Err(AnalysisError::NonPositiveFrequency { index: i, value: d.f[i] });
+    }
+    if let Some(i) = d.x.iter().position(|&x| x < 0.0) {
+        return Err(AnalysisError::option(&format!("x[{i}]"), d.x[i], "amplitudes are ≥ 0; pass |X|"));
+    }
+    if d.x.iter().all(|&x| x == 0.0) {
+        return Err(AnalysisError::AllZero);
+    }
+    let mut order: Vec<usize> = (0..d.f.len()).collect();
+    order.sort_by(|&a, &b| d.f[a].total_cmp(&d.f[b]).then(a.cmp(&b)));
+    for w in order.windows(2) {
+        if d.f[w[0]] == d.f[w[1]] {
+            return Err(AnalysisError::DuplicateFrequency { value: d.f[w[0]], first: w[0], second: w[1] });
+        }
+    }
+    Ok(())
+}
+
+/// The least-squares problem in θ = (ln M/M_s, ln C/C_s).
+struct Problem<'a> {
+    omega: Vec<f64>,
+    x: &'a [f64],
+    model: FrfModel,
+    scale: (f64, f64),
+}
+
+impl Problem<'_> {
+    fn params(&self, th: &DVector<f64>) -> (f64, f64) {
+        (self.scale.0 * th[0].exp(), self.scale.1 * th[1].exp())
+    }
+    fn ssr(&self, m: f64, c: f64) -> f64 {
+        self.omega.iter().zip(self.x).map(|(&w, &x)| (self.model.amplitude(w, m, c) - x).powi(2)).sum()
+    }
+}
+
+impl Operator for Problem<'_> {
+    type Param = DVector<f64>;
+    type Output = DVector<f64>;
+    fn apply(&self, th: &DVector<f64>) -> Result<DVector<f64>, ArgminError> {
+        let (m, c) = self.params(th);
+        Ok(DVector::from_iterator(self.x.len(), self.omega.iter().zip(self.x).map(|(&w, &x)| (self.model.amplitude(w, m, c) - x) / self.model.u)))
+    }
+}
+
+impl Jacobian for Problem<'_> {
+    type Param = DVector<f64>;
+    type Jacobian = DMatrix<f64>;
+    fn jacobian(&self, th: &DVector<f64>) -> Result<DMatrix<f64>, ArgminError> {
+        let (m, c) = self.params(th);
+        let mut j = DMatrix::zeros(self.x.len(), 2);
+        for (i, &w) in self.omega.iter().enumerate() {
+            let (_, dm, dc) = self.model.amplitude_and_gradient(w, m, c);
+            j[(i, 0)] = dm * m / self.model.u;
+            j[(i, 1)] = dc * c / self.model.u;
+        }
+        Ok(j)
+    }
+}
+
+impl CostFunction for Problem<'_> {
+    type Param = DVector<f64>;
+    type Output = f64;
+    fn cost(&self, th: &DVector<f64>) -> Result<f64, ArgminError> {
+        let (m, c) = self.params(th);
+        Ok(self.ssr(m, c).sqrt() / self.model.u)
+    }
+}
+
+/// A line search whose steps in θ are at most `max_step` long (a factor
+/// e^max_step in either parameter): from a far start, an uncapped Gauss–Newton
+/// step can leap onto a plateau (say M_eff → ∞, where X → 0 and JᵀJ is
+/// singular) that the Armijo test accepts. Near the optimum the steps are
+/// short and the cap does nothing, so convergence stays quadratic.
+#[derive(Clone)]
+struct CappedStep<L> {
+    inner: L,
+    max_step: f64,
+}
+
+impl<L: LineSearch<DVector<f64>, f64>> LineSearch<DVector<f64>, f64> for CappedStep<L> {
+    fn search_direction(&mut self, d: DVector<f64>) {
+        let n = d.norm();
+        self.inner.search_direction(if n > self.max_step { d * (self.max_step / n) } else { d });
+    }
+    fn initial_step_length(&mut self, alpha: f64) -> Result<(), ArgminError> {
+        self.inner.initial_step_length(alpha)
+    }
+}
+
+impl<O, I: State, L: Solver<O, I>> Solver<O, I> for CappedStep<L> {
+    fn name(&self) -> &str {
+        "backtracking line search with a capped step"
+    }
+    fn init(&mut self, problem: &mut ArgminProblem<O>, state: I) -> Result<(I, Option<KV>), ArgminError> {
+        self.inner.init(problem, state)
+    }
+    fn next_iter(&mut self, problem: &mut ArgminProblem<O>, state: I) -> Result<(I, Option<KV>), ArgminError> {
+        self.inner.next_iter(problem, state)
+    }
+    fn terminate(&mut self, state: &I) -> TerminationStatus {
+        self.inner.terminate(state)
+    }
+}
+
+/// The automatic start: peak frequency and height, then a coarse log grid.
+pub fn robust_start(d: &FrfData, model: &FrfModel) -> (f64, f64) {
+    let mut order: Vec<usize> = (0..d.f.len()).collect();
+    order.sort_by(|&a, &b| d.f[a].total_cmp(&d.f[b]));
+    let f: Vec<f64> = order.iter().map(|&i| d.f[i]).collect();
+    let x: Vec<f64> = order.iter().map(|&i| d.x[i]).collect();
+    let k = (0..x.len()).fold(0, |b, i| if x[i] > x[b] { i } else { b });
+    let (mut f_pk, mut x_pk) = (f[k], x[k]);
+    if k > 0 && k + 1 < x.len() {
+        // parabola through the three points (unequal spacing)
+        let (x0, x1, x2) = (f[k - 1], f[k], f[k + 1]);
+        let (y0, y1, y2) = (x[k - 1], x[k], x[k + 1]);
+        let den = (x0 - x1) * (x0 - x2) * (x1 - x2);
+        let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / den;
+        let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / den;
+        if a < 0.0 {
+            let v = -b / (2.0 * a);
+            if v > x0 && v < x2 {
+                f_pk = v;
+                let c = y1 - a * x1 * x1 - b * x1;
+                x_pk = x_pk.max(a * v * v + b * v + c);
+            }
+        }
+    }
+    let w = 2.0 * PI * f_pk;
+    let m0 = model.k / (w * w);
+    let r = x_pk / model.u;
+    let c0 = if r > 1.0 + 1e-6 {
+        match model.numerator {
+            Numerator::Effective => model.k / (w * (r * r - 1.0).sqrt()),
+            Numerator::Primary => (model.k.powi(2) + (model.c_primary * w).powi(2)).sqrt() / (w * r),
+        }
+    } else {
+        2.0 * (model.k * m0).sqrt()
+    };
+    // coarse grid: M × 2^(−1..1), C × 10^(−1..1)
+    let omega: Vec<f64> = d.f.iter().map(|f| 2.0 * PI * f).collect();
+    let p = Problem { omega, x: &d.x, model: *model, scale: (1.0, 1.0) };
+    let mut best = (p.ssr(m0, c0), m0, c0);
+    for i in -4..=4 {
+        for j in -4..=4 {
+            let (m, c) = (m0 * 2f64.powf(i as f64 / 4.0), c0 * 10f64.powf(j as f64 / 4.0));
+            let s = p.ssr(m, c);
+            if s < best.0 {
+                best = (s, m, c);
+            }
+        }
+    }
+    (best.1, best.2)
+}
+
+/// Fits Eq. 5 to one FRF curve.
+pub fn fit_frf(d: &FrfData, opts: &FitOptions) -> Result<FitResult, AnalysisError> {
+    check_data(d)?;
+    let model = opts.model;
+    for (field, v) in [("sdof.k", model.k), ("drive.u", model.u)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(AnalysisError::option(field, v, "must be > 0"));
+        }
+    }
+    if model.numerator == Numerator::Primary && !(model.c_primary.is_finite() && model.c_primary >= 0.0) {
+        return Err(AnalysisError::option("sdof.c", model.c_primary, "the primary numerator needs C ≥ 0"));
+    }
+    let start = match opts.start {
+        Some((m, c)) if m > 0.0 && c > 0.0 && m.is_finite() && c.is_finite() => (m, c),
+        Some((m, c)) => return Err(AnalysisError::option("fit.start", format!("({m}, {c})"), "give a start with M_eff > 0 and C_eff > 0")),
+        None => robust_start(d, &model),
+    };
+    let omega: Vec<f64> = d.f.iter().map(|f| 2.0 * PI * f).collect();
+    let problem = Problem { omega: omega.clone(), x: &d.x, model, scale: start };
+    let ls = CappedStep { inner: BacktrackingLineSearch::new(ArmijoCondition::new(1e-4).expect("valid Armijo constant")), max_step: 1.0 };
+    let solver = GaussNewtonLS::new(ls).with_tolerance(1e-13).expect("valid tolerance");
+    let res = Executor::new(problem, solver)
+        .configure(|s| s.param(DVector::zeros(2)).max_iters(opts.max_iters))
+        .run()
+        .map_err(|e| AnalysisError::FitFailed { reason: e.to_string() })?;
+    let state = res.state();
+    let th = state.get_best_param().cloned().unwrap_or_else(|| DVector::zeros(2));
+    let reason = state.get_termination_reason().cloned();
+    let iterations = state.get_iter();
+    let (m, c) = (start.0 * th[0].exp(), start.1 * th[1].exp());
+    if !(m.is_finite() && c.is_finite()) {
+        return Err(AnalysisError::FitFailed { reason: format!("the solver diverged to M_eff = {m}, C_eff = {c}") });
+    }
+    // standard errors in (M, C), residuals in metres
+    let n = d.x.len();
+    let mut jtj = Matrix2::zeros();
+    let mut ssr = 0.0;
+    for (&w, &x) in omega.iter().zip(&d.x) {
+        let (xm, dm, dc) = model.amplitude_and_gradient(w, m, c);
+        let g = Vector2::new(dm, dc);
+        jtj += g * g.transpose();
+        ssr += (xm - x).powi(2);
+    }
+    let s2 = if n > 2 { ssr / (n - 2) as f64 } else { f64::NAN };
+    let (m_se, c_se) = match jtj.try_inverse() {
+        Some(inv) => ((s2 * inv[(0, 0)]).sqrt(), (s2 * inv[(1, 1)]).sqrt()),
+        None => (f64::INFINITY, f64::INFINITY),
+    };
+    let converged = matches!(reason, Some(TerminationReason::SolverConverged));
+    Ok(FitResult {
+        m_eff: m,
+        m_eff_se: m_se,
+        c_eff: c,
+        c_eff_se: c_se,
+        rms_residual: (ssr / n as f64).sqrt(),
+        n_points: n,
+        iterations,
+        termination: reason.map(|r| r.text().to_string()).unwrap_or_else(|| "unknown".into()),
+        converged,
+        start,
+    })
+}

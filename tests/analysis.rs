@@ -1,0 +1,300 @@
+//! The analysis on synthetic signals with known answers and on real DEM runs
+//! (the empty box and a sphere riding the floor), plus the hard cases and bad
+//! input of the fit. Tolerances are stated at each assertion.
+
+use std::f64::consts::PI;
+
+use pdlab::analysis::fit::{fit_frf, FitOptions, FrfData};
+use pdlab::analysis::model::{FrfModel, Numerator};
+use pdlab::analysis::steady::{steady_point, window, Amplitude, SteadyOptions, WindowSpec};
+use pdlab::analysis::AnalysisError;
+use pdlab::dem::record::{run_scene, RunSpec, TimeSeries};
+use pdlab::dem::{Drive, Params};
+use rand::{Rng, SeedableRng};
+
+const K: f64 = 21500.0;
+const U: f64 = 0.0045;
+
+fn model(numerator: Numerator) -> FrfModel {
+    FrfModel { k: K, u: U, c_primary: 7.6, numerator }
+}
+
+fn grid() -> Vec<f64> {
+    (1..=60).map(|i| 0.5 * i as f64).collect()
+}
+
+fn synthetic(m: &FrfModel, me: f64, ce: f64, f: &[f64]) -> FrfData {
+    FrfData { f: f.to_vec(), x: f.iter().map(|&f| m.amplitude(2.0 * PI * f, me, ce)).collect() }
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn exact_frf_is_recovered_to_1e_8() {
+    for numerator in [Numerator::Effective, Numerator::Primary] {
+        let m = model(numerator);
+        for &(me, ce) in &[(2.6, 12.0), (2.37, 7.6), (3.1, 60.0), (2.0, 30.0)] {
+            let r = fit_frf(&synthetic(&m, me, ce, &grid()), &FitOptions::new(m)).unwrap();
+            assert!(r.converged, "{numerator:?} {me} {ce}: {}", r.termination);
+            assert!(rel(r.m_eff, me) < 1e-8 && rel(r.c_eff, ce) < 1e-8, "{numerator:?}: {r:?}");
+            assert!(r.rms_residual < 1e-10 * U);
+        }
+    }
+}
+
+fn normal(rng: &mut impl Rng) -> f64 {
+    let (u1, u2): (f64, f64) = (rng.gen_range(f64::EPSILON..1.0), rng.gen());
+    (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
+}
+
+#[test]
+fn standard_errors_cover_the_truth_90_to_99_percent() {
+    // 200 noisy draws (σ = 0.2 mm, 0.2% of the peak, 5σ below the smallest X):
+    // ±2 SE should hold the truth in ~95% of draws (2000 draws give 94–96%);
+    // 90–99% is what a correct SE gives with 200 draws.
+    let m = model(Numerator::Effective);
+    let clean = synthetic(&m, 2.6, 12.0, &grid());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let (mut hit_m, mut hit_c) = (0, 0);
+    for _ in 0..200 {
+        let mut d = clean.clone();
+        for x in &mut d.x {
+            *x = (*x + 2e-4 * normal(&mut rng)).abs();
+        }
+        let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
+        assert!(r.converged);
+        hit_m += ((r.m_eff - 2.6).abs() <= 2.0 * r.m_eff_se) as u32;
+        hit_c += ((r.c_eff - 12.0).abs() <= 2.0 * r.c_eff_se) as u32;
+    }
+    eprintln!("coverage of ±2 SE over 200 draws: M_eff {hit_m}, C_eff {hit_c}");
+    for (name, hits) in [("M_eff", hit_m), ("C_eff", hit_c)] {
+        assert!((180..=198).contains(&hits), "{name}: {hits}/200 within 2 SE");
+    }
+}
+
+#[test]
+fn very_light_damping_with_few_points_near_the_peak() {
+    // ζ ≈ 0.001: the half-power band (0.03 Hz) falls between grid points.
+    let m = model(Numerator::Effective);
+    let r = fit_frf(&synthetic(&m, 2.37, 0.5, &grid()), &FitOptions::new(m)).unwrap();
+    eprintln!("light damping: {} iterations, start {:?}, M_eff {:.2e} rel", r.iterations, r.start, rel(r.m_eff, 2.37));
+    assert!(r.converged, "{}", r.termination);
+    assert!(rel(r.m_eff, 2.37) < 1e-8 && rel(r.c_eff, 0.5) < 1e-8, "{r:?}");
+}
+
+/// |X/U| of the primary mass with a tuned absorber (m2, k2, c2) attached.
+fn two_peaked(f: &[f64]) -> FrfData {
+    let (m1, c1, m2, k2, c2) = (2.37, 7.6, 0.4, 0.4 * (2.0 * PI * 15.0f64).powi(2), 1.5);
+    let x = f
+        .iter()
+        .map(|&f| {
+            let w = 2.0 * PI * f;
+            // [K + iwC + k2 + iwc2 − w²m1, −(k2 + iwc2); −(k2 + iwc2), k2 + iwc2 − w²m2] [Z; Y] = [(K + iwC) U; 0]
+            let a = (K + k2 - w * w * m1, w * (c1 + c2));
+            let b = (-k2, -w * c2);
+            let d = (k2 - w * w * m2, w * c2);
+            let mul = |p: (f64, f64), q: (f64, f64)| (p.0 * q.0 - p.1 * q.1, p.0 * q.1 + p.1 * q.0);
+            let ad = mul(a, d);
+            let bb = mul(b, b);
+            let det = (ad.0 - bb.0, ad.1 - bb.1);
+            let rhs = mul((K, w * c1), (U, 0.0));
+            let num = mul(rhs, d);
+            (num.0.hypot(num.1)) / det.0.hypot(det.1)
+        })
+        .collect();
+    FrfData { f: f.to_vec(), x }
+}
+
+#[test]
+fn a_two_peaked_frf_converges_with_a_larger_residual() {
+    let m = model(Numerator::Effective);
+    let d = two_peaked(&grid());
+    let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
+    let peak = d.x.iter().cloned().fold(0.0, f64::max);
+    assert!(r.converged, "{}", r.termination);
+    assert!(r.m_eff > 0.0 && r.c_eff > 0.0 && r.m_eff_se.is_finite() && r.c_eff_se.is_finite());
+    eprintln!("two-peaked: rms {:.3e} m, peak {peak:.3e} m, {} iterations", r.rms_residual, r.iterations);
+    // one resonance cannot follow two peaks: a residual of several % of the peak
+    assert!(r.rms_residual > 0.02 * peak, "rms {} vs peak {peak}", r.rms_residual);
+}
+
+#[test]
+fn a_far_start_finds_the_same_minimum() {
+    let m = model(Numerator::Effective);
+    let mut d = synthetic(&m, 2.8, 20.0, &grid());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    for x in &mut d.x {
+        *x *= 1.0 + 0.02 * normal(&mut rng);
+    }
+    let good = fit_frf(&d, &FitOptions::new(m)).unwrap();
+    for start in [(28.0, 0.2), (0.3, 2000.0), (2.0, 1.0)] {
+        let far = fit_frf(&d, &FitOptions { start: Some(start), ..FitOptions::new(m) }).unwrap();
+        eprintln!("far start {start:?}: {} iterations (good start: {})", far.iterations, good.iterations);
+        assert!(far.converged, "{start:?}: {}", far.termination);
+        assert!(rel(far.m_eff, good.m_eff) < 1e-7 && rel(far.c_eff, good.c_eff) < 1e-7, "{start:?}: {far:?} vs {good:?}");
+    }
+}
+
+#[test]
+fn bad_frf_input_is_named() {
+    let m = model(Numerator::Effective);
+    let fit = |f: Vec<f64>, x: Vec<f64>| fit_frf(&FrfData { f, x }, &FitOptions::new(m)).unwrap_err();
+    assert!(matches!(fit(vec![1.0, 2.0], vec![0.1, 0.2]), AnalysisError::TooFewPoints { n: 2, .. }));
+    assert_eq!(fit(vec![1.0, 2.0, 3.0], vec![0.0; 3]), AnalysisError::AllZero);
+    assert!(matches!(fit(vec![1.0, 2.0, 3.0], vec![0.1, f64::NAN, 0.1]), AnalysisError::NonFinite { index: 1, .. }));
+    assert!(matches!(fit(vec![1.0, -2.0, 3.0], vec![0.1; 3]), AnalysisError::NonPositiveFrequency { index: 1, .. }));
+    let e = fit(vec![1.0, 2.0, 1.0], vec![0.1; 3]);
+    assert_eq!(e, AnalysisError::DuplicateFrequency { value: 1.0, first: 0, second: 2 });
+    assert!(e.to_string().contains("appears twice"));
+}
+
+/// z = X(t) cos(ωt − φ) + z0 with X(t) = X (1 + growth t), and F_part stored as
+/// interval means of −m z̈ − c ż − m g for the steady (growth 0) part.
+fn series(f: f64, duration: f64, rate: f64, growth: f64, (m, c): (f64, f64)) -> TimeSeries {
+    let (w, x, phi, z0) = (2.0 * PI * f, 0.004, 0.7, 1e-4);
+    let d = 1.0 / rate;
+    let n = (duration * rate).round() as usize;
+    let mut s = TimeSeries::default();
+    for k in 0..=n {
+        let t = k as f64 * d;
+        s.t.push(t);
+        s.z.push(x * (1.0 + growth * t) * (w * t - phi).cos() + z0);
+        s.zdot.push(-x * w * (w * t - phi).sin());
+        s.u.push(U * (w * t).cos());
+        // mean over (t − d, t] of m w² x cos(wt − φ) + c w x sin(wt − φ) − m g
+        let int_cos = ((w * t - phi).sin() - (w * (t - d) - phi).sin()) / (w * d);
+        let int_sin = (-(w * t - phi).cos() + (w * (t - d) - phi).cos()) / (w * d);
+        s.f_part.push(m * w * w * x * int_cos + c * w * x * int_sin - m * 9.8);
+        s.z_low.push(0.0);
+        s.z_high.push(0.0);
+        s.ke.push(0.0);
+    }
+    s
+}
+
+#[test]
+fn steady_point_of_a_synthetic_response_is_exact() {
+    let s = series(7.0, 13.12, 5000.0, 0.0, (0.227, 3.0));
+    let p = steady_point(&s, 13.12, 7.0, &SteadyOptions::default()).unwrap();
+    assert_eq!(p.n_periods, 9); // floor(1.312 s × 7 Hz)
+    assert!(rel(p.x_h1, 0.004) < 1e-9 && (p.phase - 0.7).abs() < 1e-9, "{p:?}");
+    assert!(rel(p.x_pp, 0.004) < 1e-6, "x_pp {}", p.x_pp);
+    assert!(rel(p.m_add, 0.227) < 1e-8 && rel(p.c_add, 3.0) < 1e-8, "{p:?}");
+    assert!(p.steady && p.spread < 1e-9);
+    assert_eq!(p.x, p.x_h1);
+    let pp = steady_point(&s, 13.12, 7.0, &SteadyOptions { amplitude: Amplitude::HalfPeakToPeak, ..Default::default() }).unwrap();
+    assert_eq!(pp.x, pp.x_pp);
+}
+
+#[test]
+fn a_growing_response_is_flagged_not_dropped() {
+    // amplitude growing 2%/s: the halves of a 1.29 s window differ by ~1.3%
+    let s = series(7.0, 13.12, 5000.0, 0.02, (0.0, 0.0));
+    let opts = SteadyOptions { steady_tol: 0.005, ..Default::default() };
+    let p = steady_point(&s, 13.12, 7.0, &opts).unwrap();
+    assert!(!p.steady, "{p:?}");
+    // the halves (4 periods each) are centred 5 periods apart
+    let expect = 0.02 * (5.0 / 7.0) / (1.0 + 0.02 * (13.12 - 4.5 / 7.0));
+    assert!(rel(p.spread, expect) < 1e-3, "spread {} vs {expect}", p.spread);
+}
+
+#[test]
+fn windows_below_two_periods_are_widened() {
+    let w = window(13.12, 0.5, &WindowSpec::default()).unwrap();
+    assert_eq!((w.n_periods, w.widened), (2, true));
+    assert!((w.t0 - 9.12).abs() < 1e-12);
+    let w = window(13.12, 30.0, &WindowSpec::default()).unwrap();
+    assert_eq!((w.n_periods, w.widened), (39, false));
+    let e = window(3.0, 0.5, &WindowSpec::default()).unwrap_err().to_string();
+    assert!(e.contains("run.duration") && e.contains("run at least"), "{e}");
+}
+
+#[test]
+fn steady_point_input_errors_are_named() {
+    let s = series(7.0, 2.0, 5000.0, 0.0, (0.0, 0.0));
+    let e = steady_point(&s, 13.12, 7.0, &SteadyOptions::default()).unwrap_err();
+    assert!(matches!(e, AnalysisError::WindowNotCovered { .. }), "{e}");
+    let s = series(7.0, 13.12, 100.0, 0.0, (0.0, 0.0));
+    let e = steady_point(&s, 13.12, 7.0, &SteadyOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("output.sample_rate"), "{e}");
+}
+
+fn coupled_run(p: &Params, positions: &[[f64; 3]], duration: f64, f: f64, opts: &SteadyOptions) -> pdlab::analysis::SteadyPoint {
+    let w = window(duration, f, &opts.window).unwrap();
+    let spec = RunSpec { duration, sample_rate: 20.0 * f.max(50.0), window: (w.t0 - 1e-3, duration), snapshot: false };
+    let out = run_scene(p, positions, &spec, |_| {}).unwrap();
+    steady_point(&out.series, duration, f, opts).unwrap()
+}
+
+#[test]
+fn empty_box_dem_frf_fits_to_m_and_c() {
+    // Real runs of the engine: the fitted system of the empty box is (M, C)
+    // within 1e-4, with either numerator, and the particles add nothing.
+    let c = 26.3;
+    let opts = SteadyOptions { window: WindowSpec { fraction: 0.25, min_periods: 2 }, ..Default::default() };
+    let f: Vec<f64> = (1..=14).map(|i| 2.0 * i as f64).collect();
+    let mut d = FrfData::default();
+    for &fi in &f {
+        let mut p = Params::paper(0.1225, c, Drive::Coupled { f: fi, u: U });
+        p.n = 0;
+        p.dt = 1e-5;
+        let s = coupled_run(&p, &[], 4.0, fi, &opts);
+        assert!(s.steady && s.m_add == 0.0 && s.c_add == 0.0, "{s:?}");
+        d.f.push(fi);
+        d.x.push(s.x);
+    }
+    for numerator in [Numerator::Effective, Numerator::Primary] {
+        let m = FrfModel { k: K, u: U, c_primary: c, numerator };
+        let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
+        eprintln!("empty box DEM fit ({numerator:?}): M_eff {:.3e} rel, C_eff {:.3e} rel", rel(r.m_eff, 2.37), rel(r.c_eff, c));
+        assert!(rel(r.m_eff, 2.37) < 1e-4 && rel(r.c_eff, c) < 1e-4, "{numerator:?}: {r:?}");
+    }
+}
+
+#[test]
+fn a_sphere_riding_the_floor_adds_its_mass() {
+    // One sphere on the floor, U = 0.5 mm so that even the start-up transient
+    // (K U / M = 4.5 m/s²) stays below g: it moves with the box, F_part =
+    // −m (z̈ + g), and m_add = m within 1e-3, c_add ≈ 0. (At the paper's U the
+    // start kicks the sphere off and, nearly elastic, it keeps bouncing.)
+    let mut p = Params::paper(0.1225, 26.3, Drive::Coupled { f: 5.0, u: 5e-4 });
+    p.n = 1;
+    let mass = p.particle_mass();
+    let r = p.radius;
+    let s = coupled_run(&p, &[[0.018, 0.018, r]], 3.0, 5.0, &SteadyOptions { window: WindowSpec { fraction: 0.3, min_periods: 2 }, ..Default::default() });
+    eprintln!("riding sphere: m_add/m - 1 = {:.3e}, c_add = {:.3e} N s/m", s.m_add / mass - 1.0, s.c_add);
+    assert!(rel(s.m_add, mass) < 1e-3, "m_add {} vs {mass}", s.m_add);
+    let w = 2.0 * PI * 5.0;
+    assert!(s.c_add.abs() * w < 1e-3 * mass * w * w, "c_add {}", s.c_add);
+}
+
+
+#[test]
+fn frf_and_fits_tables_round_trip_through_parquet() {
+    use pdlab::io::analysis::{fits_frame, frf_curves, frf_frame, read_fits, read_frf, FitRow, FrfRow};
+    let s = series(7.0, 13.12, 5000.0, 0.0, (0.227, 3.0));
+    let base = steady_point(&s, 13.12, 7.0, &SteadyOptions::default()).unwrap();
+    // rows out of order: the curves come back sorted by (c, lz, f)
+    let rows: Vec<FrfRow> = [(26.3, 0.057, 9.0), (7.6, 0.1225, 8.0), (7.6, 0.057, 9.0), (7.6, 0.057, 7.0)]
+        .iter()
+        .map(|&(c, lz, f)| FrfRow { c, lz, point: pdlab::analysis::SteadyPoint { f, ..base } })
+        .collect();
+    let dir = std::env::temp_dir().join(format!("pdlab-analysis-{}", std::process::id()));
+    let path = dir.join("frf.parquet");
+    pdlab::io::write_parquet(&path, &mut frf_frame(&rows).unwrap()).unwrap();
+    let back = read_frf(&pdlab::io::read_parquet(&path).unwrap()).unwrap();
+    assert_eq!(back, rows);
+    let curves = frf_curves(&back);
+    let keys: Vec<(f64, f64, Vec<f64>)> = curves.iter().map(|(c, lz, d)| (*c, *lz, d.f.clone())).collect();
+    assert_eq!(keys, vec![(7.6, 0.057, vec![7.0, 9.0]), (7.6, 0.1225, vec![8.0]), (26.3, 0.057, vec![9.0])]);
+
+    let m = model(Numerator::Primary);
+    let fit = fit_frf(&synthetic(&m, 2.6, 12.0, &grid()), &FitOptions::new(m)).unwrap();
+    let fits = vec![FitRow { c: 7.6, lz: 0.057, numerator: "primary".into(), fit }];
+    let path = dir.join("fits.parquet");
+    pdlab::io::write_parquet(&path, &mut fits_frame(&fits).unwrap()).unwrap();
+    assert_eq!(read_fits(&pdlab::io::read_parquet(&path).unwrap()).unwrap(), fits);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
