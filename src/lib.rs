@@ -14,5 +14,11 @@
 pub mod analysis;
 pub mod bench;
 pub mod dem;
+pub mod experiment;
 pub mod io;
+pub mod suggest;
 pub mod validation;
+
+/// The code version written into caches, manifests and archives: the crate
+/// version and the git commit it was built from (`-dirty` with local changes).
+pub const CODE_VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), "+", env!("PDLAB_GIT"));

@@ -30,7 +30,7 @@ impl Numerator {
 }
 
 /// The fixed part of Eq. 5.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FrfModel {
     /// Spring, N/m.
     pub k: f64,

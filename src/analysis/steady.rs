@@ -30,7 +30,7 @@ pub enum Amplitude {
 
 /// Where the steady window lies. The paper: the final 10% of 13.12 s, which
 /// holds less than one period below 0.77 Hz (and less than two below 1.53 Hz).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WindowSpec {
     /// Fraction of the run at its end, in (0, 1]. Default 0.1 (the paper).
     pub fraction: f64,
@@ -91,7 +91,7 @@ pub fn window(duration: f64, f: f64, spec: &WindowSpec) -> Result<Window, Analys
 }
 
 /// Options of the steady-state analysis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SteadyOptions {
     pub window: WindowSpec,
     /// The amplitude reported as `x` (and fitted).

@@ -14,7 +14,7 @@ use super::error::DemError;
 use super::params::{Drive, Params};
 
 /// Deposition settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct DepositionParams {
     /// Seed of the random arrangement.
     pub seed: u64,

@@ -75,8 +75,11 @@ pub enum DemError {
     )]
     NotSettled { max_time: f64, max_speed: f64, v_rest: f64 },
 
-    #[error("could not place {n} spheres in a dilute arrangement after {attempts} attempts; raise deposition.fill_height")]
+    #[error("could not place {n} spheres in a dilute arrangement after {attempts} attempts; lower deposition.fill_fraction")]
     PlacementFailed { n: usize, attempts: usize },
+
+    #[error("the run was cancelled at t = {t} s (nothing of it was kept)")]
+    Cancelled { t: f64 },
 }
 
 impl DemError {

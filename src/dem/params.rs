@@ -2,10 +2,11 @@
 //! contact loop derives from them. Built by [`super::scene`] from YAML or by
 //! code directly; consumed by [`super::engine`] and [`super::deposit`].
 
+use serde::Serialize;
 use super::error::DemError;
 
 /// Grain material (paper Table 1); the walls are made of the same material.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
     /// Young's modulus E, Pa.
     pub young: f64,
@@ -28,7 +29,8 @@ impl Material {
 
 /// How k_n of Eq. 1 is read. The paper prints k_n = (2/3) E √(R/2)/(1−ν²) but
 /// defines R by R⁻¹ = R_i⁻¹ + R_j⁻¹; the two disagree by √2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum StiffnessModel {
     /// k_n = (2/3) E √R_eff /(1−ν²), R_eff the reduced radius (R_i against a
     /// wall). This is Hertz's law for two bodies of the same material and equals
@@ -40,7 +42,7 @@ pub enum StiffnessModel {
 }
 
 /// Contact-law options that change results.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ContactLaw {
     pub stiffness: StiffnessModel,
     /// Clamp the normal force at zero (never attractive). Default true; the
@@ -55,7 +57,7 @@ impl Default for ContactLaw {
 }
 
 /// Prismatic box (paper §3): floor at z_box, walls at x = 0, Lx and y = 0, Ly.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BoxGeom {
     /// Inner side along x, m.
     pub lx: f64,
@@ -66,7 +68,7 @@ pub struct BoxGeom {
 }
 
 /// Primary system (paper Eq. 3).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Sdof {
     /// Primary mass M, kg (box included).
     pub m: f64,
@@ -83,7 +85,7 @@ impl Sdof {
 }
 
 /// How the box moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum Drive {
     /// Box on the primary mass, base u = U cos ωt (paper Eq. 3). `f` in Hz, `u` in m.
     Coupled { f: f64, u: f64 },
@@ -104,7 +106,7 @@ impl Drive {
 }
 
 /// Run-time guards (stated fractions; see [`super::checks`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Guards {
     /// Largest allowed overlap as a fraction of the radius; the run stops above it.
     pub max_overlap: f64,
@@ -121,7 +123,7 @@ impl Default for Guards {
 }
 
 /// Everything a run needs, validated.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
     /// Number of spheres.
     pub n: usize,

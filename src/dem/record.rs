@@ -4,6 +4,8 @@
 //! writing lives in [`crate::io`]. The summary's wall time is the only
 //! clock-dependent number and is kept out of the Parquet tables.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use serde::Serialize;
 
 use super::engine::Simulation;
@@ -11,7 +13,7 @@ use super::error::DemError;
 use super::params::Params;
 
 /// How long to run and what to record.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct RunSpec {
     /// Simulated time, s.
     pub duration: f64,
@@ -160,11 +162,18 @@ pub fn snapshot(sim: &Simulation) -> Snapshot {
 
 /// Runs `params` from the bed `positions` over `spec`. `progress` gets the
 /// completed fraction about every 1% of the run.
-pub fn run_scene(
+pub fn run_scene(params: &Params, positions: &[[f64; 3]], spec: &RunSpec, progress: impl FnMut(f64)) -> Result<RunOutput, DemError> {
+    run_scene_cancellable(params, positions, spec, progress, &AtomicBool::new(false))
+}
+
+/// [`run_scene`] that stops with [`DemError::Cancelled`] at the next 1% mark
+/// once `cancel` is set.
+pub fn run_scene_cancellable(
     params: &Params,
     positions: &[[f64; 3]],
     spec: &RunSpec,
     mut progress: impl FnMut(f64),
+    cancel: &AtomicBool,
 ) -> Result<RunOutput, DemError> {
     for (f, v) in [("run.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
         if !(v.is_finite() && v > 0.0) {
@@ -191,6 +200,9 @@ pub fn run_scene(
         }
         done += k;
         progress(done as f64 / n_steps as f64);
+        if cancel.load(Ordering::Relaxed) && done < n_steps {
+            return Err(DemError::Cancelled { t: sim.t });
+        }
     }
     let wall = start.elapsed().as_secs_f64();
     let e1 = sim.energy().total();

@@ -170,7 +170,7 @@ pub struct Scene {
 /// validation error naming the field.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error(transparent)]
+    #[error("{}", crate::suggest::improve(&.0.to_string()))]
     Yaml(#[from] serde_yaml::Error),
     #[error(transparent)]
     Invalid(#[from] DemError),

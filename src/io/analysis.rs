@@ -168,3 +168,43 @@ pub fn frf_curves(rows: &[FrfRow]) -> Vec<(f64, f64, FrfData)> {
     }
     out
 }
+
+/// Steady points alone (the cached output of the steady stage): the `frf`
+/// columns without `c` and `lz`.
+pub fn steady_frame(points: &[SteadyPoint]) -> PolarsResult<DataFrame> {
+    let rows: Vec<FrfRow> = points.iter().map(|p| FrfRow { c: f64::NAN, lz: f64::NAN, point: *p }).collect();
+    let mut df = frf_frame(&rows)?;
+    df.drop_in_place("c")?;
+    df.drop_in_place("lz")?;
+    Ok(df)
+}
+
+/// Reads [`steady_frame`] back.
+pub fn read_steady(df: &DataFrame) -> PolarsResult<Vec<SteadyPoint>> {
+    let mut df = df.clone();
+    let n = df.height();
+    df.with_column(Column::new("c".into(), vec![f64::NAN; n]))?;
+    df.with_column(Column::new("lz".into(), vec![f64::NAN; n]))?;
+    Ok(read_frf(&df)?.into_iter().map(|r| r.point).collect())
+}
+
+/// Fit results alone (the cached output of the fit stage): the `fits`
+/// columns without `c`, `lz` and `numerator`.
+pub fn fit_frame(fits: &[FitResult]) -> PolarsResult<DataFrame> {
+    let rows: Vec<FitRow> = fits.iter().map(|f| FitRow { c: f64::NAN, lz: f64::NAN, numerator: String::new(), fit: f.clone() }).collect();
+    let mut df = fits_frame(&rows)?;
+    for c in ["c", "lz", "numerator"] {
+        df.drop_in_place(c)?;
+    }
+    Ok(df)
+}
+
+/// Reads [`fit_frame`] back.
+pub fn read_fit(df: &DataFrame) -> PolarsResult<Vec<FitResult>> {
+    let mut df = df.clone();
+    let n = df.height();
+    df.with_column(Column::new("c".into(), vec![f64::NAN; n]))?;
+    df.with_column(Column::new("lz".into(), vec![f64::NAN; n]))?;
+    df.with_column(Column::new("numerator".into(), vec![""; n]))?;
+    Ok(read_fits(&df)?.into_iter().map(|r| r.fit).collect())
+}

@@ -40,6 +40,32 @@ pub fn timeseries_frame(s: &TimeSeries) -> PolarsResult<DataFrame> {
     ])
 }
 
+/// Bed positions (columns x, y, z; box frame, m).
+pub fn bed_frame(positions: &[[f64; 3]]) -> PolarsResult<DataFrame> {
+    let get = |k: usize| positions.iter().map(|p| p[k]).collect::<Vec<f64>>();
+    DataFrame::new(vec![col("x", &get(0)), col("y", &get(1)), col("z", &get(2))])
+}
+
+/// Reads [`bed_frame`] back.
+pub fn read_bed(df: &DataFrame) -> PolarsResult<Vec<[f64; 3]>> {
+    let (x, y, z) = (f64_column(df, "x")?, f64_column(df, "y")?, f64_column(df, "z")?);
+    Ok((0..x.len()).map(|i| [x[i], y[i], z[i]]).collect())
+}
+
+/// Reads a time series frame back.
+pub fn read_timeseries(df: &DataFrame) -> PolarsResult<TimeSeries> {
+    Ok(TimeSeries {
+        t: f64_column(df, "t")?,
+        z: f64_column(df, "z")?,
+        zdot: f64_column(df, "zdot")?,
+        u: f64_column(df, "u")?,
+        f_part: f64_column(df, "f_part")?,
+        z_low: f64_column(df, "z_low")?,
+        z_high: f64_column(df, "z_high")?,
+        ke: f64_column(df, "ke")?,
+    })
+}
+
 /// The snapshot as a DataFrame (one row per particle; q_* only when tracked).
 pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
     let ids: Vec<u32> = (0..s.x.len() as u32).collect();
@@ -83,6 +109,18 @@ pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
         let _ = std::fs::remove_file(&tmp);
     }
     res.map_err(werr)
+}
+
+/// A frame as Parquet bytes (deterministic: no clock, no paths).
+pub fn parquet_bytes(df: &mut DataFrame) -> PolarsResult<Vec<u8>> {
+    let mut buf = Vec::new();
+    ParquetWriter::new(&mut buf).finish(df)?;
+    Ok(buf)
+}
+
+/// A frame from Parquet bytes.
+pub fn frame_from_bytes(bytes: &[u8]) -> PolarsResult<DataFrame> {
+    ParquetReader::new(std::io::Cursor::new(bytes)).finish()
 }
 
 /// Reads a Parquet table.

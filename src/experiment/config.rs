@@ -1,0 +1,166 @@
+//! The experiment file, stage one: [`RawExperiment`] mirrors the YAML with
+//! serde, unknown keys rejected (with the nearest valid key suggested) and
+//! line and column in every error. [`super::plan`] resolves it into a
+//! validated plan.
+//!
+//! Keys (SI units; default — reason):
+//! - `name` — the results directory `results/<name>/` (default: the file stem).
+//! - `description` — free text, copied into the manifest.
+//! - `scene` — the base scene, with exactly the keys of a scene file
+//!   (`pdlab sim`, see `src/dem/scene.rs`); it sets the fidelity too
+//!   (`time.dt`, `time.duration`, `output.sample_rate`). `output.window` and
+//!   `output.snapshot` are set by `record` and `publish` instead.
+//! - `sweep` — parameter path → a list of values or `{from, to, step}`
+//!   (inclusive). The sweep is the product of its axes. Any scene path is
+//!   allowed (`sdof.c`, `box.lz`, `drive.f`, `deposition.seed`, ...). Points
+//!   that differ only in `drive.f` form one FRF curve.
+//! - `record.fraction` 0.1, `record.min_periods` 2 — the tail of each run that
+//!   the DEM stage keeps (trimmed to whole periods, at least min_periods); the
+//!   analysis window must lie inside it. Default: the analysis defaults.
+//! - `analysis.window.fraction` 0.1, `analysis.window.min_periods` 2,
+//!   `analysis.amplitude` `first-harmonic` | `half-peak-to-peak`,
+//!   `analysis.steady_tol` 0.02, `analysis.min_samples_per_period` 20 — see
+//!   `src/analysis/steady.rs`; `analysis.numerator` `effective` | `primary`
+//!   (default `effective`, the paper's Eq. 5; both are fitted and published,
+//!   this one is drawn); `analysis.max_iters` 200.
+//! - `publish.timeseries` — a list of `{c, lz, f}` (N s/m, m, Hz) whose
+//!   recorded time series are published (the paper's Fig. 6);
+//!   `publish.snapshot` — one `{c, lz, f}` whose final particle state is
+//!   published (Fig. 1b).
+//! - `figures` — the figures to draw (issue 5); default all.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+/// Experiment-file errors: YAML syntax, types and unknown keys (with line,
+/// column and a suggestion), or a validation error naming the key.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{file}: {message}")]
+    Yaml { file: String, message: String },
+    #[error("{file}{}: `{key}` = {value}: {fix}", location.map(|(l, c)| format!(" line {l} column {c}")).unwrap_or_default())]
+    Invalid { file: String, location: Option<(usize, usize)>, key: String, value: String, fix: String },
+    #[error("cannot read the experiment file {file}: {source}")]
+    Read { file: String, source: std::io::Error },
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawExperiment {
+    pub name: Option<String>,
+    pub description: Option<String>,
+    #[serde(default)]
+    pub scene: serde_yaml::Mapping,
+    #[serde(default)]
+    pub sweep: BTreeMap<String, serde_yaml::Value>,
+    #[serde(default)]
+    pub record: RawRecord,
+    #[serde(default)]
+    pub analysis: RawAnalysis,
+    #[serde(default)]
+    pub publish: RawPublish,
+    pub figures: Option<Vec<String>>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRecord {
+    pub fraction: Option<f64>,
+    pub min_periods: Option<u32>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawWindow {
+    pub fraction: Option<f64>,
+    pub min_periods: Option<u32>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAnalysis {
+    #[serde(default)]
+    pub window: RawWindow,
+    pub amplitude: Option<crate::analysis::Amplitude>,
+    pub steady_tol: Option<f64>,
+    pub min_samples_per_period: Option<f64>,
+    pub numerator: Option<crate::analysis::Numerator>,
+    pub max_iters: Option<u64>,
+}
+
+/// A sweep point chosen by its (C, Lz, f).
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RawSelect {
+    pub c: f64,
+    pub lz: f64,
+    pub f: f64,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPublish {
+    #[serde(default)]
+    pub timeseries: Vec<RawSelect>,
+    pub snapshot: Option<RawSelect>,
+}
+
+impl RawExperiment {
+    /// Parses the text of `file` (the name is only for messages).
+    pub fn parse(text: &str, file: &str) -> Result<Self, ConfigError> {
+        serde_yaml::from_str(text).map_err(|e| ConfigError::Yaml { file: file.into(), message: crate::suggest::improve(&e.to_string()) })
+    }
+}
+
+/// Line and column (1-based) of a dotted key in YAML text, found by
+/// following its components in order; `None` if not found. A heuristic for
+/// messages about keys that are valid YAML but invalid values.
+pub fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
+    let mut from = 0;
+    let mut found = None;
+    for comp in path {
+        let hay = &text[from..];
+        let mut pos = None;
+        let mut search = 0;
+        while let Some(i) = hay[search..].find(comp) {
+            let at = search + i;
+            let before = hay[..at].chars().last();
+            let after = hay[at + comp.len()..].trim_start_matches([' ', '"', '\'']).chars().next();
+            let boundary = before.map_or(true, |c| !(c.is_alphanumeric() || c == '_' || c == '.'));
+            if boundary && after == Some(':') {
+                pos = Some(at);
+                break;
+            }
+            search = at + comp.len();
+        }
+        let at = from + pos?;
+        found = Some(at);
+        from = at + comp.len();
+    }
+    let at = found?;
+    let line = text[..at].matches('\n').count() + 1;
+    let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1) + 1;
+    Some((line, col))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_keys_get_line_column_and_a_suggestion() {
+        let e = RawExperiment::parse("name: x\nanalysis:\n  amplitud: first-harmonic\n", "e.yaml").unwrap_err().to_string();
+        assert!(e.contains("line 3") && e.contains("did you mean `amplitude`"), "{e}");
+        let e = RawExperiment::parse("sweeps: {}\n", "e.yaml").unwrap_err().to_string();
+        assert!(e.contains("did you mean `sweep`"), "{e}");
+    }
+
+    #[test]
+    fn locate_follows_the_path() {
+        let t = "scene:\n  box: {lz: 0.1}\nsweep:\n  box.lz: []\n";
+        assert_eq!(locate(t, &["sweep", "box.lz"]), Some((4, 3)));
+        assert_eq!(locate(t, &["scene", "box"]), Some((2, 3)));
+        assert_eq!(locate(t, &["nothing"]), None);
+    }
+}

@@ -1,0 +1,15 @@
+//! The reproducible experiment runner: a declarative YAML experiment graph
+//! (sweep → deposit → DEM runs → steady window → FRF fit → figures) whose
+//! stages are cached by content hash.
+//!
+//! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
+//! and curves, [`stages`] defines each stage as a pure function of its keyed
+//! input (keys from [`canon`]), [`runner`] executes the missing ones into the
+//! [`cache`] and [`publish`] writes `results/<name>/`. [`status`] explains a
+//! plan against the cache; [`archive`] bundles the published results.
+
+pub mod cache;
+pub mod canon;
+pub mod config;
+pub mod plan;
+pub mod stages;

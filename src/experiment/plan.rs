@@ -1,0 +1,394 @@
+//! The experiment file, stage two: a [`RawExperiment`] resolved into a
+//! validated [`Plan`] — every sweep point as a resolved [`Scene`], the FRF
+//! curves, the recording window, the analysis options and the published
+//! selections. [`super::runner`] executes a plan; [`super::status`] explains it.
+
+use std::path::Path;
+
+use serde::Serialize;
+use serde_yaml::{Mapping, Value};
+
+use super::config::{locate, ConfigError, RawExperiment, RawSelect};
+use crate::analysis::{FrfModel, Numerator, SteadyOptions, WindowSpec};
+use crate::dem::record::RunSpec;
+use crate::dem::scene::{RawScene, Scene};
+use crate::dem::Drive;
+
+/// One value of a sweep axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum AxisValue {
+    Num(f64),
+    Bool(bool),
+    Text(String),
+}
+
+impl AxisValue {
+    fn from_yaml(v: &Value) -> Option<Self> {
+        match v {
+            Value::Number(n) => n.as_f64().map(AxisValue::Num),
+            Value::Bool(b) => Some(AxisValue::Bool(*b)),
+            Value::String(s) => Some(AxisValue::Text(s.clone())),
+            _ => None,
+        }
+    }
+    fn to_yaml(&self) -> Value {
+        match self {
+            AxisValue::Num(x) => Value::Number((*x).into()),
+            AxisValue::Bool(b) => Value::Bool(*b),
+            AxisValue::Text(s) => Value::String(s.clone()),
+        }
+    }
+    /// A total order: numbers, then booleans, then text.
+    pub fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        use AxisValue::*;
+        match (self, o) {
+            (Num(a), Num(b)) => a.total_cmp(b),
+            (Bool(a), Bool(b)) => a.cmp(b),
+            (Text(a), Text(b)) => a.cmp(b),
+            _ => self.rank().cmp(&o.rank()),
+        }
+    }
+    fn rank(&self) -> u8 {
+        match self {
+            AxisValue::Num(_) => 0,
+            AxisValue::Bool(_) => 1,
+            AxisValue::Text(_) => 2,
+        }
+    }
+}
+
+impl std::fmt::Display for AxisValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AxisValue::Num(x) => write!(f, "{x}"),
+            AxisValue::Bool(b) => write!(f, "{b}"),
+            AxisValue::Text(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+/// A sweep axis: a scene path and its values, in the order given.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Axis {
+    pub path: String,
+    pub values: Vec<AxisValue>,
+}
+
+pub type Coords = Vec<(String, AxisValue)>;
+
+/// One sweep point: one DEM run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// "path=value,..." over the axes in path order: the point's name.
+    pub label: String,
+    pub coords: Coords,
+    pub scene: Scene,
+    /// Index into [`Plan::curves`].
+    pub curve: usize,
+    /// Drive frequency, Hz.
+    pub f: f64,
+}
+
+/// The points that differ only in `drive.f`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub label: String,
+    pub coords: Coords,
+    /// Point indices in ascending f.
+    pub points: Vec<usize>,
+    /// Primary dashpot, N s/m; box height, m; deposition seed.
+    pub c: f64,
+    pub lz: f64,
+    pub seed: u64,
+    /// The fixed part of Eq. 5 (the numerator is chosen per fit); `None` for
+    /// a shaker, which has no base motion to fit against.
+    pub model: Option<FrfModel>,
+}
+
+/// A validated experiment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    pub name: String,
+    pub file: String,
+    pub source: String,
+    pub description: String,
+    pub axes: Vec<Axis>,
+    pub points: Vec<Point>,
+    pub curves: Vec<Curve>,
+    /// The tail of each run the DEM stage keeps.
+    pub record: WindowSpec,
+    pub steady: SteadyOptions,
+    /// The numerator the figures draw (both are fitted).
+    pub numerator: Numerator,
+    pub max_iters: u64,
+    /// Points whose time series are published.
+    pub timeseries: Vec<usize>,
+    /// The point whose snapshot is published.
+    pub snapshot: Option<usize>,
+    pub figures: Vec<String>,
+}
+
+/// The figures a plan may ask for (drawn by issue 5's figures module).
+pub const FIGURES: &[&str] = &["fig1b", "fig2", "fig3", "fig4", "fig5", "fig6", "added-mass"];
+
+struct Ctx<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, path: &[&str], key: &str, value: impl std::fmt::Display, fix: &str) -> ConfigError {
+        ConfigError::Invalid {
+            file: self.file.into(),
+            location: locate(self.text, path),
+            key: key.into(),
+            value: value.to_string(),
+            fix: fix.into(),
+        }
+    }
+}
+
+fn set_path(map: &mut Mapping, path: &str, v: Value) -> Result<(), String> {
+    let parts: Vec<&str> = path.split('.').collect();
+    let mut cur = map;
+    for (i, p) in parts.iter().enumerate() {
+        let k = Value::String(p.to_string());
+        if i + 1 == parts.len() {
+            cur.insert(k, v);
+            return Ok(());
+        }
+        let next = cur.entry(k).or_insert_with(|| Value::Mapping(Mapping::new()));
+        cur = match next {
+            Value::Mapping(m) => m,
+            _ => return Err(format!("`{}` is a value, not a section", parts[..=i].join("."))),
+        };
+    }
+    Ok(())
+}
+
+/// Cleans a computed range value to 12 significant digits (so 0.1 + 2 × 0.1
+/// is 0.3, the value a user would type).
+fn clean(x: f64) -> f64 {
+    format!("{x:.11e}").parse().unwrap_or(x)
+}
+
+fn axis_values(ctx: &Ctx, path: &str, v: &Value) -> Result<Vec<AxisValue>, ConfigError> {
+    let at = ["sweep", path];
+    let key = format!("sweep.{path}");
+    let vals = match v {
+        Value::Sequence(s) => s
+            .iter()
+            .map(|x| AxisValue::from_yaml(x).ok_or_else(|| ctx.err(&at, &key, format!("{x:?}"), "sweep values are numbers, booleans or strings")))
+            .collect::<Result<Vec<_>, _>>()?,
+        Value::Mapping(m) => {
+            let get = |k: &str| m.get(Value::String(k.into())).and_then(Value::as_f64);
+            let keys: Vec<String> = m.keys().filter_map(|k| k.as_str().map(str::to_string)).collect();
+            if let Some(bad) = keys.iter().find(|k| !["from", "to", "step"].contains(&k.as_str())) {
+                let hint = crate::suggest::nearest(bad, ["from", "to", "step"]).map(|s| format!(" — did you mean `{s}`?")).unwrap_or_default();
+                return Err(ctx.err(&at, &key, bad, &format!("a range has the keys from, to, step{hint}")));
+            }
+            let (Some(from), Some(to), Some(step)) = (get("from"), get("to"), get("step")) else {
+                return Err(ctx.err(&at, &key, format!("{keys:?}"), "a range needs numbers for from, to and step"));
+            };
+            if !(step > 0.0 && to >= from && from.is_finite() && to.is_finite()) {
+                return Err(ctx.err(&at, &key, format!("{{from: {from}, to: {to}, step: {step}}}"), "use step > 0 and to >= from"));
+            }
+            let n = ((to - from) / step * (1.0 + 1e-9)).floor() as usize + 1;
+            if n > 100_000 {
+                return Err(ctx.err(&at, &key, n, "a range of more than 100000 values is surely a mistake; raise step"));
+            }
+            (0..n).map(|i| AxisValue::Num(clean(from + i as f64 * step))).collect()
+        }
+        other => return Err(ctx.err(&at, &key, format!("{other:?}"), "give a list [a, b, ...] or a range {from, to, step}")),
+    };
+    if vals.is_empty() {
+        return Err(ctx.err(&at, &key, "[]", "an empty sweep runs nothing; give at least one value or remove the axis"));
+    }
+    for (i, a) in vals.iter().enumerate() {
+        if vals[..i].iter().any(|b| b == a) {
+            return Err(ctx.err(&at, &key, a, "appears twice; list each value once"));
+        }
+    }
+    Ok(vals)
+}
+
+fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigError> {
+    let mut m = base.clone();
+    for (path, v) in coords {
+        set_path(&mut m, path, v.to_yaml()).map_err(|e| ctx.err(&["sweep", path], &format!("sweep.{path}"), v, &e))?;
+    }
+    let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+    let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
+        let msg = crate::suggest::improve(&e.to_string());
+        let swept = coords.iter().find(|(p, _)| msg.contains(&format!("`{}`", p.rsplit('.').next().unwrap_or(p))));
+        match swept {
+            Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
+            None => ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label.clone() }, &msg),
+        }
+    })?;
+    if raw.output.window.is_some() || raw.output.snapshot.is_some() {
+        return Err(ctx.err(&["scene", "output"], "scene.output", "window/snapshot", "in an experiment these are set by `record` and `publish.snapshot`; remove them"));
+    }
+    if raw.particles.positions.is_some() {
+        return Err(ctx.err(&["scene", "particles"], "scene.particles.positions", "(given)", "experiments deposit their beds; remove positions"));
+    }
+    raw.resolve().map_err(|e| ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label }, &e.to_string()))
+}
+
+fn drive_f(d: &Drive) -> Option<f64> {
+    match *d {
+        Drive::Coupled { f, .. } | Drive::Shaker { f, .. } => Some(f),
+        Drive::Fixed => None,
+    }
+}
+
+fn select(ctx: &Ctx, points: &[Point], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
+    points
+        .iter()
+        .position(|p| p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f)
+        .ok_or_else(|| {
+            ctx.err(&["publish"], key, format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f), "no sweep point has this (c, lz, f); add it to the sweep or fix the selection")
+        })
+}
+
+fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
+    for ((_, x), (_, y)) in a.iter().zip(b) {
+        let o = x.cmp(y);
+        if o.is_ne() {
+            return o;
+        }
+    }
+    std::cmp::Ordering::Equal
+}
+
+/// Resolves a parsed experiment. `file` names it in messages, `text` is its
+/// source (kept for the archive and used to locate keys).
+pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, ConfigError> {
+    let ctx = Ctx { file, text };
+    let name = raw.name.clone().unwrap_or_else(|| Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "experiment".into()));
+    if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+        return Err(ctx.err(&["name"], "name", &name, "use letters, digits, - and _ only (it names results/<name>/)"));
+    }
+    // axes in path order: the file's key order plays no part
+    let mut axes = Vec::new();
+    for (path, v) in &raw.sweep {
+        axes.push(Axis { path: path.clone(), values: axis_values(&ctx, path, v)? });
+    }
+    // the product, each point resolved
+    let mut coords_list: Vec<Coords> = vec![Vec::new()];
+    for a in &axes {
+        coords_list = coords_list
+            .into_iter()
+            .flat_map(|c| a.values.iter().map(move |v| {
+                let mut c = c.clone();
+                c.push((a.path.clone(), v.clone()));
+                c
+            }))
+            .collect();
+    }
+    coords_list.sort_by(cmp_coords);
+    let a = &raw.analysis;
+    let dw = WindowSpec::default();
+    let window = WindowSpec { fraction: a.window.fraction.unwrap_or(dw.fraction), min_periods: a.window.min_periods.unwrap_or(dw.min_periods) };
+    let record = WindowSpec { fraction: raw.record.fraction.unwrap_or(window.fraction), min_periods: raw.record.min_periods.unwrap_or(window.min_periods) };
+    if record.fraction < window.fraction || record.min_periods < window.min_periods {
+        return Err(ctx.err(
+            &["record"],
+            "record",
+            format!("{{fraction: {}, min_periods: {}}}", record.fraction, record.min_periods),
+            &format!(
+                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}}}); raise record.fraction/min_periods",
+                window.fraction, window.min_periods
+            ),
+        ));
+    }
+    let ds = SteadyOptions::default();
+    let steady = SteadyOptions {
+        window,
+        amplitude: a.amplitude.unwrap_or(ds.amplitude),
+        steady_tol: a.steady_tol.unwrap_or(ds.steady_tol),
+        min_samples_per_period: a.min_samples_per_period.unwrap_or(ds.min_samples_per_period),
+    };
+    if !(steady.steady_tol > 0.0) {
+        return Err(ctx.err(&["analysis", "steady_tol"], "analysis.steady_tol", steady.steady_tol, "use a fraction > 0, e.g. 0.02"));
+    }
+    let mut points = Vec::new();
+    let mut curves: Vec<Curve> = Vec::new();
+    for coords in coords_list {
+        let mut scene = scene_of(&ctx, &raw.scene, &coords)?;
+        let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+        let Some(f) = drive_f(&scene.params.drive) else {
+            return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
+        };
+        let w = crate::analysis::steady::window(scene.run.duration, f, &record)
+            .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
+        scene.run = RunSpec { window: (w.t0, scene.run.duration), snapshot: false, ..scene.run };
+        let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
+        let ci = match curves.iter().position(|c| c.coords == curve_coords) {
+            Some(i) => i,
+            None => {
+                let p = &scene.params;
+                let model = match p.drive {
+                    Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
+                    _ => None,
+                };
+                curves.push(Curve {
+                    label: curve_coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(","),
+                    coords: curve_coords,
+                    points: Vec::new(),
+                    c: p.sdof.c,
+                    lz: p.geom.lz,
+                    seed: scene.deposition.seed,
+                    model,
+                });
+                curves.len() - 1
+            }
+        };
+        curves[ci].points.push(points.len());
+        points.push(Point { label, coords, scene, curve: ci, f });
+    }
+    for c in &mut curves {
+        c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
+    }
+    let timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
+    let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
+    if let Some(i) = snapshot {
+        points[i].scene.run.snapshot = true;
+    }
+    let figures = raw.figures.clone().unwrap_or_else(|| FIGURES.iter().map(|s| s.to_string()).collect());
+    for f in &figures {
+        if !FIGURES.contains(&f.as_str()) {
+            let hint = crate::suggest::nearest(f, FIGURES.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+            return Err(ctx.err(&["figures"], "figures", f, &format!("{hint}known figures: {}", FIGURES.join(", "))));
+        }
+    }
+    Ok(Plan {
+        name,
+        file: file.into(),
+        source: text.into(),
+        description: raw.description.unwrap_or_default(),
+        axes,
+        points,
+        curves,
+        record,
+        steady,
+        numerator: a.numerator.unwrap_or(Numerator::Effective),
+        max_iters: a.max_iters.unwrap_or(200),
+        timeseries,
+        snapshot,
+        figures,
+    })
+}
+
+/// Reads, parses and resolves an experiment file.
+pub fn load(path: &Path) -> Result<Plan, ConfigError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), source: e })?;
+    resolve(RawExperiment::parse(&text, &file)?, &file, &text)
+}
+
+/// Parses and resolves experiment text (tests and tools).
+pub fn from_text(text: &str, file: &str) -> Result<Plan, ConfigError> {
+    resolve(RawExperiment::parse(text, file)?, file, text)
+}

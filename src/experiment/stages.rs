@@ -1,0 +1,206 @@
+//! The stages, each a pure function of its keyed input: the input struct is
+//! serialised into the key ([`super::canon::stage_key`]) together with the
+//! content hashes of the entries it reads, and the function reads nothing
+//! else. Outputs are Parquet bytes (and a JSON summary for the DEM run) that
+//! [`super::runner`] stores in the [`super::cache`].
+//!
+//! - deposit: the bed of one (particles, material, cross-section, deposition)
+//!   — shared by every box height and frequency.
+//! - dem: one run (all of [`Params`] and the recorded tail) from its bed.
+//! - steady: one [`SteadyPoint`] from one run's recorded tail.
+//! - fit: one [`FitResult`] per curve and numerator from its steady points.
+
+use std::sync::atomic::AtomicBool;
+
+use serde::Serialize;
+
+use super::canon::{self, Hash};
+use crate::analysis::fit::{fit_frf, FitOptions, FitResult, FrfData};
+use crate::analysis::{steady_point, FrfModel, Numerator, SteadyOptions, SteadyPoint};
+use crate::dem::deposit::{deposit, Bed, DepositionParams};
+use crate::dem::params::Sdof;
+use crate::dem::record::{run_scene_cancellable, RunSpec, Summary};
+use crate::dem::scene::Scene;
+use crate::dem::{Drive, Params};
+use crate::io;
+
+/// Stage versions: bump one when its code changes what it computes; that
+/// stage and every stage after it rerun.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Versions {
+    pub deposit: u32,
+    pub dem: u32,
+    pub steady: u32,
+    pub fit: u32,
+}
+
+impl Default for Versions {
+    fn default() -> Self {
+        Versions { deposit: 1, dem: 1, steady: 1, fit: 1 }
+    }
+}
+
+impl Versions {
+    /// The version chain of `stage`: its own and those upstream of it.
+    pub fn chain(&self, stage: &str) -> Vec<(&'static str, u32)> {
+        let all = [("deposit", self.deposit), ("dem", self.dem), ("steady", self.steady), ("fit", self.fit)];
+        let n = all.iter().position(|(s, _)| *s == stage).expect("a known stage") + 1;
+        all[..n].to_vec()
+    }
+}
+
+/// Errors of a stage, with the point it ran for.
+#[derive(Debug, thiserror::Error)]
+pub enum StageError {
+    #[error("{stage} stage at {label}: {source}")]
+    Dem { stage: &'static str, label: String, source: crate::dem::DemError },
+    #[error("{stage} stage at {label}: {source}")]
+    Analysis { stage: &'static str, label: String, source: crate::analysis::AnalysisError },
+    #[error("{stage} stage at {label}: reading or writing a table: {source}")]
+    Table { stage: &'static str, label: String, source: polars::error::PolarsError },
+}
+
+/// Output files of a stage: (suffix, bytes), and its work units.
+pub struct Output {
+    pub files: Vec<(&'static str, Vec<u8>)>,
+    pub work: f64,
+}
+
+fn table<'a>(stage: &'static str, label: &'a str) -> impl Fn(polars::error::PolarsError) -> StageError + 'a {
+    move |e| StageError::Table { stage, label: label.into(), source: e }
+}
+
+// ---- deposit ----------------------------------------------------------------
+
+/// What a deposition reads: the run's parameters with those it ignores (box
+/// height, primary system, drive, orientations, and δt when deposition.dt is
+/// given) set to fixed values, so that they play no part in its key.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DepositInput {
+    pub params: Params,
+    pub deposition: DepositionParams,
+}
+
+impl DepositInput {
+    pub fn of(scene: &Scene) -> Self {
+        let mut p = scene.params.clone();
+        p.geom.lz = 1.0;
+        p.sdof = Sdof::paper(0.0);
+        p.drive = Drive::Fixed;
+        p.orientations = false;
+        if let Some(dt) = scene.deposition.dt {
+            p.dt = dt;
+        }
+        DepositInput { params: p, deposition: scene.deposition }
+    }
+}
+
+pub fn run_deposit(input: &DepositInput, label: &str) -> Result<Output, StageError> {
+    let bed = deposit(&input.params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), source: e })?;
+    let bytes = io::parquet_bytes(&mut io::bed_frame(&bed.positions).map_err(table("deposit", label))?).map_err(table("deposit", label))?;
+    Ok(Output { files: vec![("bed.parquet", bytes)], work: bed.steps as f64 })
+}
+
+/// The bed of a stored deposit entry.
+pub fn read_bed(files: &[Vec<u8>], radius: f64) -> Result<Bed, polars::error::PolarsError> {
+    let positions = io::read_bed(&io::frame_from_bytes(&files[0])?)?;
+    let top = positions.iter().map(|q| q[2]).fold(f64::NEG_INFINITY, f64::max) + radius;
+    let mean = positions.iter().map(|q| q[2]).sum::<f64>() / positions.len().max(1) as f64;
+    Ok(Bed { positions, top, height: 2.0 * mean, settle_time: f64::NAN, steps: 0, final_speed: f64::NAN })
+}
+
+// ---- dem --------------------------------------------------------------------
+
+/// What a DEM run reads (besides its bed).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DemInput {
+    pub params: Params,
+    pub run: RunSpec,
+}
+
+impl DemInput {
+    pub fn of(scene: &Scene) -> Self {
+        DemInput { params: scene.params.clone(), run: scene.run }
+    }
+    /// Steps of the run (the work unit for estimates and progress).
+    pub fn steps(&self) -> u64 {
+        (self.run.duration / self.params.dt).round() as u64
+    }
+}
+
+/// Runs one point. Files: `series.parquet`, `summary.json` (deterministic:
+/// wall time zeroed) and, when asked, `snapshot.parquet`.
+pub fn run_dem(input: &DemInput, bed: &[[f64; 3]], label: &str, progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<(Output, Summary), StageError> {
+    let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
+    let out = run_scene_cancellable(&input.params, positions, &input.run, progress, cancel)
+        .map_err(|e| StageError::Dem { stage: "dem", label: label.into(), source: e })?;
+    let t = table("dem", label);
+    let mut files = vec![("series.parquet", io::parquet_bytes(&mut io::timeseries_frame(&out.series).map_err(&t)?).map_err(&t)?)];
+    let mut summary = out.summary.clone();
+    summary.wall_time_s = 0.0;
+    files.push(("summary.json", serde_json::to_vec_pretty(&summary).expect("summary serialises")));
+    if let Some(s) = &out.snapshot {
+        files.push(("snapshot.parquet", io::parquet_bytes(&mut io::snapshot_frame(s).map_err(&t)?).map_err(&t)?));
+    }
+    Ok((Output { files, work: out.summary.steps as f64 }, out.summary))
+}
+
+// ---- steady -----------------------------------------------------------------
+
+/// What the steady analysis of one run reads (besides the run's series).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyInput {
+    /// Drive frequency, Hz.
+    pub f: f64,
+    /// Run length, s.
+    pub duration: f64,
+    pub options: SteadyOptions,
+}
+
+pub fn run_steady(input: &SteadyInput, series_parquet: &[u8], label: &str) -> Result<(Output, SteadyPoint), StageError> {
+    let t = table("steady", label);
+    let series = io::read_timeseries(&io::frame_from_bytes(series_parquet).map_err(&t)?).map_err(&t)?;
+    let p = steady_point(&series, input.duration, input.f, &input.options)
+        .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), source: e })?;
+    let bytes = io::parquet_bytes(&mut io::analysis::steady_frame(&[p]).map_err(&t)?).map_err(&t)?;
+    Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0 }, p))
+}
+
+pub fn read_steady(files: &[Vec<u8>]) -> Result<SteadyPoint, polars::error::PolarsError> {
+    let v = io::analysis::read_steady(&io::frame_from_bytes(&files[0])?)?;
+    v.into_iter().next().ok_or_else(|| polars::error::PolarsError::NoData("empty steady entry".into()))
+}
+
+// ---- fit --------------------------------------------------------------------
+
+/// What a fit reads (besides the (f, x) of its steady points, in ascending f).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitInput {
+    pub model: FrfModel,
+    pub max_iters: u64,
+}
+
+impl FitInput {
+    pub fn new(model: FrfModel, numerator: Numerator, max_iters: u64) -> Self {
+        FitInput { model: FrfModel { numerator, ..model }, max_iters }
+    }
+}
+
+pub fn run_fit(input: &FitInput, points: &[SteadyPoint], label: &str) -> Result<(Output, FitResult), StageError> {
+    let d = FrfData { f: points.iter().map(|p| p.f).collect(), x: points.iter().map(|p| p.x).collect() };
+    let opts = FitOptions { max_iters: input.max_iters, ..FitOptions::new(input.model) };
+    let r = fit_frf(&d, &opts).map_err(|e| StageError::Analysis { stage: "fit", label: label.into(), source: e })?;
+    let t = table("fit", label);
+    let bytes = io::parquet_bytes(&mut io::analysis::fit_frame(std::slice::from_ref(&r)).map_err(&t)?).map_err(&t)?;
+    Ok((Output { files: vec![("fit.parquet", bytes)], work: 1.0 }, r))
+}
+
+pub fn read_fit(files: &[Vec<u8>]) -> Result<FitResult, polars::error::PolarsError> {
+    let v = io::analysis::read_fit(&io::frame_from_bytes(&files[0])?)?;
+    v.into_iter().next().ok_or_else(|| polars::error::PolarsError::NoData("empty fit entry".into()))
+}
+
+/// The key of a stage entry.
+pub fn key(versions: &Versions, stage: &str, input: &impl Serialize, deps: &[&str]) -> Hash {
+    canon::stage_key(stage, &versions.chain(stage), &canon::value(input), deps)
+}
