@@ -20,6 +20,16 @@ enum Cmd {
     Validate(cli::validate::ValidateArgs),
     /// Time the paper's scene: µs per step and ns per contact.
     Bench(cli::bench::BenchArgs),
+    /// Run an experiment: every missing stage, then publish results/<name>/.
+    Run(cli::experiment::RunArgs),
+    /// Show what of an experiment is cached, what must run and why.
+    Status(cli::experiment::StatusArgs),
+    /// Re-hash every cache entry; remove the corrupted ones.
+    Verify(cli::experiment::VerifyArgs),
+    /// Remove the cache entries no listed experiment uses.
+    Gc(cli::experiment::GcArgs),
+    /// Bundle an experiment's YAML, results and figures, or check a bundle.
+    Archive(cli::experiment::ArchiveArgs),
 }
 
 fn main() {
@@ -28,6 +38,11 @@ fn main() {
         Cmd::Sim(a) => cli::sim::run(a),
         Cmd::Validate(a) => cli::validate::run(a),
         Cmd::Bench(a) => cli::bench::run(a),
+        Cmd::Run(a) => cli::experiment::run(a),
+        Cmd::Status(a) => cli::experiment::status(a),
+        Cmd::Verify(a) => cli::experiment::verify(a),
+        Cmd::Gc(a) => cli::experiment::gc(a),
+        Cmd::Archive(a) => cli::experiment::archive(a),
     };
     if let Err(e) = res {
         eprintln!("error: {e:#}");

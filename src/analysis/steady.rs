@@ -178,7 +178,7 @@ pub fn steady_point(series: &TimeSeries, duration: f64, f: f64, opts: &SteadyOpt
             return Err(AnalysisError::NonUniformSampling { t: t[k], dt: d, expected: delta });
         }
     }
-    if t[0] > w.t0 + 0.5 * delta || t[t.len() - 1] < w.t1 - 1.5 * delta {
+    if t[0] > w.t0 + delta * (1.0 + 1e-6) || t[t.len() - 1] < w.t1 - 1.5 * delta {
         return Err(AnalysisError::WindowNotCovered { t_start: t[0], t_end: t[t.len() - 1], w_start: w.t0, w_end: w.t1 });
     }
     let per_period = 1.0 / (f * delta);

@@ -2,5 +2,6 @@
 //! clap, indicatif and anyhow).
 
 pub mod bench;
+pub mod experiment;
 pub mod sim;
 pub mod validate;

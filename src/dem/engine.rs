@@ -604,10 +604,12 @@ impl Simulation {
 }
 
 /// Rejects positions outside the box and overlapping spheres (O(N²) once).
-/// Overlaps below 1e-3 R (those of a settled bed) are accepted.
+/// Overlaps below 1e-2 R (those of a settled bed) are accepted.
 pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
     let r = p.radius;
-    let tol = 1e-3 * r;
+    // 1% of R: the static overlaps of a settled bed of soft grains (about 0.1% of R
+    // at the bottom of the paper's bed with E/1000) are contacts, not errors
+    let tol = 1e-2 * r;
     let g = p.geom;
     let top = pos.iter().map(|q| q[2] + r).fold(f64::NEG_INFINITY, f64::max);
     if top > g.lz + tol && pos.iter().all(|q| q[2] < g.lz) {

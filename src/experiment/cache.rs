@@ -57,10 +57,10 @@ pub enum Lookup {
 /// Errors of the store, with the path.
 #[derive(Debug, thiserror::Error)]
 pub enum CacheError {
-    #[error("cannot write the cache entry {path}: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
-    #[error("cannot read the cache directory {path}: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    #[error("cannot write the cache entry {path}: {error}")]
+    Write { path: PathBuf, error: std::io::Error },
+    #[error("cannot read the cache directory {path}: {error}")]
+    Read { path: PathBuf, error: std::io::Error },
 }
 
 /// The content hash over a list of file hashes.
@@ -157,7 +157,7 @@ impl Store {
         let mut listed = Vec::new();
         for (suffix, bytes) in files {
             let p = self.path(stage, key, suffix);
-            write_atomic(&p, bytes).map_err(|e| CacheError::Write { path: p.clone(), source: e })?;
+            write_atomic(&p, bytes).map_err(|e| CacheError::Write { path: p.clone(), error: e })?;
             listed.push((suffix.to_string(), hash_bytes(bytes), bytes.len() as u64));
         }
         let hashes: Vec<&str> = listed.iter().map(|f| f.1.as_str()).collect();
@@ -175,7 +175,7 @@ impl Store {
         };
         let p = self.meta_path(stage, key);
         let text = serde_json::to_string_pretty(&meta).expect("metadata serialises");
-        write_atomic(&p, text.as_bytes()).map_err(|e| CacheError::Write { path: p, source: e })?;
+        write_atomic(&p, text.as_bytes()).map_err(|e| CacheError::Write { path: p, error: e })?;
         Ok(meta)
     }
 
@@ -198,11 +198,11 @@ impl Store {
         let rd = match std::fs::read_dir(&self.root) {
             Ok(rd) => rd,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(out),
-            Err(e) => return Err(CacheError::Read { path: self.root.clone(), source: e }),
+            Err(e) => return Err(CacheError::Read { path: self.root.clone(), error: e }),
         };
         for stage in rd.flatten().filter(|e| e.path().is_dir()) {
             let sname = stage.file_name().to_string_lossy().into_owned();
-            let files = std::fs::read_dir(stage.path()).map_err(|e| CacheError::Read { path: stage.path(), source: e })?;
+            let files = std::fs::read_dir(stage.path()).map_err(|e| CacheError::Read { path: stage.path(), error: e })?;
             for f in files.flatten() {
                 let n = f.file_name().to_string_lossy().into_owned();
                 if let Some(key) = n.strip_suffix(".meta.json") {

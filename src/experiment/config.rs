@@ -41,8 +41,8 @@ pub enum ConfigError {
     Yaml { file: String, message: String },
     #[error("{file}{}: `{key}` = {value}: {fix}", location.map(|(l, c)| format!(" line {l} column {c}")).unwrap_or_default())]
     Invalid { file: String, location: Option<(usize, usize)>, key: String, value: String, fix: String },
-    #[error("cannot read the experiment file {file}: {source}")]
-    Read { file: String, source: std::io::Error },
+    #[error("cannot read the experiment file {file}: {error}")]
+    Read { file: String, error: std::io::Error },
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

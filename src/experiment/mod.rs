@@ -8,8 +8,14 @@
 //! [`cache`] and [`publish`] writes `results/<name>/`. [`status`] explains a
 //! plan against the cache; [`archive`] bundles the published results.
 
+pub mod archive;
 pub mod cache;
 pub mod canon;
 pub mod config;
+pub mod keys;
+pub mod maintenance;
 pub mod plan;
+pub mod publish;
+pub mod runner;
 pub mod stages;
+pub mod status;

@@ -221,7 +221,11 @@ fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigE
     let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
     let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
         let msg = crate::suggest::improve(&e.to_string());
-        let swept = coords.iter().find(|(p, _)| msg.contains(&format!("`{}`", p.rsplit('.').next().unwrap_or(p))));
+        // the culprit: the first swept value that fails on the base alone
+        let swept = coords.iter().find(|(p, v)| {
+            let mut one = base.clone();
+            set_path(&mut one, p, v.to_yaml()).is_err() || serde_yaml::from_value::<RawScene>(Value::Mapping(one)).is_err()
+        });
         match swept {
             Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
             None => ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label.clone() }, &msg),
@@ -233,7 +237,23 @@ fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigE
     if raw.particles.positions.is_some() {
         return Err(ctx.err(&["scene", "particles"], "scene.particles.positions", "(given)", "experiments deposit their beds; remove positions"));
     }
-    raw.resolve().map_err(|e| ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label }, &e.to_string()))
+    raw.resolve().map_err(|e| {
+        // point at the named field when there is one
+        let field = match &e {
+            crate::dem::scene::SceneError::Invalid(crate::dem::DemError::InvalidParameter { field, .. }) => Some(field.clone()),
+            _ => None,
+        };
+        let swept = field.as_ref().and_then(|f| coords.iter().find(|(p, _)| p == f));
+        match (swept, &field) {
+            (Some((p, v)), _) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &e.to_string()),
+            (None, Some(f)) => {
+                let mut path = vec!["scene"];
+                path.extend(f.split('.'));
+                ctx.err(&path, &format!("scene.{f}"), if label.is_empty() { "(base)".into() } else { label }, &e.to_string())
+            }
+            (None, None) => ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label }, &e.to_string()),
+        }
+    })
 }
 
 fn drive_f(d: &Drive) -> Option<f64> {
@@ -323,7 +343,9 @@ pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, Confi
         };
         let w = crate::analysis::steady::window(scene.run.duration, f, &record)
             .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
-        scene.run = RunSpec { window: (w.t0, scene.run.duration), snapshot: false, ..scene.run };
+        // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
+        let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
+        scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
         let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
         let ci = match curves.iter().position(|c| c.coords == curve_coords) {
             Some(i) => i,
@@ -384,7 +406,7 @@ pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, Confi
 /// Reads, parses and resolves an experiment file.
 pub fn load(path: &Path) -> Result<Plan, ConfigError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), source: e })?;
+    let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), error: e })?;
     resolve(RawExperiment::parse(&text, &file)?, &file, &text)
 }
 

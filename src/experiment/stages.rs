@@ -52,12 +52,12 @@ impl Versions {
 /// Errors of a stage, with the point it ran for.
 #[derive(Debug, thiserror::Error)]
 pub enum StageError {
-    #[error("{stage} stage at {label}: {source}")]
-    Dem { stage: &'static str, label: String, source: crate::dem::DemError },
-    #[error("{stage} stage at {label}: {source}")]
-    Analysis { stage: &'static str, label: String, source: crate::analysis::AnalysisError },
-    #[error("{stage} stage at {label}: reading or writing a table: {source}")]
-    Table { stage: &'static str, label: String, source: polars::error::PolarsError },
+    #[error("{stage} stage at {label}: {error}")]
+    Dem { stage: &'static str, label: String, error: crate::dem::DemError },
+    #[error("{stage} stage at {label}: {error}")]
+    Analysis { stage: &'static str, label: String, error: crate::analysis::AnalysisError },
+    #[error("{stage} stage at {label}: reading or writing a table: {error}")]
+    Table { stage: &'static str, label: String, error: polars::error::PolarsError },
 }
 
 /// Output files of a stage: (suffix, bytes), and its work units.
@@ -67,7 +67,7 @@ pub struct Output {
 }
 
 fn table<'a>(stage: &'static str, label: &'a str) -> impl Fn(polars::error::PolarsError) -> StageError + 'a {
-    move |e| StageError::Table { stage, label: label.into(), source: e }
+    move |e| StageError::Table { stage, label: label.into(), error: e }
 }
 
 // ---- deposit ----------------------------------------------------------------
@@ -96,7 +96,7 @@ impl DepositInput {
 }
 
 pub fn run_deposit(input: &DepositInput, label: &str) -> Result<Output, StageError> {
-    let bed = deposit(&input.params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), source: e })?;
+    let bed = deposit(&input.params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::bed_frame(&bed.positions).map_err(table("deposit", label))?).map_err(table("deposit", label))?;
     Ok(Output { files: vec![("bed.parquet", bytes)], work: bed.steps as f64 })
 }
@@ -133,7 +133,7 @@ impl DemInput {
 pub fn run_dem(input: &DemInput, bed: &[[f64; 3]], label: &str, progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<(Output, Summary), StageError> {
     let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
     let out = run_scene_cancellable(&input.params, positions, &input.run, progress, cancel)
-        .map_err(|e| StageError::Dem { stage: "dem", label: label.into(), source: e })?;
+        .map_err(|e| StageError::Dem { stage: "dem", label: label.into(), error: e })?;
     let t = table("dem", label);
     let mut files = vec![("series.parquet", io::parquet_bytes(&mut io::timeseries_frame(&out.series).map_err(&t)?).map_err(&t)?)];
     let mut summary = out.summary.clone();
@@ -143,6 +143,12 @@ pub fn run_dem(input: &DemInput, bed: &[[f64; 3]], label: &str, progress: impl F
         files.push(("snapshot.parquet", io::parquet_bytes(&mut io::snapshot_frame(s).map_err(&t)?).map_err(&t)?));
     }
     Ok((Output { files, work: out.summary.steps as f64 }, out.summary))
+}
+
+/// The hash of a DEM entry's time series: what the steady stage reads, so
+/// its key depends on this and not on the run's snapshot or summary.
+pub fn series_hash(meta: &super::cache::Meta) -> Option<Hash> {
+    meta.files.iter().find(|f| f.0 == "series.parquet").map(|f| f.1.clone())
 }
 
 // ---- steady -----------------------------------------------------------------
@@ -161,7 +167,7 @@ pub fn run_steady(input: &SteadyInput, series_parquet: &[u8], label: &str) -> Re
     let t = table("steady", label);
     let series = io::read_timeseries(&io::frame_from_bytes(series_parquet).map_err(&t)?).map_err(&t)?;
     let p = steady_point(&series, input.duration, input.f, &input.options)
-        .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), source: e })?;
+        .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::analysis::steady_frame(&[p]).map_err(&t)?).map_err(&t)?;
     Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0 }, p))
 }
@@ -189,7 +195,7 @@ impl FitInput {
 pub fn run_fit(input: &FitInput, points: &[SteadyPoint], label: &str) -> Result<(Output, FitResult), StageError> {
     let d = FrfData { f: points.iter().map(|p| p.f).collect(), x: points.iter().map(|p| p.x).collect() };
     let opts = FitOptions { max_iters: input.max_iters, ..FitOptions::new(input.model) };
-    let r = fit_frf(&d, &opts).map_err(|e| StageError::Analysis { stage: "fit", label: label.into(), source: e })?;
+    let r = fit_frf(&d, &opts).map_err(|e| StageError::Analysis { stage: "fit", label: label.into(), error: e })?;
     let t = table("fit", label);
     let bytes = io::parquet_bytes(&mut io::analysis::fit_frame(std::slice::from_ref(&r)).map_err(&t)?).map_err(&t)?;
     Ok((Output { files: vec![("fit.parquet", bytes)], work: 1.0 }, r))

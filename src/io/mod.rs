@@ -16,10 +16,10 @@ use crate::dem::record::{Snapshot, TimeSeries};
 /// Errors of reading or writing a table, with the path.
 #[derive(Debug, thiserror::Error)]
 pub enum IoError {
-    #[error("cannot write {path}: {source}")]
-    Write { path: PathBuf, source: Box<dyn std::error::Error + Send + Sync> },
-    #[error("cannot read {path}: {source}")]
-    Read { path: PathBuf, source: Box<dyn std::error::Error + Send + Sync> },
+    #[error("cannot write {path}: {error}")]
+    Write { path: PathBuf, error: Box<dyn std::error::Error + Send + Sync> },
+    #[error("cannot read {path}: {error}")]
+    Read { path: PathBuf, error: Box<dyn std::error::Error + Send + Sync> },
 }
 
 fn col(name: &str, v: &[f64]) -> Column {
@@ -91,7 +91,7 @@ pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
 
 /// Writes `df` to `path` atomically (temporary file, then rename).
 pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
-    let werr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Write { path: path.to_path_buf(), source: e };
+    let werr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Write { path: path.to_path_buf(), error: e };
     if let Some(dir) = path.parent() {
         if !dir.as_os_str().is_empty() {
             std::fs::create_dir_all(dir).map_err(|e| werr(e.into()))?;
@@ -125,7 +125,7 @@ pub fn frame_from_bytes(bytes: &[u8]) -> PolarsResult<DataFrame> {
 
 /// Reads a Parquet table.
 pub fn read_parquet(path: &Path) -> Result<DataFrame, IoError> {
-    let rerr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Read { path: path.to_path_buf(), source: e };
+    let rerr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Read { path: path.to_path_buf(), error: e };
     let f = File::open(path).map_err(|e| rerr(e.into()))?;
     ParquetReader::new(f).finish().map_err(|e| rerr(e.into()))
 }

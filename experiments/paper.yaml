@@ -1,0 +1,45 @@
+# The whole study of Sánchez & Pugnaloni (J. Sound Vib.): both dashpots, the
+# box heights of every figure and enough between them for smooth M_eff(Lz)
+# and C_eff(Lz) curves, 0.5–30 Hz in steps of 0.5 Hz, at the paper's
+# fidelity (Table 1: δt = 8.75e-8 s, 13.12 s per run, the final 10% analysed).
+# `pdlab status experiments/paper.yaml` estimates its cost; at this fidelity
+# it is far beyond one machine-day here, so `make figures` will use the
+# default fidelity chosen by the speed-against-error study (issue 6).
+name: paper
+description: >
+  Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
+  mechanical systems with a particle damper: FRFs of the SDoF system with a
+  particle damper for 22 box heights and C = 7.6 and 26.3 N s/m.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 8.75e-8, duration: 13.12}
+  deposition: {seed: 1, dt: 4.0e-7}
+  output: {sample_rate: 5000}
+sweep:
+  sdof.c: [7.6, 26.3]
+  box.lz: [0.042, 0.047, 0.052, 0.057, 0.065, 0.072, 0.080, 0.087, 0.095, 0.1025, 0.1095,
+           0.1225, 0.135, 0.147, 0.165, 0.185, 0.202, 0.222, 0.26, 0.30, 0.335, 0.372]
+  drive.f: {from: 0.5, to: 30.0, step: 0.5}
+record: {fraction: 0.1, min_periods: 2}
+analysis:
+  window: {fraction: 0.1, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+publish:
+  # Fig. 6 (a)–(g)
+  timeseries:
+    - {c: 7.6, lz: 0.042, f: 14.5}
+    - {c: 7.6, lz: 0.057, f: 14.5}
+    - {c: 7.6, lz: 0.087, f: 14.5}
+    - {c: 7.6, lz: 0.1095, f: 15.0}
+    - {c: 7.6, lz: 0.1225, f: 15.0}
+    - {c: 7.6, lz: 0.147, f: 15.5}
+    - {c: 7.6, lz: 0.372, f: 15.0}
+  # Fig. 1b
+  snapshot: {c: 7.6, lz: 0.1225, f: 15.0}

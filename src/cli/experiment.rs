@@ -1,0 +1,225 @@
+//! The experiment commands: `pdlab run`, `status`, `verify`, `gc`,
+//! `archive`. Each loads the plan, works on `results/cache` and prints what
+//! it did; the work itself is in `pdlab::experiment`.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+use anyhow::{bail, Context};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use pdlab::experiment::cache::Store;
+use pdlab::experiment::plan::{load, Plan};
+use pdlab::experiment::runner::{self, Progress, RunOptions};
+use pdlab::experiment::stages::Versions;
+use pdlab::experiment::{archive, maintenance, status};
+
+/// Where the cache and published results live.
+#[derive(Args, Clone)]
+pub struct Dirs {
+    /// Results root: `<results>/<name>/` and `<results>/cache/`.
+    #[arg(long, default_value = "results")]
+    pub results: PathBuf,
+    /// Figures root: `<figures>/<name>/`.
+    #[arg(long, default_value = "figures")]
+    pub figures: PathBuf,
+}
+
+impl Dirs {
+    fn store(&self) -> Store {
+        Store::new(self.results.join("cache"))
+    }
+}
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// Experiment file (see experiments/quick.yaml).
+    pub experiment: PathBuf,
+    /// Worker threads (each DEM run uses one).
+    #[arg(short, long, default_value_t = default_jobs())]
+    pub jobs: usize,
+    /// Print the plan (what is cached, what must run and why) and stop.
+    #[arg(long)]
+    pub dry_run: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+fn default_jobs() -> usize {
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+}
+
+#[derive(Args)]
+pub struct StatusArgs {
+    pub experiment: PathBuf,
+    /// Threads the estimate assumes.
+    #[arg(short, long, default_value_t = default_jobs())]
+    pub jobs: usize,
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+#[derive(Args)]
+pub struct VerifyArgs {
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+#[derive(Args)]
+pub struct GcArgs {
+    /// The experiments whose entries to keep.
+    #[arg(required = true)]
+    pub experiments: Vec<PathBuf>,
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+#[derive(Args)]
+pub struct ArchiveArgs {
+    /// Experiment file (omit with --check).
+    pub experiment: Option<PathBuf>,
+    /// Output bundle (.tar).
+    #[arg(short, long)]
+    pub out: Option<PathBuf>,
+    /// Verify a bundle instead of writing one.
+    #[arg(long, value_name = "FILE")]
+    pub check: Option<PathBuf>,
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+fn plan(path: &Path) -> anyhow::Result<Plan> {
+    if !path.exists() {
+        bail!("experiment file {} does not exist; the experiments are in experiments/ (for example experiments/quick.yaml)", path.display());
+    }
+    Ok(load(path)?)
+}
+
+struct Bar(ProgressBar);
+
+impl Progress for Bar {
+    fn start(&self, total: u64, runs: usize) {
+        self.0.set_length(total.max(1));
+        self.0.set_message(format!("{runs} DEM runs"));
+    }
+    fn advance(&self, steps: u64) {
+        self.0.inc(steps);
+    }
+    fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
+    println!("experiment {}: {} points, {} curves", plan.name, plan.points.len(), plan.curves.len());
+    println!("{:8} {:>7} {:>7}  why", "stage", "cached", "to run");
+    for st in &s.stages {
+        let why: Vec<String> = st.reasons.iter().map(|(r, n)| format!("{n} × {r}")).collect();
+        println!("{:8} {:>7} {:>7}  {}", st.stage, st.cached, st.to_run, why.join("; "));
+    }
+    let calib = if s.calibrated_on > 0 {
+        format!("median {:.2} µs/step over {} cached runs", s.s_per_step * 1e6, s.calibrated_on)
+    } else {
+        format!("{:.1} µs/step assumed: no cached runs to calibrate on", s.s_per_step * 1e6)
+    };
+    let cs = s.core_seconds();
+    println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));
+}
+
+/// Seconds as s, min, h or days.
+fn human(s: f64) -> String {
+    match s {
+        s if s < 120.0 => format!("{s:.0} s"),
+        s if s < 7200.0 => format!("{:.1} min", s / 60.0),
+        s if s < 172_800.0 => format!("{:.1} h", s / 3600.0),
+        s => format!("{:.1} days", s / 86400.0),
+    }
+}
+
+pub fn run(a: RunArgs) -> anyhow::Result<()> {
+    let plan = plan(&a.experiment)?;
+    let store = a.dirs.store();
+    let versions = Versions::default();
+    let st = status::status(&plan, &store, &versions, &a.dirs.results);
+    print_status(&plan, &st, a.jobs);
+    if a.dry_run {
+        return Ok(());
+    }
+    let cancel = Arc::new(AtomicBool::new(false));
+    let c = cancel.clone();
+    ctrlc::set_handler(move || {
+        if c.swap(true, Ordering::SeqCst) {
+            eprintln!("\nsecond interrupt: exiting now (finished entries are safe)");
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: stopping the runs in flight; finished entries are kept (Ctrl-C again to exit at once)");
+    })
+    .context("cannot install the Ctrl-C handler")?;
+    let pb = if a.quiet || std::env::var_os("CI").is_some() { ProgressBar::hidden() } else { ProgressBar::new(1) };
+    pb.set_style(ProgressStyle::with_template("{msg:14} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}").unwrap().progress_chars("=> "));
+    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(Bar(pb)), results: a.dirs.results.clone() };
+    let t = std::time::Instant::now();
+    let report = runner::run(&plan, &store, &opts).with_context(|| format!("running {}", a.experiment.display()))?;
+    for w in &report.warnings {
+        eprintln!("warning: {w}");
+    }
+    for c in &report.corrupt {
+        eprintln!("corrupted cache entry recomputed: {c}");
+    }
+    let stages = ["deposit", "dem", "steady", "fit"];
+    let summary: Vec<String> = stages.iter().map(|s| format!("{s} {} run / {} cached", report.ran(s), report.reused.get(*s).copied().unwrap_or(0))).collect();
+    println!("{} in {:.1} s", summary.join(", "), t.elapsed().as_secs_f64());
+    if report.cancelled {
+        println!("interrupted: the finished entries are cached; run the same command to continue");
+        std::process::exit(130);
+    }
+    if let Some(p) = &report.published {
+        println!("published {}: {}", p.dir.display(), p.files.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", "));
+    }
+    Ok(())
+}
+
+pub fn status(a: StatusArgs) -> anyhow::Result<()> {
+    let plan = plan(&a.experiment)?;
+    let st = status::status(&plan, &a.dirs.store(), &Versions::default(), &a.dirs.results);
+    print_status(&plan, &st, a.jobs);
+    Ok(())
+}
+
+pub fn verify(a: VerifyArgs) -> anyhow::Result<()> {
+    let v = maintenance::verify(&a.dirs.store())?;
+    for c in &v.corrupt {
+        println!("corrupted (removed; the next run recomputes it): {c}");
+    }
+    println!("{} entries verified, {} corrupted", v.ok, v.corrupt.len());
+    if !v.corrupt.is_empty() {
+        std::process::exit(2);
+    }
+    Ok(())
+}
+
+pub fn gc(a: GcArgs) -> anyhow::Result<()> {
+    let plans = a.experiments.iter().map(|p| plan(p)).collect::<anyhow::Result<Vec<_>>>()?;
+    let (files, bytes) = maintenance::gc(&plans, &a.dirs.store(), &Versions::default());
+    println!("removed {} files ({:.1} MB) that no listed experiment uses", files.len(), bytes as f64 / 1e6);
+    Ok(())
+}
+
+pub fn archive(a: ArchiveArgs) -> anyhow::Result<()> {
+    if let Some(f) = &a.check {
+        let n = archive::check(f)?;
+        println!("{}: ok, {n} members match BLAKE3SUMS", f.display());
+        return Ok(());
+    }
+    let Some(exp) = &a.experiment else { bail!("give an experiment file to archive, or --check FILE to verify a bundle") };
+    let plan = plan(exp)?;
+    let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}-archive.tar", plan.name)));
+    let n = archive::archive(&plan, &a.dirs.results, &a.dirs.figures, &out)?;
+    println!("wrote {} ({n} members)", out.display());
+    Ok(())
+}

@@ -1,0 +1,76 @@
+//! The keys of a plan against a store, as far as they can be known without
+//! computing: a stage's key needs the content hashes of its inputs, so the
+//! keys downstream of a missing entry are unknown. Shared by
+//! [`super::runner`] (progress totals), [`super::status`] and `gc`.
+
+use super::cache::Store;
+use super::canon::Hash;
+use super::plan::Plan;
+use super::stages::{key, DemInput, DepositInput, FitInput, SteadyInput, Versions};
+use crate::analysis::Numerator;
+
+/// Both numerators are fitted and published.
+pub const NUMERATORS: [Numerator; 2] = [Numerator::Effective, Numerator::Primary];
+
+/// One fit of the plan: a curve and a numerator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitKey {
+    pub curve: usize,
+    pub numerator: Numerator,
+    pub key: Option<Hash>,
+}
+
+/// Keys per point (deposit, dem, steady) and per fit; `None` where an input
+/// is not cached yet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanKeys {
+    pub deposit: Vec<Hash>,
+    pub dem: Vec<Option<Hash>>,
+    pub steady: Vec<Option<Hash>>,
+    pub fits: Vec<FitKey>,
+}
+
+/// Curves that can be fitted: a base-driven model and at least 3 points.
+pub fn fittable(plan: &Plan, curve: usize) -> bool {
+    let c = &plan.curves[curve];
+    c.model.is_some() && c.points.len() >= 3
+}
+
+pub fn steady_input(plan: &Plan, i: usize) -> SteadyInput {
+    let p = &plan.points[i];
+    SteadyInput { f: p.f, duration: p.scene.run.duration, options: plan.steady }
+}
+
+pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitInput> {
+    plan.curves[curve].model.map(|m| FitInput::new(m, numerator, plan.max_iters))
+}
+
+/// The keys knowable from the store's metadata (files are not verified).
+pub fn plan_keys(plan: &Plan, store: &Store, v: &Versions) -> PlanKeys {
+    let content = |stage: &str, k: &Hash| store.meta(stage, k).map(|m| m.content_hash);
+    let deposit: Vec<Hash> = plan.points.iter().map(|p| key(v, "deposit", &DepositInput::of(&p.scene), &[])).collect();
+    let dem: Vec<Option<Hash>> = plan
+        .points
+        .iter()
+        .zip(&deposit)
+        .map(|(p, dk)| content("deposit", dk).map(|h| key(v, "dem", &DemInput::of(&p.scene), &[&h])))
+        .collect();
+    let steady: Vec<Option<Hash>> = (0..plan.points.len())
+        .map(|i| {
+            let series = dem[i].as_ref().and_then(|k| store.meta("dem", k)).and_then(|m| super::stages::series_hash(&m));
+            series.map(|h| key(v, "steady", &steady_input(plan, i), &[&h]))
+        })
+        .collect();
+    let mut fits = Vec::new();
+    for ci in (0..plan.curves.len()).filter(|&c| fittable(plan, c)) {
+        for numerator in NUMERATORS {
+            let hashes: Option<Vec<Hash>> = plan.curves[ci].points.iter().map(|&i| steady[i].as_ref().and_then(|k| content("steady", k))).collect();
+            let k = hashes.map(|h| {
+                let refs: Vec<&str> = h.iter().map(String::as_str).collect();
+                key(v, "fit", &fit_input(plan, ci, numerator).expect("fittable"), &refs)
+            });
+            fits.push(FitKey { curve: ci, numerator, key: k });
+        }
+    }
+    PlanKeys { deposit, dem, steady, fits }
+}

@@ -1,0 +1,185 @@
+//! The published results of an experiment, `results/<name>/`:
+//! - `frf.parquet`: one row per point (the `frf` table plus `curve`, the
+//!   curve's sweep coordinates, and `seed`);
+//! - `fits.parquet`: one row per curve and numerator (plus `curve`);
+//! - `timeseries.parquet`: the recorded tails of `publish.timeseries`
+//!   (the time-series columns plus `c`, `lz`, `f`);
+//! - `snapshot.parquet`: the final particles of `publish.snapshot`;
+//! - `manifest.json`: the code version, stage versions, the resolved plan,
+//!   every entry's key and content hash, and each table's blake3.
+//!
+//! Everything here is a deterministic function of the plan and the cache
+//! (no clock, host or path), so `-j 1` and `-j 2` publish identical bytes.
+
+use std::path::{Path, PathBuf};
+
+use polars::prelude::*;
+use serde::Serialize;
+
+use super::cache::{write_atomic, Store};
+use super::canon::{hash_bytes, Hash};
+use super::keys::plan_keys;
+use super::plan::Plan;
+use super::runner::Fits;
+use super::stages::Versions;
+use crate::analysis::SteadyPoint;
+use crate::io;
+use crate::io::analysis::{fits_frame, frf_frame, FitRow, FrfRow};
+
+/// What was published: the directory and each file with its blake3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Published {
+    pub dir: PathBuf,
+    pub files: Vec<(String, Hash)>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum PublishError {
+    #[error("table: {0}")]
+    Table(#[from] PolarsError),
+    #[error("{path}: {error}")]
+    Io { path: PathBuf, error: std::io::Error },
+    #[error("the cached {stage} entry {key} is missing; run the experiment again")]
+    Missing { stage: String, key: String },
+}
+
+#[derive(Serialize)]
+struct PointRecord<'a> {
+    label: &'a str,
+    coords: serde_json::Value,
+    keys: [&'a str; 3],
+    content: [String; 3],
+}
+
+#[derive(Serialize)]
+struct FitRecord<'a> {
+    curve: &'a str,
+    numerator: &'a str,
+    key: &'a str,
+    content: String,
+}
+
+#[derive(Serialize)]
+struct Manifest<'a> {
+    name: &'a str,
+    description: &'a str,
+    code_version: &'a str,
+    experiment_blake3: Hash,
+    stage_order: [&'a str; 4],
+    versions: &'a Versions,
+    resolved: serde_json::Value,
+    points: Vec<PointRecord<'a>>,
+    fits: Vec<FitRecord<'a>>,
+    tables: Vec<(String, Hash)>,
+}
+
+fn with_str(mut df: DataFrame, name: &str, v: Vec<String>) -> PolarsResult<DataFrame> {
+    df.with_column(Column::new(name.into(), v))?;
+    Ok(df)
+}
+
+fn tagged(df: DataFrame, c: f64, lz: f64, f: f64) -> PolarsResult<DataFrame> {
+    let n = df.height();
+    let mut df = df;
+    for (name, v) in [("c", c), ("lz", lz), ("f", f)] {
+        df.with_column(Column::new(name.into(), vec![v; n]))?;
+    }
+    Ok(df)
+}
+
+fn dem_file(store: &Store, key: &str, suffix: &str) -> Result<Vec<u8>, PublishError> {
+    let e = store.load("dem", key).map_err(|_| PublishError::Missing { stage: "dem".into(), key: key.into() })?;
+    let i = e.meta.files.iter().position(|f| f.0 == suffix).ok_or_else(|| PublishError::Missing { stage: "dem".into(), key: format!("{key} ({suffix})") })?;
+    Ok(e.files[i].clone())
+}
+
+pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> Result<Published, PublishError> {
+    let dir = root.join(&plan.name);
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    // frf
+    let rows: Vec<FrfRow> = plan
+        .points
+        .iter()
+        .zip(steady)
+        .map(|(p, (_, sp))| FrfRow { c: p.scene.params.sdof.c, lz: p.scene.params.geom.lz, point: *sp })
+        .collect();
+    let mut frf = frf_frame(&rows)?;
+    frf = with_str(frf, "curve", plan.points.iter().map(|p| plan.curves[p.curve].label.clone()).collect())?;
+    frf.with_column(Column::new("seed".into(), plan.points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;
+    files.push(("frf.parquet".into(), io::parquet_bytes(&mut frf)?));
+    // fits
+    let fit_rows: Vec<FitRow> = fits
+        .iter()
+        .map(|(&(ci, num), r)| FitRow { c: plan.curves[ci].c, lz: plan.curves[ci].lz, numerator: num.into(), fit: r.clone() })
+        .collect();
+    let mut ft = with_str(fits_frame(&fit_rows)?, "curve", fits.keys().map(|&(ci, _)| plan.curves[ci].label.clone()).collect())?;
+    files.push(("fits.parquet".into(), io::parquet_bytes(&mut ft)?));
+    // time series and snapshot
+    let keys = plan_keys(plan, store, versions);
+    let dem_key = |i: usize| keys.dem[i].clone().ok_or_else(|| PublishError::Missing { stage: "dem".into(), key: plan.points[i].label.clone() });
+    if !plan.timeseries.is_empty() {
+        let mut all: Option<DataFrame> = None;
+        for &i in &plan.timeseries {
+            let p = &plan.points[i];
+            let df = tagged(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p.scene.params.sdof.c, p.scene.params.geom.lz, p.f)?;
+            all = Some(match all {
+                None => df,
+                Some(mut a) => {
+                    a.vstack_mut(&df)?;
+                    a
+                }
+            });
+        }
+        let mut df = all.expect("at least one series");
+        files.push(("timeseries.parquet".into(), io::parquet_bytes(&mut df)?));
+    }
+    if let Some(i) = plan.snapshot {
+        let p = &plan.points[i];
+        let mut df = tagged(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "snapshot.parquet")?)?, p.scene.params.sdof.c, p.scene.params.geom.lz, p.f)?;
+        files.push(("snapshot.parquet".into(), io::parquet_bytes(&mut df)?));
+    }
+    // manifest
+    let content = |stage: &str, k: &Option<Hash>| k.as_ref().and_then(|k| store.meta(stage, k)).map(|m| m.content_hash).unwrap_or_default();
+    let points = plan
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| PointRecord {
+            label: &p.label,
+            coords: serde_json::Value::Object(p.coords.iter().map(|(k, v)| (k.clone(), serde_json::to_value(v).expect("a value"))).collect()),
+            keys: [keys.deposit[i].as_str(), keys.dem[i].as_deref().unwrap_or(""), keys.steady[i].as_deref().unwrap_or("")],
+            content: [content("deposit", &Some(keys.deposit[i].clone())), content("dem", &keys.dem[i]), content("steady", &keys.steady[i])],
+        })
+        .collect();
+    let fit_records = keys
+        .fits
+        .iter()
+        .map(|f| FitRecord { curve: &plan.curves[f.curve].label, numerator: f.numerator.name(), key: f.key.as_deref().unwrap_or(""), content: content("fit", &f.key) })
+        .collect();
+    let tables: Vec<(String, Hash)> = files.iter().map(|(n, b)| (n.clone(), hash_bytes(b))).collect();
+    let resolved = serde_json::json!({
+        "axes": plan.axes,
+        "record": plan.record,
+        "analysis": {"steady": plan.steady, "numerator": plan.numerator, "max_iters": plan.max_iters},
+        "figures": plan.figures,
+        "base_point": {"params": plan.points.first().map(|p| &p.scene.params), "run": plan.points.first().map(|p| p.scene.run), "deposition": plan.points.first().map(|p| p.scene.deposition)},
+    });
+    let manifest = Manifest {
+        name: &plan.name,
+        description: &plan.description,
+        code_version: crate::CODE_VERSION,
+        experiment_blake3: hash_bytes(plan.source.as_bytes()),
+        stage_order: ["deposit", "dem", "steady", "fit"],
+        versions,
+        resolved,
+        points,
+        fits: fit_records,
+        tables: tables.clone(),
+    };
+    files.push(("manifest.json".into(), serde_json::to_vec_pretty(&manifest).expect("manifest serialises")));
+    for (name, bytes) in &files {
+        let path = dir.join(name);
+        write_atomic(&path, bytes).map_err(|e| PublishError::Io { path, error: e })?;
+    }
+    Ok(Published { dir, files: files.iter().map(|(n, b)| (n.clone(), hash_bytes(b))).collect() })
+}

@@ -1,0 +1,315 @@
+//! Executes a [`Plan`]: for every stage, the entries whose keys are not in
+//! the [`Store`] are computed (rayon over independent entries, `jobs`
+//! threads) and stored as soon as each finishes, so a kill or Ctrl-C loses
+//! at most the runs in flight. Cached entries are reused; a corrupted one is
+//! reported and recomputed. The results go to [`super::publish`].
+
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+
+use rayon::prelude::*;
+
+use super::cache::{CacheError, Lookup, Store};
+use super::canon::Hash;
+use super::keys::{fit_input, fittable, steady_input, NUMERATORS};
+use super::plan::Plan;
+use super::publish::{publish, Published};
+use super::stages::{self, key, DemInput, DepositInput, Output, StageError, Versions};
+use crate::analysis::{FitResult, Numerator, SteadyPoint};
+use crate::dem::deposit::Bed;
+
+/// Progress of the DEM runs, in steps (the CLI draws it as a bar).
+pub trait Progress: Send + Sync {
+    fn start(&self, total_steps: u64, runs: usize);
+    fn advance(&self, steps: u64);
+    fn finish(&self);
+}
+
+/// No progress display.
+pub struct Silent;
+impl Progress for Silent {
+    fn start(&self, _: u64, _: usize) {}
+    fn advance(&self, _: u64) {}
+    fn finish(&self) {}
+}
+
+pub struct RunOptions {
+    /// Worker threads (each DEM run is single-threaded).
+    pub jobs: usize,
+    pub versions: Versions,
+    /// Set it (Ctrl-C) to stop: runs in flight stop at their next 1% mark,
+    /// finished entries are kept, nothing is published.
+    pub cancel: Arc<AtomicBool>,
+    pub progress: Arc<dyn Progress>,
+    /// Where `<name>/` is published (default `results`).
+    pub results: std::path::PathBuf,
+}
+
+/// A stage entry that was computed.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Executed {
+    pub stage: String,
+    pub label: String,
+    pub key: Hash,
+}
+
+#[derive(Debug, Default)]
+pub struct Report {
+    /// Computed entries, sorted.
+    pub executed: Vec<Executed>,
+    /// Reused entries per stage.
+    pub reused: BTreeMap<String, usize>,
+    /// Corrupted entries found (and recomputed).
+    pub corrupt: Vec<String>,
+    pub cancelled: bool,
+    pub warnings: Vec<String>,
+    pub published: Option<Published>,
+}
+
+impl Report {
+    /// How many entries of `stage` were computed.
+    pub fn ran(&self, stage: &str) -> usize {
+        self.executed.iter().filter(|e| e.stage == stage).count()
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Stage(#[from] StageError),
+    #[error(transparent)]
+    Cache(#[from] CacheError),
+    #[error("{n} points failed; the first: {first}")]
+    Several { n: usize, first: Box<StageError> },
+    #[error("cannot read the cached {stage} entry {key}: {error}")]
+    Entry { stage: String, key: String, error: polars::error::PolarsError },
+    #[error("cannot publish the results: {0}")]
+    Publish(String),
+    #[error("cannot start {jobs} worker threads: {error}")]
+    Pool { jobs: usize, error: rayon::ThreadPoolBuildError },
+}
+
+struct Ctx<'a> {
+    store: &'a Store,
+    opts: &'a RunOptions,
+    log: Mutex<Report>,
+}
+
+enum Got {
+    Data(Hash, Vec<Vec<u8>>),
+    Missing,
+}
+
+impl Ctx<'_> {
+    fn get(&self, stage: &str, key: &str) -> Got {
+        match self.store.load(stage, key) {
+            Ok(e) => Got::Data(e.meta.content_hash, e.files),
+            Err(Lookup::Missing) => Got::Missing,
+            Err(Lookup::Corrupt(why)) => {
+                self.log.lock().unwrap().corrupt.push(format!("{stage}/{key}: {why}"));
+                self.store.remove(stage, key);
+                Got::Missing
+            }
+        }
+    }
+
+    fn reused(&self, stage: &str) {
+        *self.log.lock().unwrap().reused.entry(stage.into()).or_default() += 1;
+    }
+
+    fn put(&self, stage: &str, key: &str, label: &str, input: &impl serde::Serialize, out: Output, wall: f64) -> Result<(Hash, Vec<Vec<u8>>), RunError> {
+        let version = self.opts.versions.chain(stage).last().expect("a stage").1;
+        let meta = self.store.store(stage, key, version, super::canon::value(input), &out.files, wall, out.work)?;
+        self.log.lock().unwrap().executed.push(Executed { stage: stage.into(), label: label.into(), key: key.into() });
+        Ok((meta.content_hash, out.files.into_iter().map(|(_, b)| b).collect()))
+    }
+
+    fn cancelled(&self) -> bool {
+        self.opts.cancel.load(Ordering::Relaxed)
+    }
+}
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t = std::time::Instant::now();
+    let r = f();
+    (r, t.elapsed().as_secs_f64())
+}
+
+/// Deposits: one per distinct input.
+fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunError> {
+    let v = &cx.opts.versions;
+    let mut unique: BTreeMap<Hash, (DepositInput, String, f64)> = BTreeMap::new();
+    for p in &plan.points {
+        let input = DepositInput::of(&p.scene);
+        let k = key(v, "deposit", &input, &[]);
+        unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.radius));
+    }
+    let done: Vec<Result<(Hash, (Hash, Bed)), RunError>> = unique
+        .par_iter()
+        .map(|(k, (input, label, radius))| {
+            let (hash, files) = match cx.get("deposit", k) {
+                Got::Data(h, f) => {
+                    cx.reused("deposit");
+                    (h, f)
+                }
+                Got::Missing => {
+                    let (out, wall) = timed(|| stages::run_deposit(input, label));
+                    cx.put("deposit", k, label, input, out?, wall)?
+                }
+            };
+            let bed = stages::read_bed(&files, *radius).map_err(|e| RunError::Entry { stage: "deposit".into(), key: k.clone(), error: e })?;
+            Ok((k.clone(), (hash, bed)))
+        })
+        .collect();
+    done.into_iter().collect()
+}
+
+enum PointResult {
+    Done(Hash, SteadyPoint),
+    Cancelled,
+}
+
+/// One point: its DEM run (if missing or needed) and its steady analysis.
+fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) -> Result<PointResult, RunError> {
+    let v = &cx.opts.versions;
+    let p = &plan.points[i];
+    let (bed_hash, bed) = &beds[&key(v, "deposit", &DepositInput::of(&p.scene), &[])];
+    let dem_input = DemInput::of(&p.scene);
+    let dem_key = key(v, "dem", &dem_input, &[bed_hash]);
+    let sin = steady_input(plan, i);
+    // fast path: the run's metadata and its steady entry are cached
+    if let Some(series) = cx.store.meta("dem", &dem_key).and_then(|m| stages::series_hash(&m)) {
+        let sk = key(v, "steady", &sin, &[&series]);
+        if let Got::Data(h, files) = cx.get("steady", &sk) {
+            let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk.clone(), error: e })?;
+            cx.reused("dem");
+            cx.reused("steady");
+            return Ok(PointResult::Done(h, sp));
+        }
+    }
+    let (_, dem_files) = match cx.get("dem", &dem_key) {
+        Got::Data(h, f) => {
+            cx.reused("dem");
+            (h, f)
+        }
+        Got::Missing => {
+            if cx.cancelled() {
+                return Ok(PointResult::Cancelled);
+            }
+            let steps = dem_input.steps();
+            let mut last = 0u64;
+            let progress = |frac: f64| {
+                let now = (frac * steps as f64) as u64;
+                cx.opts.progress.advance(now.saturating_sub(last));
+                last = now;
+            };
+            let (res, wall) = timed(|| stages::run_dem(&dem_input, &bed.positions, &p.label, progress, &cx.opts.cancel));
+            let out = match res {
+                Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(PointResult::Cancelled),
+                r => r?.0,
+            };
+            cx.put("dem", &dem_key, &p.label, &dem_input, out, wall)?
+        }
+    };
+    let sk = key(v, "steady", &sin, &[&super::canon::hash_bytes(&dem_files[0])]);
+    let (h, files) = match cx.get("steady", &sk) {
+        Got::Data(h, f) => {
+            cx.reused("steady");
+            (h, f)
+        }
+        Got::Missing => {
+            let (res, wall) = timed(|| stages::run_steady(&sin, &dem_files[0], &p.label));
+            cx.put("steady", &sk, &p.label, &sin, res?.0, wall)?
+        }
+    };
+    let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk, error: e })?;
+    Ok(PointResult::Done(h, sp))
+}
+
+/// The fitted curves: (curve, numerator) → result.
+pub type Fits = BTreeMap<(usize, &'static str), FitResult>;
+
+fn fits(cx: &Ctx, plan: &Plan, steady: &[(Hash, SteadyPoint)]) -> Result<Fits, RunError> {
+    let v = &cx.opts.versions;
+    let jobs: Vec<(usize, Numerator)> =
+        (0..plan.curves.len()).filter(|&c| fittable(plan, c)).flat_map(|c| NUMERATORS.iter().map(move |&n| (c, n))).collect();
+    let done: Vec<Result<((usize, &'static str), FitResult), RunError>> = jobs
+        .par_iter()
+        .map(|&(ci, numerator)| {
+            let curve = &plan.curves[ci];
+            let input = fit_input(plan, ci, numerator).expect("fittable");
+            let hashes: Vec<&str> = curve.points.iter().map(|&i| steady[i].0.as_str()).collect();
+            let k = key(v, "fit", &input, &hashes);
+            let label = format!("{} ({})", curve.label, numerator.name());
+            let files = match cx.get("fit", &k) {
+                Got::Data(_, f) => {
+                    cx.reused("fit");
+                    f
+                }
+                Got::Missing => {
+                    let pts: Vec<SteadyPoint> = curve.points.iter().map(|&i| steady[i].1).collect();
+                    let (res, wall) = timed(|| stages::run_fit(&input, &pts, &label));
+                    cx.put("fit", &k, &label, &input, res?.0, wall)?.1
+                }
+            };
+            let r = stages::read_fit(&files).map_err(|e| RunError::Entry { stage: "fit".into(), key: k, error: e })?;
+            Ok(((ci, numerator.name()), r))
+        })
+        .collect();
+    done.into_iter().collect()
+}
+
+/// Runs every missing stage of `plan` and publishes the results.
+pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().map_err(|e| RunError::Pool { jobs: opts.jobs, error: e })?;
+    pool.install(|| run_in_pool(plan, store, opts))
+}
+
+fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
+    let cx = Ctx { store, opts, log: Mutex::new(Report::default()) };
+    for (ci, c) in plan.curves.iter().enumerate() {
+        if c.model.is_none() {
+            cx.log.lock().unwrap().warnings.push(format!("{}: no base motion (shaker), so no FRF fit", c.label));
+        } else if !fittable(plan, ci) {
+            cx.log.lock().unwrap().warnings.push(format!("{}: {} frequencies; a fit needs at least 3, so none is made", c.label, c.points.len()));
+        }
+    }
+    let beds = deposits(&cx, plan)?;
+    // progress total: the DEM runs not in the cache
+    let keys = super::keys::plan_keys(plan, store, &opts.versions);
+    let missing: Vec<usize> = (0..plan.points.len()).filter(|&i| keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
+    let total: u64 = missing.iter().map(|&i| DemInput::of(&plan.points[i].scene).steps()).sum();
+    opts.progress.start(total, missing.len());
+    let results: Vec<Result<PointResult, RunError>> = (0..plan.points.len()).into_par_iter().map(|i| point(&cx, plan, i, &beds)).collect();
+    opts.progress.finish();
+    let mut steady = Vec::with_capacity(results.len());
+    let mut errors = Vec::new();
+    let mut cancelled = false;
+    for r in results {
+        match r {
+            Ok(PointResult::Done(h, p)) => steady.push((h, p)),
+            Ok(PointResult::Cancelled) => cancelled = true,
+            Err(e) => errors.push(e),
+        }
+    }
+    let mut report = cx.log.into_inner().unwrap();
+    report.executed.sort();
+    if !errors.is_empty() {
+        let n = errors.len();
+        return Err(match errors.into_iter().next().expect("one error") {
+            RunError::Stage(s) if n > 1 => RunError::Several { n, first: Box::new(s) },
+            e => e,
+        });
+    }
+    if cancelled {
+        report.cancelled = true;
+        return Ok(report);
+    }
+    let cx = Ctx { store, opts, log: Mutex::new(report) };
+    let fitted = fits(&cx, plan, &steady)?;
+    let mut report = cx.log.into_inner().unwrap();
+    report.executed.sort();
+    report.published = Some(publish(plan, store, &opts.versions, &opts.results, &steady, &fitted).map_err(|e| RunError::Publish(e.to_string()))?);
+    Ok(report)
+}

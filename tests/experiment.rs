@@ -1,0 +1,333 @@
+//! The experiment runner: what reruns after which change (from the log of
+//! executed stages), determinism across thread counts, crash and
+//! concurrency safety of the cache, and clear errors for bad experiments.
+//! All on `tests/fixtures/tiny.yaml` (45 soft spheres, 0.5 s runs).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::atomic::AtomicBool;
+use std::sync::{Arc, OnceLock};
+
+use pdlab::experiment::cache::Store;
+use pdlab::experiment::plan::{from_text, Plan};
+use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
+use pdlab::experiment::stages::Versions;
+use pdlab::experiment::{archive, maintenance, status};
+
+const TINY: &str = include_str!("fixtures/tiny.yaml");
+const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
+
+fn tmp(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pdlab-exp-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn plan(text: &str) -> Plan {
+    from_text(text, "tiny.yaml").unwrap()
+}
+
+fn run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Report {
+    let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results") };
+    run(&plan(text), &Store::new(root.join("results/cache")), &opts).unwrap()
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let t = to.join(e.file_name());
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &t);
+        } else {
+            std::fs::copy(e.path(), t).unwrap();
+        }
+    }
+}
+
+/// A root holding a finished run of the tiny experiment (computed once).
+fn seeded(tag: &str) -> PathBuf {
+    static TEMPLATE: OnceLock<PathBuf> = OnceLock::new();
+    let t = TEMPLATE.get_or_init(|| {
+        let d = tmp("template");
+        let r = run_in(&d, TINY, Versions::default(), 2);
+        assert_eq!((r.ran("deposit"), r.ran("dem"), r.ran("steady"), r.ran("fit")), (1, 8, 8, 4), "{r:?}");
+        d
+    });
+    let d = tmp(tag);
+    copy_dir(t, &d);
+    d
+}
+
+fn counts(r: &Report) -> (usize, usize, usize, usize) {
+    (r.ran("deposit"), r.ran("dem"), r.ran("steady"), r.ran("fit"))
+}
+
+#[test]
+fn a_rerun_and_a_reformatted_reordered_yaml_run_nothing() {
+    let d = seeded("reformat");
+    let before = std::fs::read(d.join("results/tiny/frf.parquet")).unwrap();
+    assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+    let reformatted = r#"
+# the same experiment: keys reordered, flow and block style swapped, values reordered, comments
+publish:
+  snapshot: {f: 10, lz: 0.04, c: 7.6}
+  timeseries:
+    - {lz: 0.03, f: 14, c: 7.6}
+analysis: {window: {fraction: 0.5}}
+record:
+  fraction: 0.50
+sweep:
+  drive.f: [18.0, 6, 14.0, 10]   # out of order
+  box.lz: [0.04, 0.03]
+scene:
+  deposition: {seed: 3}
+  output: {sample_rate: 2000.0}
+  time: {duration: 0.5, dt: 5e-7}
+  material: {gamma_s: 693, gamma_n: 231, young: 2.03e9}
+  particles:
+    n: 45
+name: tiny
+"#;
+    assert_eq!(counts(&run_in(&d, reformatted, Versions::default(), 2)), (0, 0, 0, 0));
+    assert_eq!(std::fs::read(d.join("results/tiny/frf.parquet")).unwrap(), before, "the published table is the same");
+}
+
+#[test]
+fn adding_one_lz_runs_only_that_lz() {
+    let d = seeded("add-lz");
+    let r = run_in(&d, &TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 4, 4, 2), "{:?}", r.executed);
+    assert!(r.executed.iter().all(|e| e.label.contains("box.lz=0.05")), "{:?}", r.executed);
+}
+
+#[test]
+fn changing_an_analysis_option_runs_no_dem_stage() {
+    let d = seeded("analysis");
+    let r = run_in(&d, &TINY.replace("window: {fraction: 0.5}", "window: {fraction: 0.4}"), Versions::default(), 2);
+    let (dep, dem, steady, _) = counts(&r);
+    assert_eq!((dep, dem, steady), (0, 0, 8), "{:?}", r.executed);
+}
+
+#[test]
+fn changing_the_frequency_list_reuses_the_depositions() {
+    let d = seeded("freq");
+    let r = run_in(&d, &TINY.replace("drive.f: [6.0, 10.0, 14.0, 18.0]", "drive.f: [6.0, 10.0, 14.0, 18.0, 22.0]"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 2, 2, 4), "{:?}", r.executed);
+}
+
+#[test]
+fn bumping_the_dem_version_reruns_dem_and_what_follows() {
+    let d = seeded("version");
+    let r = run_in(&d, TINY, Versions { dem: 2, ..Versions::default() }, 2);
+    assert_eq!(counts(&r), (0, 8, 8, 4));
+    let st = status::status(&plan(TINY), &Store::new(d.join("results/cache")), &Versions { dem: 3, ..Versions::default() }, &d.join("results"));
+    let dem = &st.stages[1];
+    assert_eq!(dem.to_run, 8);
+    assert!(dem.reasons.keys().any(|r| r.contains("dem version 2 → 3")), "{:?}", dem.reasons);
+}
+
+#[test]
+fn a_rerun_with_bit_identical_output_does_not_rerun_what_follows() {
+    // Tracking orientations changes the DEM key but no bit of the time series
+    // (issue 2's test): the DEM runs again, the analysis does not.
+    let d = seeded("identical");
+    let r = run_in(&d, &TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000, orientations: true}"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 8, 0, 0), "{:?}", r.executed);
+}
+
+#[test]
+fn one_and_two_threads_publish_identical_bytes() {
+    let a = tmp("j1");
+    let b = seeded("j2");
+    run_in(&a, TINY, Versions::default(), 1);
+    for f in ["frf.parquet", "fits.parquet", "timeseries.parquet", "snapshot.parquet", "manifest.json"] {
+        let x = std::fs::read(a.join("results/tiny").join(f)).unwrap();
+        let y = std::fs::read(b.join("results/tiny").join(f)).unwrap();
+        assert!(x == y, "{f} differs between -j 1 and -j 2");
+    }
+}
+
+fn dem_series_files(root: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root.join("results/cache/dem"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.to_string_lossy().ends_with(".series.parquet"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn a_corrupted_entry_is_reported_and_recomputed() {
+    let d = seeded("corrupt");
+    let f = &dem_series_files(&d)[0];
+    let mut bytes = std::fs::read(f).unwrap();
+    let n = bytes.len();
+    bytes[n / 2] ^= 0xff;
+    std::fs::write(f, bytes).unwrap();
+    let store = Store::new(d.join("results/cache"));
+    let v = maintenance::verify(&store).unwrap();
+    assert_eq!(v.corrupt.len(), 1, "{v:?}");
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    // the run is recomputed, bit-identical, so its analysis is not
+    assert_eq!(counts(&r), (0, 1, 0, 0));
+    assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
+}
+
+fn write(d: &Path, name: &str, text: &str) -> PathBuf {
+    let p = d.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn pdlab(d: &Path, args: &[&str]) -> Command {
+    let mut c = Command::new(BIN);
+    c.args(args).args(["--results", d.join("results").to_str().unwrap()]).env("CI", "1");
+    c
+}
+
+fn wait_for_dem_entries(d: &Path, n: usize, child: &mut std::process::Child) {
+    let dir = d.join("results/cache/dem");
+    for _ in 0..3000 {
+        let k = std::fs::read_dir(&dir).map(|r| r.flatten().filter(|e| e.file_name().to_string_lossy().ends_with(".meta.json")).count()).unwrap_or(0);
+        if k >= n {
+            return;
+        }
+        assert!(child.try_wait().unwrap().is_none(), "the run finished before it could be interrupted");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    panic!("no DEM entries appeared");
+}
+
+#[test]
+fn kill_9_mid_sweep_leaves_no_corrupt_entry_and_the_rerun_computes_only_the_rest() {
+    let d = tmp("kill");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let mut child = pdlab(&d, &["run", exp.to_str().unwrap(), "-j", "2"]).stdout(std::process::Stdio::null()).spawn().unwrap();
+    wait_for_dem_entries(&d, 2, &mut child);
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let store = Store::new(d.join("results/cache"));
+    let v = maintenance::verify(&store).unwrap();
+    assert!(v.corrupt.is_empty(), "{v:?}");
+    let done = v.ok - 1; // minus the deposition
+    assert!(done >= 2 && done < 8 + 8, "{v:?}");
+    let cached_dem = store.entries().unwrap().iter().filter(|(s, _)| s == "dem").count();
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    assert_eq!(r.ran("deposit"), 0);
+    assert_eq!(r.ran("dem"), 8 - cached_dem, "{:?}", r.executed);
+}
+
+#[test]
+fn ctrl_c_finishes_cleanly_and_keeps_finished_runs() {
+    let d = tmp("sigint");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let mut child = pdlab(&d, &["run", exp.to_str().unwrap(), "-j", "1"]).stdout(std::process::Stdio::null()).spawn().unwrap();
+    wait_for_dem_entries(&d, 1, &mut child);
+    Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let code = child.wait().unwrap().code();
+    assert_eq!(code, Some(130));
+    let store = Store::new(d.join("results/cache"));
+    assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
+    assert!(!d.join("results/tiny/manifest.json").exists(), "an interrupted run publishes nothing");
+    let cached_dem = store.entries().unwrap().iter().filter(|(s, _)| s == "dem").count();
+    assert!(cached_dem >= 1 && cached_dem < 8);
+    assert_eq!(run_in(&d, TINY, Versions::default(), 2).ran("dem"), 8 - cached_dem);
+}
+
+#[test]
+fn two_processes_on_one_cache_do_not_corrupt_each_other() {
+    let d = tmp("two");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let spawn = || pdlab(&d, &["run", exp.to_str().unwrap(), "-j", "1"]).stdout(std::process::Stdio::null()).spawn().unwrap();
+    let (mut a, mut b) = (spawn(), spawn());
+    assert!(a.wait().unwrap().success() && b.wait().unwrap().success());
+    let store = Store::new(d.join("results/cache"));
+    let v = maintenance::verify(&store).unwrap();
+    assert!(v.corrupt.is_empty() && v.ok == 1 + 8 + 8 + 4, "{v:?}");
+    assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+}
+
+#[test]
+fn gc_keeps_what_listed_experiments_use() {
+    let d = seeded("gc");
+    let bigger = TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]");
+    run_in(&d, &bigger, Versions::default(), 2);
+    let store = Store::new(d.join("results/cache"));
+    std::fs::write(d.join("results/cache/dem/.stray.tmp"), b"half").unwrap();
+    let (removed, _) = maintenance::gc(&[plan(TINY)], &store, &Versions::default());
+    // 4 DEM runs (meta, series, summary), 4 steady and 2 fits (meta + table), the stray file
+    assert_eq!(removed.len(), 4 * 3 + 4 * 2 + 2 * 2 + 1, "{removed:?}");
+    assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+}
+
+#[test]
+fn an_archive_is_self_describing_and_checked() {
+    let d = seeded("archive");
+    let out = d.join("tiny.tar");
+    let n = archive::archive(&plan(TINY), &d.join("results"), &d.join("figures"), &out).unwrap();
+    assert_eq!(archive::check(&out).unwrap() + 1, n);
+    // tamper with one byte of a member
+    let mut bytes = std::fs::read(&out).unwrap();
+    let pos = bytes.windows(8).position(|w| w == b"\"points\"").unwrap();
+    bytes[pos + 1] = b'P';
+    let bad = d.join("bad.tar");
+    std::fs::write(&bad, bytes).unwrap();
+    let e = archive::check(&bad).unwrap_err().to_string();
+    assert!(e.contains("manifest.json: hash mismatch"), "{e}");
+}
+
+#[test]
+fn bad_experiments_get_clear_errors() {
+    let err = |t: &str| from_text(t, "e.yaml").unwrap_err().to_string();
+    let e = err("sweep:\n  box.lzz: [0.1]\n");
+    assert!(e.contains("box.lzz") && e.contains("did you mean `lz`") && e.contains("line 2"), "{e}");
+    let e = err("sweep:\n  box.lz: []\n");
+    assert!(e.contains("empty sweep") && e.contains("line 2"), "{e}");
+    let e = err("sweep:\n  drive.f: {from: 1, to: 5, stp: 1}\n");
+    assert!(e.contains("did you mean `step`"), "{e}");
+    let e = err("name: x\nanalysis: {numerator: effectiv}\n");
+    assert!(e.contains("did you mean `effective`") && e.contains("line 2"), "{e}");
+    let e = err("scene: {box: {lz: 0.1}\n");
+    assert!(e.contains("line"), "{e}");
+    let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
+    assert!(e.contains("appears twice"), "{e}");
+    let e = err("figures: [fig7]\n");
+    assert!(e.contains("known figures"), "{e}");
+    let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && msg.contains("does not exist") && msg.contains("experiments/"), "{msg}");
+}
+
+#[test]
+fn status_says_why_entries_must_run() {
+    let d = seeded("status");
+    let store = Store::new(d.join("results/cache"));
+    let v = Versions::default();
+    let st = status::status(&plan(&TINY.replace("dt: 5.0e-7", "dt: 4.0e-7")), &store, &v, &d.join("results"));
+    assert!(st.stages[0].reasons.keys().any(|r| r.contains("params.dt: 5e-7 → 4e-7")), "{:?}", st.stages[0].reasons);
+    let st = status::status(&plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]")), &store, &v, &d.join("results"));
+    assert_eq!((st.stages[1].cached, st.stages[1].to_run), (8, 4));
+    assert_eq!(st.stages[1].reasons.get("new point"), Some(&4));
+    assert!(st.calibrated_on == 8 && st.core_seconds() > 0.0);
+}
+
+#[test]
+fn the_paper_experiment_declares_the_whole_study() {
+    let p = pdlab::experiment::plan::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/paper.yaml"))).unwrap();
+    let lz: Vec<f64> = p.curves.iter().filter(|c| c.c == 7.6).map(|c| c.lz).collect();
+    for need in [0.042, 0.057, 0.087, 0.1095, 0.1225, 0.147, 0.222, 0.372] {
+        assert!(lz.contains(&need), "{need} missing");
+    }
+    assert_eq!(p.curves.len(), 2 * lz.len());
+    let f: Vec<f64> = p.curves[0].points.iter().map(|&i| p.points[i].f).collect();
+    assert_eq!(f.len(), 60);
+    assert_eq!((f[0], f[59]), (0.5, 30.0));
+    assert_eq!(p.timeseries.len(), 7);
+    // a range is clean decimals
+    let q = from_text("sweep:\n  drive.f: {from: 0.1, to: 0.3, step: 0.1}\n", "e.yaml").unwrap();
+    let f: Vec<f64> = q.points.iter().map(|p| p.f).collect();
+    assert_eq!(f, vec![0.1, 0.2, 0.3]);
+}
