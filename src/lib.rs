@@ -15,6 +15,7 @@ pub mod analysis;
 pub mod bench;
 pub mod dem;
 pub mod experiment;
+pub mod figures;
 pub mod io;
 pub mod suggest;
 pub mod validation;

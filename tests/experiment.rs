@@ -29,7 +29,7 @@ fn plan(text: &str) -> Plan {
 }
 
 fn run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Report {
-    let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results") };
+    let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
     run(&plan(text), &Store::new(root.join("results/cache")), &opts).unwrap()
 }
 

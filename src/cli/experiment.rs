@@ -162,7 +162,7 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     .context("cannot install the Ctrl-C handler")?;
     let pb = if a.quiet || std::env::var_os("CI").is_some() { ProgressBar::hidden() } else { ProgressBar::new(1) };
     pb.set_style(ProgressStyle::with_template("{msg:14} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}").unwrap().progress_chars("=> "));
-    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(Bar(pb)), results: a.dirs.results.clone() };
+    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(Bar(pb)), results: a.dirs.results.clone(), figures: Some(a.dirs.figures.clone()) };
     let t = std::time::Instant::now();
     let report = runner::run(&plan, &store, &opts).with_context(|| format!("running {}", a.experiment.display()))?;
     for w in &report.warnings {
@@ -180,6 +180,8 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     }
     if let Some(p) = &report.published {
         println!("published {}: {}", p.dir.display(), p.files.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", "));
+        let fig = a.dirs.figures.join(&plan.name);
+        println!("figures {}: {}", fig.display(), if report.drew_figures { "drawn" } else { "up to date" });
     }
     Ok(())
 }

@@ -12,6 +12,7 @@ pub mod archive;
 pub mod cache;
 pub mod canon;
 pub mod config;
+pub mod figures_stage;
 pub mod keys;
 pub mod maintenance;
 pub mod plan;

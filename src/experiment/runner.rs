@@ -44,6 +44,8 @@ pub struct RunOptions {
     pub progress: Arc<dyn Progress>,
     /// Where `<name>/` is published (default `results`).
     pub results: std::path::PathBuf,
+    /// Where the figures go, `<figures>/<name>/`; `None`: draw none.
+    pub figures: Option<std::path::PathBuf>,
 }
 
 /// A stage entry that was computed.
@@ -65,6 +67,8 @@ pub struct Report {
     pub cancelled: bool,
     pub warnings: Vec<String>,
     pub published: Option<Published>,
+    /// The figures were drawn (false: up to date, or not asked for).
+    pub drew_figures: bool,
 }
 
 impl Report {
@@ -86,6 +90,8 @@ pub enum RunError {
     Entry { stage: String, key: String, error: polars::error::PolarsError },
     #[error("cannot publish the results: {0}")]
     Publish(String),
+    #[error(transparent)]
+    Figure(#[from] crate::figures::FigureError),
     #[error("cannot start {jobs} worker threads: {error}")]
     Pool { jobs: usize, error: rayon::ThreadPoolBuildError },
 }
@@ -310,6 +316,10 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     let fitted = fits(&cx, plan, &steady)?;
     let mut report = cx.log.into_inner().unwrap();
     report.executed.sort();
-    report.published = Some(publish(plan, store, &opts.versions, &opts.results, &steady, &fitted).map_err(|e| RunError::Publish(e.to_string()))?);
+    let published = publish(plan, store, &opts.versions, &opts.results, &steady, &fitted).map_err(|e| RunError::Publish(e.to_string()))?;
+    if let Some(root) = &opts.figures {
+        report.drew_figures = super::figures_stage::figures(plan, &published, root)?;
+    }
+    report.published = Some(published);
     Ok(report)
 }

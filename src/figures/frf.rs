@@ -1,0 +1,276 @@
+//! FRF figures (paper §4–5): Fig. 2 (the FRF at three box heights with the
+//! fitted Eq. 5), Fig. 3 (the same FRFs with the empty box and the added-mass
+//! system) and the frequency-by-frequency M_eff(ω), C_eff(ω) beside the fits.
+
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::data::FigureData;
+use super::style::{self, render, DrawResult, Figure, BLUE_, GREEN_, RED_};
+use super::FigureError;
+use crate::analysis::Numerator;
+
+/// The box heights of Fig. 2 and 3 and the dashpot they use.
+pub const FIG2_LZ: [f64; 3] = [0.057, 0.1225, 0.372];
+pub const FIG2_C: f64 = 7.6;
+
+#[derive(Clone, Copy)]
+enum Marker {
+    Square,
+    Circle,
+    Diamond,
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// Filled markers at `pts` with a legend entry.
+fn markers<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, m: Marker, pts: &[(f64, f64)], c: RGBColor, label: String) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let s = style::MARK as i32;
+    let d = s + 2;
+    match m {
+        Marker::Square => {
+            chart
+                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], c.filled())))?
+                .label(label)
+                .legend(move |(x, y)| Rectangle::new([(x + 12 - s, y - s), (x + 12 + s, y + s)], c.filled()));
+        }
+        Marker::Circle => {
+            chart
+                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, c.filled())))?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 12, y), s, c.filled()));
+        }
+        Marker::Diamond => {
+            chart
+                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], c.filled())))?
+                .label(label)
+                .legend(move |(x, y)| Polygon::new(vec![(x + 12, y - d), (x + 12 + d, y), (x + 12, y + d), (x + 12 - d, y)], c.filled()));
+        }
+    }
+    Ok(())
+}
+
+fn missing(figure: &str, what: String) -> FigureError {
+    FigureError::MissingData { figure: figure.into(), what, fix: "add it to the experiment's sweep".into() }
+}
+
+fn fine_grid(lo: f64, hi: f64) -> Vec<f64> {
+    (0..=600).map(|i| lo + (hi - lo) * i as f64 / 600.0).collect()
+}
+
+struct FrfFigure<'a> {
+    d: &'a FigureData,
+    /// (Lz, marker, colour)
+    curves: Vec<(f64, Marker, RGBColor)>,
+    with_references: bool,
+    caption: &'static str,
+}
+
+impl Figure for FrfFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let d = self.d;
+        let k = &d.consts;
+        let pts: Vec<_> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        let fmax = pts.iter().map(|r| r.point.f).fold(0.0, f64::max).max(20.0);
+        let fmin = pts.iter().map(|r| r.point.f).fold(f64::INFINITY, f64::min).min(fmax / 2.0);
+        let fs = fine_grid(fmin.max(0.1), fmax);
+        let empty = k.model(FIG2_C, Numerator::Primary);
+        let mut ys: Vec<f64> = pts.iter().map(|r| r.point.x).collect();
+        let data_top = ys.iter().cloned().fold(0.0, f64::max);
+        if !self.with_references {
+            // the fitted peaks, up to 1.6 times the data's top
+            let model = k.model(FIG2_C, d.numerator);
+            for &(lz, _, _) in &self.curves {
+                if let Some(fit) = d.fit(FIG2_C, lz) {
+                    let peak = fs.iter().map(|&f| model.amplitude(2.0 * std::f64::consts::PI * f, fit.fit.m_eff, fit.fit.c_eff)).fold(0.0, f64::max);
+                    ys.push(peak.min(1.6 * data_top));
+                }
+            }
+        }
+        if self.with_references {
+            // the references can peak far above the data; show them up to twice its top
+            let top = ys.iter().cloned().fold(0.0, f64::max) * 2.0;
+            ys.push(fs.iter().map(|&f| empty.amplitude(2.0 * std::f64::consts::PI * f, k.m, FIG2_C)).fold(0.0, f64::max).min(top));
+        }
+        let yr = 0.0..style::range(ys, 0.08).end;
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.caption, (style::FAMILY, style::CAPTION))
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(fmin..fmax, yr.clone())?;
+        chart
+            .configure_mesh()
+            .x_desc("drive frequency f (Hz)")
+            .y_desc("response amplitude X (m)")
+            .label_style((style::FAMILY, style::TICK))
+            .axis_desc_style((style::FAMILY, style::LABEL))
+            .y_label_formatter(&|v| format!("{v:.3}"))
+            .draw()?;
+        let clip = |v: f64| v.min(yr.end);
+        if self.with_references {
+            let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+            chart
+                .draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m, FIG2_C)))), BLACK.stroke_width(style::LINE)))?
+                .label("no particles (M, C)")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(style::LINE)));
+            chart
+                .draw_series(DashedLineSeries::new(
+                    fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m + k.mp, FIG2_C)))),
+                    8,
+                    5,
+                    BLACK.stroke_width(style::LINE),
+                ))?
+                .label("added mass (M + m_p, C)")
+                .legend(|(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (9, 0)], BLACK.stroke_width(style::LINE))
+                        + PathElement::new(vec![(15, 0), (24, 0)], BLACK.stroke_width(style::LINE))
+                });
+        }
+        for &(lz, m, c) in &self.curves {
+            let pts = d.curve(FIG2_C, lz);
+            let label = format!("Lz = {lz} m");
+            let xy: Vec<(f64, f64)> = pts.iter().map(|r| (r.point.f, r.point.x)).collect();
+            markers(&mut chart, m, &xy, c, label)?;
+            if !self.with_references {
+                if let Some(fit) = d.fit(FIG2_C, lz) {
+                    let model = k.model(FIG2_C, d.numerator);
+                    let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+                    chart.draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(model.amplitude(w(f), fit.fit.m_eff, fit.fit.c_eff)))), c.stroke_width(style::LINE)))?;
+                }
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font((style::FAMILY, style::TICK))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+fn check(d: &FigureData, figure: &str) -> Result<(), FigureError> {
+    for lz in FIG2_LZ {
+        if d.curve(FIG2_C, lz).is_empty() {
+            return Err(missing(figure, format!("the FRF at C = {FIG2_C}, Lz = {lz} m")));
+        }
+    }
+    Ok(())
+}
+
+/// Fig. 2: the FRF at Lz = 0.057, 0.1225 and 0.372 m (C = 7.6) with the fits.
+pub fn fig2(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    check(d, "fig2")?;
+    let f = FrfFigure {
+        d,
+        curves: vec![(0.057, Marker::Square, GREEN_), (0.1225, Marker::Circle, BLUE_), (0.372, Marker::Diamond, RED_)],
+        with_references: false,
+        caption: "FRF with particle damper and Eq. 5 fits (C = 7.6 N s/m)",
+    };
+    render(out, "fig2", (900, 650), &f)
+}
+
+/// Fig. 3: the same FRFs with the empty box and the added-mass system.
+pub fn fig3(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    check(d, "fig3")?;
+    let f = FrfFigure {
+        d,
+        curves: vec![(0.057, Marker::Square, RED_), (0.1225, Marker::Circle, GREEN_), (0.372, Marker::Diamond, BLUE_)],
+        with_references: true,
+        caption: "FRF against the empty box and the added mass (C = 7.6 N s/m)",
+    };
+    render(out, "fig3", (900, 650), &f)
+}
+
+struct AddedMass<'a> {
+    d: &'a FigureData,
+}
+
+impl Figure for AddedMass<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let d = self.d;
+        let (m, mp) = (d.consts.m, d.consts.mp);
+        let panels = root.split_evenly((2, 1));
+        let curves = [(0.057, Marker::Square, GREEN_), (0.1225, Marker::Circle, BLUE_), (0.372, Marker::Diamond, RED_)];
+        let pts: Vec<_> = curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        let fr = style::range(pts.iter().map(|r| r.point.f), 0.04);
+        for (pi, area) in panels.iter().enumerate() {
+            let value = |r: &crate::io::analysis::FrfRow| if pi == 0 { m + r.point.m_add } else { (FIG2_C + r.point.c_add) / FIG2_C };
+            let fitted = |f: &crate::io::analysis::FitRow| if pi == 0 { f.fit.m_eff } else { f.fit.c_eff / FIG2_C };
+            let mut ys: Vec<f64> = pts.iter().map(|r| value(r)).collect();
+            ys.extend(curves.iter().filter_map(|&(lz, _, _)| d.fit(FIG2_C, lz)).map(fitted));
+            if pi == 0 {
+                ys.extend([m, m + mp]);
+            }
+            let yr = style::range(ys, 0.08);
+            let (cap, ydesc) = if pi == 0 {
+                ("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = 7.6 N s/m", "effective mass (kg)")
+            } else {
+                ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)", "effective damping / C")
+            };
+            let mut chart = ChartBuilder::on(area)
+                .caption(cap, (style::FAMILY, style::LABEL))
+                .margin(14)
+                .x_label_area_size(45)
+                .y_label_area_size(75)
+                .build_cartesian_2d(fr.clone(), yr)?;
+            chart
+                .configure_mesh()
+                .x_desc("drive frequency f (Hz)")
+                .y_desc(ydesc)
+                .label_style((style::FAMILY, style::TICK))
+                .axis_desc_style((style::FAMILY, style::LABEL))
+                .draw()?;
+            if pi == 0 {
+                for (level, name) in [(m, "M"), (m + mp, "M + m_p")] {
+                    chart
+                        .draw_series(DashedLineSeries::new([(fr.start, level), (fr.end, level)], 6, 4, style::GREY.stroke_width(1)))?
+                        .label(name)
+                        .legend(|(x, y)| {
+                            EmptyElement::at((x, y))
+                                + PathElement::new(vec![(0, 0), (9, 0)], style::GREY.stroke_width(1))
+                                + PathElement::new(vec![(15, 0), (24, 0)], style::GREY.stroke_width(1))
+                        });
+                }
+            }
+            for &(lz, mk, c) in &curves {
+                let cp = d.curve(FIG2_C, lz);
+                let xy: Vec<(f64, f64)> = cp.iter().map(|r| (r.point.f, value(r))).collect();
+                markers(&mut chart, mk, &xy, c, format!("Lz = {lz} m"))?;
+                if let Some(f) = d.fit(FIG2_C, lz) {
+                    let v = fitted(f);
+                    chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
+                }
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font((style::FAMILY, style::TICK))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()?;
+        }
+        Ok(())
+    }
+}
+
+/// The frequency-by-frequency added mass and damping of the three Lz of
+/// Fig. 2, beside the fitted M_eff and C_eff.
+pub fn added_mass(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    check(d, "added-mass")?;
+    render(out, "added-mass", (900, 1000), &AddedMass { d })
+}

@@ -1,0 +1,156 @@
+//! Figures against the box height (paper §5): Fig. 4 (C_eff/C), Fig. 5
+//! (M_eff with the lines M and M + m_p), each for both dashpots with error
+//! bars of one asymptotic standard error; [`meff_panel`] also draws Fig. 6(h).
+
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::data::FigureData;
+use super::style::{self, render, DrawResult, Figure, BLUE_, GREEN_};
+use super::FigureError;
+
+/// Colours of the two dashpots (paper: blue 7.6, green 26.3).
+fn colour(i: usize) -> RGBColor {
+    [BLUE_, GREEN_, style::RED_][i % 3]
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Quantity {
+    DampingRatio,
+    Mass,
+}
+
+/// One panel of a quantity against Lz for every dashpot; `marks` are
+/// (Lz, letter) arrows of Fig. 6(h) on the first dashpot's curve.
+fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureData, q: Quantity, caption: &str, marks: &[(f64, String)]) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let (m, mp) = (d.consts.m, d.consts.mp);
+    let value = |c: f64, v: f64| if q == Quantity::DampingRatio { v / c } else { v };
+    let mut xs = Vec::new();
+    let mut ys = Vec::new();
+    for c in d.dashpots() {
+        for f in d.fits_of(c) {
+            xs.push(f.lz);
+            let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
+            ys.push(value(c, v - se.min(v.abs())));
+            ys.push(value(c, v + se.min(v.abs())));
+        }
+    }
+    if q == Quantity::Mass {
+        ys.extend([m, m + mp]);
+    }
+    let xr = style::range(xs, 0.05);
+    let yr = style::range(ys, 0.08);
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (style::FAMILY, style::LABEL))
+        .margin(14)
+        .x_label_area_size(48)
+        .y_label_area_size(75)
+        .build_cartesian_2d(xr.clone(), yr)?;
+    let ydesc = if q == Quantity::Mass { "effective mass M_eff (kg)" } else { "C_eff / C" };
+    chart
+        .configure_mesh()
+        .x_desc("box height Lz (m)")
+        .y_desc(ydesc)
+        .label_style((style::FAMILY, style::TICK))
+        .axis_desc_style((style::FAMILY, style::LABEL))
+        .draw()?;
+    if q == Quantity::Mass {
+        for (level, name) in [(m, "M"), (m + mp, "M + m_p")] {
+            chart
+                .draw_series(DashedLineSeries::new([(xr.start, level), (xr.end, level)], 6, 4, BLACK.stroke_width(1)))?
+                .label(name)
+                .legend(|(x, y)| {
+                    EmptyElement::at((x, y)) + PathElement::new(vec![(0, 0), (9, 0)], BLACK.stroke_width(1)) + PathElement::new(vec![(15, 0), (24, 0)], BLACK.stroke_width(1))
+                });
+        }
+    }
+    for (i, c) in d.dashpots().into_iter().enumerate() {
+        let fits = d.fits_of(c);
+        let col = colour(i);
+        let pts: Vec<(f64, f64, f64)> = fits
+            .iter()
+            .map(|f| {
+                let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
+                (f.lz, value(c, v), value(c, se))
+            })
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
+            .label(format!("C = {c} N s/m"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
+        chart.draw_series(pts.iter().map(|p| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
+        chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;
+        if i == 0 {
+            for (lz, letter) in marks {
+                if let Some(p) = pts.iter().find(|p| (p.0 - lz).abs() <= 5e-3 * lz) {
+                    let style_ = TextStyle::from((style::FAMILY, style::LABEL).into_font()).color(&style::RED_);
+                    chart.draw_series([
+                        (EmptyElement::at((p.0, p.1))
+                            + PathElement::new(vec![(0, -8), (0, -34)], style::RED_.stroke_width(2))
+                            + Polygon::new(vec![(-4, -12), (4, -12), (0, -6)], style::RED_.filled())
+                            + Text::new(letter.clone(), (-6, -56), style_)),
+                    ])?;
+                }
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((style::FAMILY, style::TICK))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+/// Fig. 6(h) and Fig. 5's panel: M_eff against Lz with marked heights.
+pub fn meff_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureData, caption: &str, marks: &[(f64, String)]) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    panel(area, d, Quantity::Mass, caption, marks)
+}
+
+struct LzFigure<'a> {
+    d: &'a FigureData,
+    q: Quantity,
+    caption: &'static str,
+}
+
+impl Figure for LzFigure<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        panel(root, self.d, self.q, self.caption, &[])
+    }
+}
+
+fn check(d: &FigureData, figure: &str) -> Result<(), FigureError> {
+    if d.fits.len() < 2 {
+        return Err(FigureError::MissingData {
+            figure: figure.into(),
+            what: "fits at two or more box heights".into(),
+            fix: "sweep box.lz over several values (and drive.f over at least 3 frequencies)".into(),
+        });
+    }
+    Ok(())
+}
+
+/// Fig. 4: C_eff/C against Lz for both C, with error bars.
+pub fn fig4(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    check(d, "fig4")?;
+    render(out, "fig4", (900, 650), &LzFigure { d, q: Quantity::DampingRatio, caption: "Effective damping relative to the primary dashpot" })
+}
+
+/// Fig. 5: M_eff against Lz for both C, with error bars and M, M + m_p.
+pub fn fig5(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    check(d, "fig5")?;
+    render(out, "fig5", (900, 650), &LzFigure { d, q: Quantity::Mass, caption: "Effective mass against box height" })
+}

@@ -1,0 +1,64 @@
+//! Fig. 1b: the particles in the box at the end of a run, seen from the
+//! front (x–z) and the side (y–z), each sphere to scale, shaded by height.
+
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::data::FigureData;
+use super::style::{self, render, DrawResult, Figure};
+use super::FigureError;
+
+struct Fig1b<'a> {
+    d: &'a FigureData,
+}
+
+impl Figure for Fig1b<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let p = self.d.snapshot.as_ref().expect("checked");
+        let k = &self.d.consts;
+        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m)", p.lz), (style::FAMILY, style::LABEL))?;
+        let views = root.split_evenly((1, 2));
+        for (vi, area) in views.iter().enumerate() {
+            let (hor, width, name) = if vi == 0 { (&p.x, k.lx, "x (m)") } else { (&p.y, k.ly, "y (m)") };
+            let mut c = ChartBuilder::on(area).margin(12).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(0.0..width, 0.0..p.lz)?;
+            c.configure_mesh()
+                .x_desc(name)
+                .y_desc("z above the floor (m)")
+                .disable_mesh()
+                .label_style((style::FAMILY, style::TICK))
+                .axis_desc_style((style::FAMILY, style::TICK))
+                .x_labels(3)
+                .draw()?;
+            let (w_px, _) = c.plotting_area().dim_in_pixel();
+            let r_px = ((k.radius / width) * w_px as f64).round().max(1.0) as i32;
+            // far spheres first so near ones are drawn over them
+            let depth = if vi == 0 { &p.y } else { &p.x };
+            let mut order: Vec<usize> = (0..hor.len()).collect();
+            order.sort_by(|&a, &b| depth[b].total_cmp(&depth[a]).then(a.cmp(&b)));
+            let zmax = p.z.iter().cloned().fold(1e-9, f64::max);
+            c.draw_series(order.iter().map(|&i| {
+                let h = (p.z[i] / zmax).clamp(0.0, 1.0);
+                let col = RGBColor((70.0 + 150.0 * h) as u8, (90.0 + 60.0 * h) as u8, (200.0 - 120.0 * h) as u8);
+                EmptyElement::at((hor[i], p.z[i])) + Circle::new((0, 0), r_px, col.filled()) + Circle::new((0, 0), r_px, BLACK.stroke_width(1))
+            }))?;
+            c.draw_series([Rectangle::new([(0.0, 0.0), (width, p.lz)], BLACK.stroke_width(3))])?;
+        }
+        Ok(())
+    }
+}
+
+/// Fig. 1b from the published snapshot.
+pub fn fig1b(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    let Some(p) = &d.snapshot else {
+        return Err(FigureError::MissingData { figure: "fig1b".into(), what: "a particle snapshot".into(), fix: "set publish.snapshot".into() });
+    };
+    // the image keeps the box's aspect ratio (two views side by side)
+    let h = 800u32;
+    let w = ((2.0 * d.consts.lx / p.lz * (h as f64 - 120.0)) as u32 + 300).clamp(500, 1600);
+    render(out, "fig1b", (w, h), &Fig1b { d })
+}

@@ -1,0 +1,92 @@
+//! The one style of every figure — the embedded font, colours, line widths,
+//! marker sizes — and [`render`], which draws one figure function into a PNG
+//! and an SVG of the same size.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::FigureError;
+
+/// DejaVu Sans (Bitstream Vera licence, see assets/fonts/DejaVu-LICENSE.txt).
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+
+/// The family name every text element uses.
+pub const FAMILY: &str = "sans-serif";
+
+/// Registers the embedded font (once per process).
+pub fn init() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        for style in [FontStyle::Normal, FontStyle::Bold, FontStyle::Italic, FontStyle::Oblique] {
+            plotters::style::register_font(FAMILY, style, FONT).unwrap_or_else(|_| panic!("the embedded font is a valid TrueType file"));
+        }
+    });
+}
+
+pub const CAPTION: u32 = 26;
+pub const LABEL: u32 = 20;
+pub const TICK: u32 = 16;
+pub const LINE: u32 = 2;
+pub const MARK: u32 = 5;
+
+pub const BLUE_: RGBColor = RGBColor(31, 119, 180);
+pub const GREEN_: RGBColor = RGBColor(44, 160, 44);
+pub const RED_: RGBColor = RGBColor(214, 39, 40);
+pub const GREY: RGBColor = RGBColor(110, 110, 110);
+pub const BED: RGBColor = RGBColor(255, 187, 120);
+
+/// The drawing signature of every figure.
+pub type DrawResult = Result<(), Box<dyn std::error::Error>>;
+
+/// A figure: one drawing for any backend.
+pub trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Draws `f` into `<out>/<stem>.png` and `<out>/<stem>.svg`, `size` pixels,
+/// each through a temporary file and a rename.
+pub fn render(out: &Path, stem: &str, size: (u32, u32), f: &impl Figure) -> Result<Vec<PathBuf>, FigureError> {
+    init();
+    std::fs::create_dir_all(out).map_err(|e| FigureError::Draw { figure: stem.into(), message: format!("{}: {e}", out.display()) })?;
+    let err = |e: Box<dyn std::error::Error>| FigureError::Draw { figure: stem.into(), message: e.to_string() };
+    let png = out.join(format!("{stem}.png"));
+    let svg = out.join(format!("{stem}.svg"));
+    let tmp_png = out.join(format!(".{stem}.{}.png", std::process::id()));
+    let tmp_svg = out.join(format!(".{stem}.{}.svg", std::process::id()));
+    {
+        let root = BitMapBackend::new(&tmp_png, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.into()))?;
+        f.draw(&root).map_err(err)?;
+        root.present().map_err(|e| err(e.into()))?;
+    }
+    {
+        let root = SVGBackend::new(&tmp_svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(e.into()))?;
+        f.draw(&root).map_err(err)?;
+        root.present().map_err(|e| err(e.into()))?;
+    }
+    for (t, p) in [(&tmp_png, &png), (&tmp_svg, &svg)] {
+        std::fs::rename(t, p).map_err(|e| FigureError::Draw { figure: stem.into(), message: format!("{}: {e}", p.display()) })?;
+    }
+    Ok(vec![png, svg])
+}
+
+/// A padded range over values (ignoring non-finite ones).
+pub fn range(values: impl IntoIterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.into_iter().filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return 0.0..1.0;
+    }
+    let span = if hi > lo { hi - lo } else { lo.abs().max(1e-12) };
+    (lo - pad * span)..(hi + pad * span)
+}
+
