@@ -2,11 +2,13 @@
 #   make test      the whole test suite, release mode (what CI runs)
 #   make bench     the speed benchmark of the paper's scene (one core)
 #   make validate  the physics validation at full resolution (several minutes)
-#   make figures   the paper's figures (not yet: issue 5)
+#   make figures   the whole study (experiments/paper.yaml at its default fidelity):
+#                  results/paper/ and figures/paper/; cached, so a rerun takes seconds
+#   make quick     a small preview study (experiments/quick.yaml): results/quick/, figures/quick/
 
 CARGO ?= cargo
 
-.PHONY: build test bench validate figures clean
+.PHONY: build test bench validate figures quick clean
 
 build:
 	$(CARGO) build --release
@@ -20,9 +22,11 @@ bench: build
 validate: build
 	./target/release/pdlab validate
 
-figures:
-	@echo "make figures: the experiment runner and figures are not built yet (issues 4 and 5)" >&2
-	@exit 1
+figures: build
+	./target/release/pdlab run experiments/paper.yaml
+
+quick: build
+	./target/release/pdlab run experiments/quick.yaml
 
 clean:
 	$(CARGO) clean

@@ -2,9 +2,10 @@
 # box heights of every figure and enough between them for smooth M_eff(Lz)
 # and C_eff(Lz) curves, 0.5–30 Hz in steps of 0.5 Hz, at the paper's
 # fidelity (Table 1: δt = 8.75e-8 s, 13.12 s per run, the final 10% analysed).
-# `pdlab status experiments/paper.yaml` estimates its cost; at this fidelity
-# it is far beyond one machine-day here, so `make figures` will use the
-# default fidelity chosen by the speed-against-error study (issue 6).
+# As written (`--fidelity as-written`) this is ~1100 core-hours here, so a
+# plain `pdlab run` (and `make figures`) uses the preset `fidelity.default`,
+# which publishes to results/paper/; any other preset publishes to
+# results/paper-<preset>/.
 name: paper
 description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
@@ -31,6 +32,7 @@ analysis:
   window: {fraction: 0.1, min_periods: 2}
   amplitude: first-harmonic
   numerator: effective
+figures: [fig1b, fig2, fig3, fig4, fig5, fig6, added-mass]
 publish:
   # Fig. 6 (a)–(g)
   timeseries:
@@ -43,3 +45,25 @@ publish:
     - {c: 7.6, lz: 0.372, f: 15.0}
   # Fig. 1b
   snapshot: {c: 7.6, lz: 0.1225, f: 15.0}
+fidelity:
+  default: provisional
+  presets:
+    provisional:
+      description: >
+        Until the speed-against-error study (issue 6) chooses the default:
+        grains 1000 times softer (E/1000, damping x 1000^(-3/5), the same binary
+        restitution), dt 15.8 times the paper's, 0.6 s runs analysed over
+        their last 30%, 10 box heights and 16 frequencies around the resonance
+        (8-25 Hz). Its error against paper fidelity is not measured yet.
+      scene:
+        material: {young: 2.03e8, gamma_n: 58.0, gamma_s: 174.0}
+        time: {dt: 1.38e-6, duration: 0.6}
+        checks: {max_overlap: 0.25}
+        deposition: {dt: null, fill_fraction: 0.3}
+        output: {sample_rate: 4000}
+      sweep:
+        box.lz: [0.042, 0.057, 0.072, 0.087, 0.1095, 0.1225, 0.147, 0.185, 0.222, 0.372]
+        drive.f: [8, 10, 11, 12, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 19, 22, 25]
+      record: {fraction: 0.3, min_periods: 2}
+      analysis:
+        window: {fraction: 0.3, min_periods: 2}

@@ -1,11 +1,12 @@
 # A small study of the paper's system that runs in minutes (`make quick`):
 # the paper's 250 spheres with a shortcut fidelity — grains 1000 times softer
 # (E/1000, γ_n and γ_s × 1000^(-3/5), which keeps every binary restitution),
-# so δt can be 1000^(2/5) = 15.8 times the paper's, and 0.5 s runs analysed
+# so δt can be 1000^(2/5) = 15.8 times the paper's, and 0.6 s runs analysed
 # over their last 30%. Impacts near resonance reach ~5 m/s, where these soft
 # grains overlap by ~15% of R, so the overlap guard is raised to 25%. Its
 # numbers are a preview; their error against paper fidelity is measured in
-# issue 6 (results/speed-vs-error/).
+# issue 6 (results/speed-vs-error/). Its runs are a subset of those of
+# experiments/paper.yaml at its default fidelity, so either reuses the other's.
 name: quick
 description: >
   Quick preview of Sánchez & Pugnaloni's study: both dashpots, four box
@@ -15,7 +16,7 @@ scene:
   material: {young: 2.03e8, poisson: 0.28, friction: 0.3, gamma_n: 58.0, gamma_s: 174.0}
   sdof: {m: 2.37, k: 21500}
   drive: {mode: coupled, u: 0.0045}
-  time: {dt: 1.38e-6, duration: 0.5}
+  time: {dt: 1.38e-6, duration: 0.6}
   deposition: {seed: 1, fill_fraction: 0.3}
   output: {sample_rate: 4000}
   checks: {max_overlap: 0.25}
@@ -26,6 +27,7 @@ sweep:
 record: {fraction: 0.3, min_periods: 2}
 analysis:
   window: {fraction: 0.3, min_periods: 2}
+figures: [fig1b, fig2, fig3, fig4, fig5, fig6, added-mass]
 publish:
   timeseries:
     - {c: 7.6, lz: 0.057, f: 14.5}

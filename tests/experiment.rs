@@ -184,7 +184,7 @@ fn write(d: &Path, name: &str, text: &str) -> PathBuf {
 
 fn pdlab(d: &Path, args: &[&str]) -> Command {
     let mut c = Command::new(BIN);
-    c.args(args).args(["--results", d.join("results").to_str().unwrap()]).env("CI", "1");
+    c.args(args).args(["--results", d.join("results").to_str().unwrap(), "--figures", d.join("figures").to_str().unwrap()]).env("CI", "1");
     c
 }
 
@@ -294,6 +294,8 @@ fn bad_experiments_get_clear_errors() {
     assert!(e.contains("line"), "{e}");
     let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
     assert!(e.contains("appears twice"), "{e}");
+    let e = pdlab::experiment::plan::resolve_at(pdlab::experiment::config::RawExperiment::parse("fidelity: {presets: {fast: {}}}\n", "e.yaml").unwrap(), "e.yaml", "", Some("fats")).unwrap_err().to_string();
+    assert!(e.contains("did you mean `fast`"), "{e}");
     let e = err("figures: [fig7]\n");
     assert!(e.contains("known figures"), "{e}");
     let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();
@@ -316,7 +318,14 @@ fn status_says_why_entries_must_run() {
 
 #[test]
 fn the_paper_experiment_declares_the_whole_study() {
-    let p = pdlab::experiment::plan::load(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/paper.yaml"))).unwrap();
+    let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/paper.yaml"));
+    // the default fidelity: a subset of the study, published as results/paper/
+    let d = pdlab::experiment::plan::load(path).unwrap();
+    assert_eq!((d.name.as_str(), d.fidelity.as_str()), ("paper", "provisional"));
+    // the study as written
+    let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
+    assert_eq!(p.name, "paper-as-written");
+    assert_eq!(p.points[0].scene.params.dt, 8.75e-8);
     let lz: Vec<f64> = p.curves.iter().filter(|c| c.c == 7.6).map(|c| c.lz).collect();
     for need in [0.042, 0.057, 0.087, 0.1095, 0.1225, 0.147, 0.222, 0.372] {
         assert!(lz.contains(&need), "{need} missing");
@@ -327,7 +336,23 @@ fn the_paper_experiment_declares_the_whole_study() {
     assert_eq!((f[0], f[59]), (0.5, 30.0));
     assert_eq!(p.timeseries.len(), 7);
     // a range is clean decimals
-    let q = from_text("sweep:\n  drive.f: {from: 0.1, to: 0.3, step: 0.1}\n", "e.yaml").unwrap();
+    let q = from_text("sweep:\n  drive.f: {from: 1.1, to: 1.3, step: 0.1}\n", "e.yaml").unwrap();
     let f: Vec<f64> = q.points.iter().map(|p| p.f).collect();
-    assert_eq!(f, vec![0.1, 0.2, 0.3]);
+    assert_eq!(f, vec![1.1, 1.2, 1.3]);
+}
+
+#[test]
+fn a_fidelity_preset_overlays_scene_sweep_and_windows() {
+    let text = format!(
+        "{TINY}fidelity:\n  presets:\n    fast:\n      scene: {{time: {{duration: 0.4}}}}\n      sweep: {{drive.f: [10.0, 14.0, 18.0]}}\n      record: {{fraction: 0.6}}\n"
+    );
+    let base = plan(&text);
+    assert_eq!((base.name.as_str(), base.fidelity.as_str(), base.points.len()), ("tiny", "as-written", 8));
+    let raw = pdlab::experiment::config::RawExperiment::parse(&text, "tiny.yaml").unwrap();
+    let fast = pdlab::experiment::plan::resolve_at(raw, "tiny.yaml", &text, Some("fast")).unwrap();
+    assert_eq!((fast.name.as_str(), fast.points.len()), ("tiny-fast", 6));
+    let p = &fast.points[0].scene;
+    assert_eq!(p.run.duration, 0.4);
+    assert_eq!(p.params.n, 45, "the overlay merges, it does not replace the scene");
+    assert_eq!(fast.record.fraction, 0.6);
 }

@@ -11,7 +11,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use pdlab::experiment::cache::Store;
-use pdlab::experiment::plan::{load, Plan};
+use pdlab::experiment::plan::{load_at, Plan};
 use pdlab::experiment::runner::{self, Progress, RunOptions};
 use pdlab::experiment::stages::Versions;
 use pdlab::experiment::{archive, maintenance, status};
@@ -43,6 +43,9 @@ pub struct RunArgs {
     /// Print the plan (what is cached, what must run and why) and stop.
     #[arg(long)]
     pub dry_run: bool,
+    /// The fidelity preset (default: the experiment's `fidelity.default`).
+    #[arg(long)]
+    pub fidelity: Option<String>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -57,6 +60,9 @@ fn default_jobs() -> usize {
 #[derive(Args)]
 pub struct StatusArgs {
     pub experiment: PathBuf,
+    /// The fidelity preset (default: the experiment's `fidelity.default`).
+    #[arg(long)]
+    pub fidelity: Option<String>,
     /// Threads the estimate assumes.
     #[arg(short, long, default_value_t = default_jobs())]
     pub jobs: usize,
@@ -94,10 +100,14 @@ pub struct ArchiveArgs {
 }
 
 fn plan(path: &Path) -> anyhow::Result<Plan> {
+    plan_at(path, None)
+}
+
+fn plan_at(path: &Path, fidelity: Option<&str>) -> anyhow::Result<Plan> {
     if !path.exists() {
         bail!("experiment file {} does not exist; the experiments are in experiments/ (for example experiments/quick.yaml)", path.display());
     }
-    Ok(load(path)?)
+    Ok(load_at(path, fidelity)?)
 }
 
 struct Bar(ProgressBar);
@@ -116,7 +126,7 @@ impl Progress for Bar {
 }
 
 fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
-    println!("experiment {}: {} points, {} curves", plan.name, plan.points.len(), plan.curves.len());
+    println!("experiment {} (fidelity {}): {} points, {} curves", plan.name, plan.fidelity, plan.points.len(), plan.curves.len());
     println!("{:8} {:>7} {:>7}  why", "stage", "cached", "to run");
     for st in &s.stages {
         let why: Vec<String> = st.reasons.iter().map(|(r, n)| format!("{n} × {r}")).collect();
@@ -142,7 +152,7 @@ fn human(s: f64) -> String {
 }
 
 pub fn run(a: RunArgs) -> anyhow::Result<()> {
-    let plan = plan(&a.experiment)?;
+    let plan = plan_at(&a.experiment, a.fidelity.as_deref())?;
     let store = a.dirs.store();
     let versions = Versions::default();
     let st = status::status(&plan, &store, &versions, &a.dirs.results);
@@ -187,7 +197,7 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
 }
 
 pub fn status(a: StatusArgs) -> anyhow::Result<()> {
-    let plan = plan(&a.experiment)?;
+    let plan = plan_at(&a.experiment, a.fidelity.as_deref())?;
     let st = status::status(&plan, &a.dirs.store(), &Versions::default(), &a.dirs.results);
     print_status(&plan, &st, a.jobs);
     Ok(())

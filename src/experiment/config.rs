@@ -27,7 +27,15 @@
 //!   recorded time series are published (the paper's Fig. 6);
 //!   `publish.snapshot` — one `{c, lz, f}` whose final particle state is
 //!   published (Fig. 1b).
-//! - `figures` — the figures to draw (issue 5); default all.
+//! - `figures` — the figures to draw (fig1b, fig2, fig3, fig4, fig5, fig6,
+//!   added-mass); default none. Each needs its data in the sweep (Fig. 2:
+//!   C = 7.6 and Lz = 0.057, 0.1225, 0.372 m), or the run stops with a message
+//!   that names what to add.
+//! - `fidelity.presets.<name>` — an overlay: `scene` (merged key by key into
+//!   the base scene), `sweep` (axes replaced), `record`, `analysis.window`;
+//!   `fidelity.default` — the preset used unless `--fidelity NAME` is given
+//!   (`as-written` is the file without overlay). A preset other than the
+//!   default publishes to `results/<name>-<preset>/`.
 
 use std::collections::BTreeMap;
 
@@ -61,6 +69,38 @@ pub struct RawExperiment {
     #[serde(default)]
     pub publish: RawPublish,
     pub figures: Option<Vec<String>>,
+    #[serde(default)]
+    pub fidelity: RawFidelity,
+}
+
+/// Named fidelity presets: overlays on the experiment (scene keys merged in,
+/// sweep axes and the record window replaced). `default` names the preset a
+/// plain `pdlab run` uses; the experiment as written is the preset `as-written`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFidelity {
+    pub default: Option<String>,
+    #[serde(default)]
+    pub presets: BTreeMap<String, RawPreset>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPreset {
+    pub description: Option<String>,
+    #[serde(default)]
+    pub scene: serde_yaml::Mapping,
+    #[serde(default)]
+    pub sweep: BTreeMap<String, serde_yaml::Value>,
+    pub record: Option<RawRecord>,
+    pub analysis: Option<RawWindowOnly>,
+}
+
+/// The analysis window of a preset (the only analysis key a preset sets).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawWindowOnly {
+    pub window: RawWindow,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

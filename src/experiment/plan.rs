@@ -127,6 +127,8 @@ pub struct Plan {
     /// The point whose snapshot is published.
     pub snapshot: Option<usize>,
     pub figures: Vec<String>,
+    /// The fidelity preset applied ("as-written" for none).
+    pub fidelity: String,
 }
 
 /// The figures a plan may ask for (drawn by issue 5's figures module).
@@ -282,11 +284,55 @@ fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
     std::cmp::Ordering::Equal
 }
 
-/// Resolves a parsed experiment. `file` names it in messages, `text` is its
-/// source (kept for the archive and used to locate keys).
+fn merge(base: &mut Mapping, over: &Mapping) {
+    for (k, v) in over {
+        match (base.get_mut(k), v) {
+            (Some(Value::Mapping(b)), Value::Mapping(o)) => merge(b, o),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+/// Applies the fidelity preset `choice` (or the file's default) to `raw`;
+/// returns the preset's name.
+fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> Result<String, ConfigError> {
+    let name = choice.map(str::to_string).or_else(|| raw.fidelity.default.clone()).unwrap_or_else(|| "as-written".into());
+    if name == "as-written" {
+        return Ok(name);
+    }
+    let Some(p) = raw.fidelity.presets.get(&name).cloned() else {
+        let known: Vec<&str> = raw.fidelity.presets.keys().map(String::as_str).chain(["as-written"]).collect();
+        let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+        return Err(ctx.err(&["fidelity"], "fidelity", &name, &format!("{hint}presets: {}", known.join(", "))));
+    };
+    merge(&mut raw.scene, &p.scene);
+    for (k, v) in p.sweep {
+        raw.sweep.insert(k, v);
+    }
+    if let Some(r) = p.record {
+        raw.record = r;
+    }
+    if let Some(a) = p.analysis {
+        raw.analysis.window = a.window;
+    }
+    Ok(name)
+}
+
+/// Resolves a parsed experiment at its default fidelity. `file` names it in
+/// messages, `text` is its source (kept for the archive and used to locate keys).
 pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, ConfigError> {
+    resolve_at(raw, file, text, None)
+}
+
+/// Resolves a parsed experiment at the fidelity preset `fidelity` (None: its default).
+pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Option<&str>) -> Result<Plan, ConfigError> {
     let ctx = Ctx { file, text };
-    let name = raw.name.clone().unwrap_or_else(|| Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "experiment".into()));
+    let fidelity = apply_fidelity(&ctx, &mut raw, fidelity)?;
+    let base_name = raw.name.clone().unwrap_or_else(|| Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "experiment".into()));
+    let is_default = Some(&fidelity) == raw.fidelity.default.as_ref() || (raw.fidelity.default.is_none() && fidelity == "as-written");
+    let name = if is_default { base_name } else { format!("{base_name}-{fidelity}") };
     if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
         return Err(ctx.err(&["name"], "name", &name, "use letters, digits, - and _ only (it names results/<name>/)"));
     }
@@ -378,7 +424,7 @@ pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, Confi
     if let Some(i) = snapshot {
         points[i].scene.run.snapshot = true;
     }
-    let figures = raw.figures.clone().unwrap_or_else(|| FIGURES.iter().map(|s| s.to_string()).collect());
+    let figures = raw.figures.clone().unwrap_or_default();
     for f in &figures {
         if !FIGURES.contains(&f.as_str()) {
             let hint = crate::suggest::nearest(f, FIGURES.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
@@ -400,14 +446,20 @@ pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, Confi
         timeseries,
         snapshot,
         figures,
+        fidelity,
     })
 }
 
-/// Reads, parses and resolves an experiment file.
+/// Reads, parses and resolves an experiment file at its default fidelity.
 pub fn load(path: &Path) -> Result<Plan, ConfigError> {
+    load_at(path, None)
+}
+
+/// Reads, parses and resolves an experiment file at a fidelity preset.
+pub fn load_at(path: &Path, fidelity: Option<&str>) -> Result<Plan, ConfigError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), error: e })?;
-    resolve(RawExperiment::parse(&text, &file)?, &file, &text)
+    resolve_at(RawExperiment::parse(&text, &file)?, &file, &text, fidelity)
 }
 
 /// Parses and resolves experiment text (tests and tools).

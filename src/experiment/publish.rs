@@ -63,6 +63,7 @@ struct FitRecord<'a> {
 struct Manifest<'a> {
     name: &'a str,
     description: &'a str,
+    fidelity: &'a str,
     code_version: &'a str,
     experiment_blake3: Hash,
     stage_order: [&'a str; 4],
@@ -167,6 +168,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     let manifest = Manifest {
         name: &plan.name,
         description: &plan.description,
+        fidelity: &plan.fidelity,
         code_version: crate::CODE_VERSION,
         experiment_blake3: hash_bytes(plan.source.as_bytes()),
         stage_order: ["deposit", "dem", "steady", "fit"],

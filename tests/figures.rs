@@ -1,0 +1,154 @@
+//! Each figure, on a small synthetic fixture, writes a PNG and an SVG of the
+//! expected size, and data is drawn: the plot holds saturated pixels (the
+//! series colours), which the white background, grey grid and black axes
+//! and text never are. A figure without its data is a clear error.
+
+use std::path::{Path, PathBuf};
+
+use pdlab::analysis::fit::FitResult;
+use pdlab::analysis::{Numerator, SteadyPoint};
+use pdlab::figures::data::{Constants, Particles, Series};
+use pdlab::figures::{self, FigureData, FigureError};
+use pdlab::io::analysis::{FitRow, FrfRow};
+
+fn fixture() -> FigureData {
+    let consts = Constants { m: 2.37, k: 21500.0, u: 0.0045, mp: 0.227, radius: 0.003, lx: 0.03675, ly: 0.03675 };
+    let mut frf = Vec::new();
+    let mut fits = Vec::new();
+    for c in [7.6, 26.3] {
+        for (i, lz) in [0.042, 0.057, 0.087, 0.1225, 0.372].into_iter().enumerate() {
+            let (me, ce) = (2.6 - 0.06 * i as f64, c * (1.5 + i as f64));
+            let model = consts.model(c, Numerator::Effective);
+            for k in 0..=20 {
+                let f = 10.0 + 0.5 * k as f64;
+                let x = model.amplitude(2.0 * std::f64::consts::PI * f, me, ce) * (1.0 + 0.03 * ((k * 7 % 5) as f64 - 2.0) / 2.0);
+                let point = SteadyPoint {
+                    f,
+                    x,
+                    x_pp: x * 1.05,
+                    x_h1: x,
+                    phase: 1.0,
+                    f_h1: 10.0,
+                    f_phase: 0.5,
+                    m_add: me - consts.m + 0.01 * (k as f64 - 10.0) / 10.0,
+                    c_add: ce - c,
+                    steady: true,
+                    spread: 0.01,
+                    n_periods: 10,
+                    window_s: 1.0,
+                    widened: false,
+                };
+                frf.push(FrfRow { c, lz, point });
+            }
+            let fit = FitResult {
+                m_eff: me,
+                m_eff_se: 0.01,
+                c_eff: ce,
+                c_eff_se: 0.05 * ce,
+                rms_residual: 1e-4,
+                n_points: 21,
+                iterations: 5,
+                termination: "Solver converged".into(),
+                converged: true,
+                start: (me, ce),
+            };
+            fits.push(FitRow { c, lz, numerator: "effective".into(), fit });
+        }
+    }
+    let mut series = Vec::new();
+    for (lz, f) in [(0.057, 14.5), (0.1225, 15.0)] {
+        let t: Vec<f64> = (0..600).map(|i| 1.0 + i as f64 / 2000.0).collect();
+        let w = 2.0 * std::f64::consts::PI * f;
+        series.push(Series {
+            c: 7.6,
+            lz,
+            f,
+            z: t.iter().map(|t| 0.02 * (w * t).cos()).collect(),
+            z_low: t.iter().map(|t| 0.003 + 0.01 * (1.0 + (w * t).sin())).collect(),
+            z_high: t.iter().map(|t| 0.03 + 0.01 * (1.0 + (w * t).sin())).collect(),
+            f_part: t.iter().map(|t| -2.2 + 100.0 * (w * t).sin().max(0.0).powi(8)).collect(),
+            t,
+        });
+    }
+    let n = 60;
+    let snapshot = Some(Particles {
+        lz: 0.1225,
+        x: (0..n).map(|i| 0.004 + 0.006 * (i % 5) as f64).collect(),
+        y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
+        z: (0..n).map(|i| 0.003 + 0.006 * (i / 25) as f64).collect(),
+    });
+    FigureData { consts, frf, fits, numerator: Numerator::Effective, series, snapshot }
+}
+
+fn out(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pdlab-fig-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Checks the PNG and SVG of `stem`: size, and saturated pixels inside.
+fn check(dir: &Path, stem: &str, size: (u32, u32)) {
+    let img = image::open(dir.join(format!("{stem}.png"))).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), size, "{stem}.png size");
+    let (w, h) = size;
+    let mut coloured = 0;
+    for y in h / 10..h * 9 / 10 {
+        for x in w / 10..w * 9 / 10 {
+            let p = img.get_pixel(x, y).0;
+            let (hi, lo) = (p.iter().max().unwrap(), p.iter().min().unwrap());
+            if hi - lo > 60 {
+                coloured += 1;
+            }
+        }
+    }
+    assert!(coloured > 200, "{stem}: only {coloured} data pixels in the plot area");
+    let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains(&format!("width=\"{w}\"")) && svg.contains(&format!("height=\"{h}\"")), "{stem}.svg header");
+    assert!(svg.contains("<text") && (svg.contains("<polyline") || svg.contains("<path") || svg.contains("<circle")), "{stem}.svg has no drawing");
+}
+
+#[test]
+fn every_figure_writes_png_and_svg_with_data() {
+    let d = fixture();
+    let dir = out("all");
+    for (name, stem, size) in [
+        ("fig2", "fig2", (900, 650)),
+        ("fig3", "fig3", (900, 650)),
+        ("fig4", "fig4", (900, 650)),
+        ("fig5", "fig5", (900, 650)),
+        ("added-mass", "added-mass", (900, 1000)),
+        ("fig6", "fig6", (1400, 1000)),
+    ] {
+        let files = figures::draw(&[name.to_string()], &d, &dir).unwrap();
+        assert_eq!(files.len(), 2);
+        check(&dir, stem, size);
+    }
+    let files = figures::draw(&["fig1b".to_string()], &d, &dir).unwrap();
+    let img = image::open(&files[0]).unwrap();
+    check(&dir, "fig1b", (img.width(), img.height()));
+    assert_eq!(img.height(), 800);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn text_renders_with_the_embedded_font() {
+    // the caption row of fig4 holds dark glyph pixels
+    let d = fixture();
+    let dir = out("text");
+    figures::draw(&["fig4".to_string()], &d, &dir).unwrap();
+    let img = image::open(dir.join("fig4.png")).unwrap().to_rgb8();
+    let dark = (200..700).flat_map(|x| (8..34).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c < 100)).count();
+    assert!(dark > 300, "caption glyphs: {dark} dark pixels");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_figure_without_its_data_says_what_to_add() {
+    let mut d = fixture();
+    d.frf.retain(|r| r.lz != 0.372);
+    let e = figures::draw(&["fig2".to_string()], &d, &out("missing")).unwrap_err();
+    assert!(matches!(e, FigureError::MissingData { .. }) && e.to_string().contains("0.372"), "{e}");
+    d.snapshot = None;
+    let e = figures::draw(&["fig1b".to_string()], &d, &out("missing")).unwrap_err().to_string();
+    assert!(e.contains("publish.snapshot"), "{e}");
+}
