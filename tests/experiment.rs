@@ -356,3 +356,16 @@ fn a_fidelity_preset_overlays_scene_sweep_and_windows() {
     assert_eq!(p.params.n, 45, "the overlay merges, it does not replace the scene");
     assert_eq!(fast.record.fraction, 0.6);
 }
+
+#[test]
+fn guards_are_checks_not_inputs() {
+    // loosening a guard reruns nothing; tightening it below what a cached run
+    // reached is an error naming the guard, without rerunning
+    let d = seeded("guards");
+    let loose = TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000}\n  checks: {max_overlap: 0.5}");
+    assert_eq!(counts(&run_in(&d, &loose, Versions::default(), 2)), (0, 0, 0, 0));
+    let tight = TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000}\n  checks: {max_overlap: 0.000001}");
+    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: d.join("results"), figures: None };
+    let e = run(&plan(&tight), &Store::new(d.join("results/cache")), &opts).unwrap_err().to_string();
+    assert!(e.contains("checks.max_overlap") && e.contains("cached run reached"), "{e}");
+}

@@ -116,6 +116,15 @@ impl Store {
         serde_json::from_str(&text).ok()
     }
 
+    /// One file of an entry, verified against its metadata; `None` if the
+    /// entry, the file or its hash does not check out.
+    pub fn file(&self, stage: &str, key: &str, suffix: &str) -> Option<Vec<u8>> {
+        let meta = self.meta(stage, key)?;
+        let (_, hash, _) = meta.files.iter().find(|f| f.0 == suffix)?;
+        let bytes = std::fs::read(self.path(stage, key, suffix)).ok()?;
+        (hash_bytes(&bytes) == *hash).then_some(bytes)
+    }
+
     /// Loads and verifies an entry.
     pub fn load(&self, stage: &str, key: &str) -> Result<Entry, Lookup> {
         let Ok(text) = std::fs::read_to_string(self.meta_path(stage, key)) else {

@@ -20,3 +20,4 @@ pub mod publish;
 pub mod runner;
 pub mod stages;
 pub mod status;
+pub mod sweep;

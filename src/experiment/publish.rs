@@ -5,6 +5,8 @@
 //! - `timeseries.parquet`: the recorded tails of `publish.timeseries`
 //!   (the time-series columns plus `c`, `lz`, `f`);
 //! - `snapshot.parquet`: the final particles of `publish.snapshot`;
+//! - `optimum.parquet`: per dashpot and numerator, the Lz of largest C_eff
+//!   and the Lz where M_eff crosses M, with uncertainties;
 //! - `manifest.json`: the code version, stage versions, the resolved plan,
 //!   every entry's key and content hash, and each table's blake3.
 //!
@@ -94,6 +96,61 @@ fn dem_file(store: &Store, key: &str, suffix: &str) -> Result<Vec<u8>, PublishEr
     Ok(e.files[i].clone())
 }
 
+/// Per (C, numerator): the Lz of largest C_eff and the Lz where M_eff falls
+/// through M, each with its standard uncertainty (NaN, with a note, where
+/// the sweep does not bracket it).
+fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
+    use crate::analysis::optimum::{lz_of_crossing, lz_of_maximum, CurvePoint};
+    let m = plan.points[0].scene.params.sdof.m;
+    let mut keys: Vec<(f64, &str)> = fits.keys().map(|&(ci, n)| (plan.curves[ci].c, n)).collect();
+    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(b.1)));
+    keys.dedup();
+    let (mut c, mut num, mut lmax, mut lmax_se, mut lx, mut lx_se, mut ncross, mut note) = (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (cv, n) in keys {
+        let pts: Vec<(f64, &crate::analysis::FitResult)> =
+            fits.iter().filter(|(&(ci, nn), _)| plan.curves[ci].c == cv && nn == n).map(|(&(ci, _), r)| (plan.curves[ci].lz, r)).collect();
+        let damping: Vec<CurvePoint> = pts.iter().map(|(lz, r)| CurvePoint { lz: *lz, value: r.c_eff, se: r.c_eff_se }).collect();
+        let mass: Vec<CurvePoint> = pts.iter().map(|(lz, r)| CurvePoint { lz: *lz, value: r.m_eff, se: r.m_eff_se }).collect();
+        let mut notes = Vec::new();
+        let (a, a_se) = match lz_of_maximum(&damping) {
+            Ok(e) => (e.lz, e.se),
+            Err(e) => {
+                notes.push(format!("max C_eff: {e}"));
+                (f64::NAN, f64::NAN)
+            }
+        };
+        let (b, b_se, k) = match lz_of_crossing(&mass, m) {
+            Ok(Some(x)) => (x.at.lz, x.at.se, x.n_crossings as u32),
+            Ok(None) => {
+                notes.push("M_eff never falls through M in the sweep".to_string());
+                (f64::NAN, f64::NAN, 0)
+            }
+            Err(e) => {
+                notes.push(format!("crossing: {e}"));
+                (f64::NAN, f64::NAN, 0)
+            }
+        };
+        c.push(cv);
+        num.push(n.to_string());
+        lmax.push(a);
+        lmax_se.push(a_se);
+        lx.push(b);
+        lx_se.push(b_se);
+        ncross.push(k);
+        note.push(notes.join("; "));
+    }
+    DataFrame::new(vec![
+        Column::new("c".into(), c),
+        Column::new("numerator".into(), num),
+        Column::new("lz_max_damping".into(), lmax),
+        Column::new("lz_max_damping_se".into(), lmax_se),
+        Column::new("lz_m_eff_equals_m".into(), lx),
+        Column::new("lz_m_eff_equals_m_se".into(), lx_se),
+        Column::new("n_crossings".into(), ncross),
+        Column::new("note".into(), note),
+    ])
+}
+
 pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> Result<Published, PublishError> {
     let dir = root.join(&plan.name);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -115,6 +172,8 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         .collect();
     let mut ft = with_str(fits_frame(&fit_rows)?, "curve", fits.keys().map(|&(ci, _)| plan.curves[ci].label.clone()).collect())?;
     files.push(("fits.parquet".into(), io::parquet_bytes(&mut ft)?));
+    // the optimal box height per dashpot and numerator (paper §5)
+    files.push(("optimum.parquet".into(), io::parquet_bytes(&mut optimum_frame(plan, fits)?)?));
     // time series and snapshot
     let keys = plan_keys(plan, store, versions);
     let dem_key = |i: usize| keys.dem[i].clone().ok_or_else(|| PublishError::Missing { stage: "dem".into(), key: plan.points[i].label.clone() });

@@ -145,22 +145,22 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 /// Deposits: one per distinct input.
 fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunError> {
     let v = &cx.opts.versions;
-    let mut unique: BTreeMap<Hash, (DepositInput, String, f64)> = BTreeMap::new();
+    let mut unique: BTreeMap<Hash, (DepositInput, String, f64, crate::dem::params::Guards)> = BTreeMap::new();
     for p in &plan.points {
         let input = DepositInput::of(&p.scene);
         let k = key(v, "deposit", &input, &[]);
-        unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.radius));
+        unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.radius, p.scene.params.guards));
     }
     let done: Vec<Result<(Hash, (Hash, Bed)), RunError>> = unique
         .par_iter()
-        .map(|(k, (input, label, radius))| {
+        .map(|(k, (input, label, radius, guards))| {
             let (hash, files) = match cx.get("deposit", k) {
                 Got::Data(h, f) => {
                     cx.reused("deposit");
                     (h, f)
                 }
                 Got::Missing => {
-                    let (out, wall) = timed(|| stages::run_deposit(input, label));
+                    let (out, wall) = timed(|| stages::run_deposit(input, *guards, label));
                     cx.put("deposit", k, label, input, out?, wall)?
                 }
             };
@@ -184,8 +184,12 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
     let dem_input = DemInput::of(&p.scene);
     let dem_key = key(v, "dem", &dem_input, &[bed_hash]);
     let sin = steady_input(plan, i);
+    let guards = p.scene.params.guards;
     // fast path: the run's metadata and its steady entry are cached
     if let Some(series) = cx.store.meta("dem", &dem_key).and_then(|m| stages::series_hash(&m)) {
+        if let Some(summary) = cx.store.file("dem", &dem_key, "summary.json") {
+            stages::passes_guards(&dem_input, guards, &summary, &p.label)?;
+        }
         let sk = key(v, "steady", &sin, &[&series]);
         if let Got::Data(h, files) = cx.get("steady", &sk) {
             let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk.clone(), error: e })?;
@@ -196,6 +200,9 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
     }
     let (_, dem_files) = match cx.get("dem", &dem_key) {
         Got::Data(h, f) => {
+            if let Some(summary) = cx.store.file("dem", &dem_key, "summary.json") {
+                stages::passes_guards(&dem_input, guards, &summary, &p.label)?;
+            }
             cx.reused("dem");
             (h, f)
         }
@@ -210,7 +217,14 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
                 cx.opts.progress.advance(now.saturating_sub(last));
                 last = now;
             };
-            let (res, wall) = timed(|| stages::run_dem(&dem_input, &bed.positions, &p.label, progress, &cx.opts.cancel));
+            let trace = std::env::var_os("PDLAB_TRACE").is_some();
+            if trace {
+                eprintln!("dem start {}", p.label);
+            }
+            let (res, wall) = timed(|| stages::run_dem(&dem_input, guards, &bed.positions, &p.label, progress, &cx.opts.cancel));
+            if trace {
+                eprintln!("dem end   {} {wall:.1} s {}", p.label, if res.is_ok() { "ok" } else { "error" });
+            }
             let out = match res {
                 Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(PointResult::Cancelled),
                 r => r?.0,
@@ -242,6 +256,7 @@ fn fits(cx: &Ctx, plan: &Plan, steady: &[(Hash, SteadyPoint)]) -> Result<Fits, R
         (0..plan.curves.len()).filter(|&c| fittable(plan, c)).flat_map(|c| NUMERATORS.iter().map(move |&n| (c, n))).collect();
     let done: Vec<Result<((usize, &'static str), FitResult), RunError>> = jobs
         .par_iter()
+        .with_max_len(1)
         .map(|&(ci, numerator)| {
             let curve = &plan.curves[ci];
             let input = fit_input(plan, ci, numerator).expect("fittable");
@@ -287,7 +302,10 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     let missing: Vec<usize> = (0..plan.points.len()).filter(|&i| keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
     let total: u64 = missing.iter().map(|&i| DemInput::of(&plan.points[i].scene).steps()).sum();
     opts.progress.start(total, missing.len());
-    let results: Vec<Result<PointResult, RunError>> = (0..plan.points.len()).into_par_iter().map(|i| point(&cx, plan, i, &beds)).collect();
+    // one job per point: runs differ in cost by 10× (a jammed bed against a
+    // gas), and rayon does not split a chunk once a thread is working on it
+    let results: Vec<Result<PointResult, RunError>> =
+        (0..plan.points.len()).into_par_iter().with_max_len(1).map(|i| point(&cx, plan, i, &beds)).collect();
     opts.progress.finish();
     let mut steady = Vec::with_capacity(results.len());
     let mut errors = Vec::new();

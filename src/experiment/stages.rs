@@ -18,7 +18,7 @@ use super::canon::{self, Hash};
 use crate::analysis::fit::{fit_frf, FitOptions, FitResult, FrfData};
 use crate::analysis::{steady_point, FrfModel, Numerator, SteadyOptions, SteadyPoint};
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
-use crate::dem::params::Sdof;
+use crate::dem::params::{Guards, Sdof};
 use crate::dem::record::{run_scene_cancellable, RunSpec, Summary};
 use crate::dem::scene::Scene;
 use crate::dem::{Drive, Params};
@@ -81,9 +81,18 @@ pub struct DepositInput {
     pub deposition: DepositionParams,
 }
 
+/// The guards as they enter a key: not at all. Guards only decide whether a
+/// run stops with an error; a run that passes them gives the same bits under
+/// any guards. A cached run is reused only if it passes the current guards
+/// ([`passes_guards`]).
+pub fn keyed_guards() -> Guards {
+    Guards { max_overlap: 0.0, min_steps_per_contact: 0.0, max_impact_speed: None }
+}
+
 impl DepositInput {
     pub fn of(scene: &Scene) -> Self {
         let mut p = scene.params.clone();
+        p.guards = keyed_guards();
         p.geom.lz = 1.0;
         p.sdof = Sdof::paper(0.0);
         p.drive = Drive::Fixed;
@@ -95,8 +104,10 @@ impl DepositInput {
     }
 }
 
-pub fn run_deposit(input: &DepositInput, label: &str) -> Result<Output, StageError> {
-    let bed = deposit(&input.params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), error: e })?;
+/// Deposits under the run's `guards`.
+pub fn run_deposit(input: &DepositInput, guards: Guards, label: &str) -> Result<Output, StageError> {
+    let params = Params { guards, ..input.params.clone() };
+    let bed = deposit(&params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::bed_frame(&bed.positions).map_err(table("deposit", label))?).map_err(table("deposit", label))?;
     Ok(Output { files: vec![("bed.parquet", bytes)], work: bed.steps as f64 })
 }
@@ -120,7 +131,7 @@ pub struct DemInput {
 
 impl DemInput {
     pub fn of(scene: &Scene) -> Self {
-        DemInput { params: scene.params.clone(), run: scene.run }
+        DemInput { params: Params { guards: keyed_guards(), ..scene.params.clone() }, run: scene.run }
     }
     /// Steps of the run (the work unit for estimates and progress).
     pub fn steps(&self) -> u64 {
@@ -130,9 +141,18 @@ impl DemInput {
 
 /// Runs one point. Files: `series.parquet`, `summary.json` (deterministic:
 /// wall time zeroed) and, when asked, `snapshot.parquet`.
-pub fn run_dem(input: &DemInput, bed: &[[f64; 3]], label: &str, progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<(Output, Summary), StageError> {
+/// Runs one point under `guards`.
+pub fn run_dem(
+    input: &DemInput,
+    guards: Guards,
+    bed: &[[f64; 3]],
+    label: &str,
+    progress: impl FnMut(f64),
+    cancel: &AtomicBool,
+) -> Result<(Output, Summary), StageError> {
     let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
-    let out = run_scene_cancellable(&input.params, positions, &input.run, progress, cancel)
+    let params = Params { guards, ..input.params.clone() };
+    let out = run_scene_cancellable(&params, positions, &input.run, progress, cancel)
         .map_err(|e| StageError::Dem { stage: "dem", label: label.into(), error: e })?;
     let t = table("dem", label);
     let mut files = vec![("series.parquet", io::parquet_bytes(&mut io::timeseries_frame(&out.series).map_err(&t)?).map_err(&t)?)];
@@ -143,6 +163,24 @@ pub fn run_dem(input: &DemInput, bed: &[[f64; 3]], label: &str, progress: impl F
         files.push(("snapshot.parquet", io::parquet_bytes(&mut io::snapshot_frame(s).map_err(&t)?).map_err(&t)?));
     }
     Ok((Output { files, work: out.summary.steps as f64 }, out.summary))
+}
+
+/// Whether a cached run passes `guards`: the time-step check before the run
+/// and the largest overlap its summary records.
+pub fn passes_guards(input: &DemInput, guards: Guards, summary_json: &[u8], label: &str) -> Result<(), StageError> {
+    let params = Params { guards, ..input.params.clone() };
+    let dem = |e| StageError::Dem { stage: "dem", label: label.into(), error: e };
+    crate::dem::checks::check_time_step(&params, 0.0).map_err(dem)?;
+    let v: serde_json::Value = serde_json::from_slice(summary_json).unwrap_or_default();
+    let overlap = v["max_overlap_rel"].as_f64().unwrap_or(f64::INFINITY);
+    if overlap > guards.max_overlap {
+        return Err(dem(crate::dem::DemError::invalid(
+            "checks.max_overlap",
+            guards.max_overlap,
+            &format!("the cached run reached an overlap of {overlap:.4} of the radius; raise checks.max_overlap above it, or reduce time.dt or stiffen the grains"),
+        )));
+    }
+    Ok(())
 }
 
 /// The hash of a DEM entry's time series: what the steady stage reads, so

@@ -99,35 +99,50 @@ pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
     }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let res = (|| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let res = off_pool(|| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         let f = File::create(&tmp)?;
         ParquetWriter::new(f).finish(df)?;
         std::fs::rename(&tmp, path)?;
         Ok(())
-    })();
+    });
     if res.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
     res.map_err(werr)
 }
 
+/// Runs a polars call off the caller's rayon pool. polars runs on its own
+/// rayon pool; a worker of another pool that waits for it steals work from
+/// its own pool meanwhile, so a runner thread writing one run's table would
+/// start the next DEM run on top of its stack. Called from a rayon worker,
+/// `f` therefore runs on a plain scoped thread, and the worker simply blocks.
+fn off_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    if rayon::current_thread_index().is_some() {
+        std::thread::scope(|s| s.spawn(f).join().expect("a polars call panicked"))
+    } else {
+        f()
+    }
+}
+
 /// A frame as Parquet bytes (deterministic: no clock, no paths).
 pub fn parquet_bytes(df: &mut DataFrame) -> PolarsResult<Vec<u8>> {
-    let mut buf = Vec::new();
-    ParquetWriter::new(&mut buf).finish(df)?;
-    Ok(buf)
+    off_pool(|| {
+        let mut buf = Vec::new();
+        ParquetWriter::new(&mut buf).finish(df)?;
+        Ok(buf)
+    })
 }
 
 /// A frame from Parquet bytes.
 pub fn frame_from_bytes(bytes: &[u8]) -> PolarsResult<DataFrame> {
-    ParquetReader::new(std::io::Cursor::new(bytes)).finish()
+    off_pool(|| ParquetReader::new(std::io::Cursor::new(bytes)).finish())
 }
 
 /// Reads a Parquet table.
 pub fn read_parquet(path: &Path) -> Result<DataFrame, IoError> {
     let rerr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Read { path: path.to_path_buf(), error: e };
     let f = File::open(path).map_err(|e| rerr(e.into()))?;
-    ParquetReader::new(f).finish().map_err(|e| rerr(e.into()))
+    off_pool(|| ParquetReader::new(f).finish()).map_err(|e| rerr(e.into()))
 }
 
 /// A float column of a frame as a vector.

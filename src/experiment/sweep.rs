@@ -1,0 +1,135 @@
+//! Sweep axes: their values (numbers, booleans, text, with a total order),
+//! ranges `{from, to, step}`, and setting a dotted scene path in a YAML
+//! mapping. Used by [`super::plan`] to build the product of the axes.
+
+use serde::Serialize;
+use serde_yaml::{Mapping, Value};
+
+use super::config::ConfigError;
+use super::plan::Ctx;
+
+/// One value of a sweep axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum AxisValue {
+    Num(f64),
+    Bool(bool),
+    Text(String),
+}
+
+impl AxisValue {
+    pub(crate) fn from_yaml(v: &Value) -> Option<Self> {
+        match v {
+            Value::Number(n) => n.as_f64().map(AxisValue::Num),
+            Value::Bool(b) => Some(AxisValue::Bool(*b)),
+            Value::String(s) => Some(AxisValue::Text(s.clone())),
+            _ => None,
+        }
+    }
+    pub(crate) fn to_yaml(&self) -> Value {
+        match self {
+            AxisValue::Num(x) => Value::Number((*x).into()),
+            AxisValue::Bool(b) => Value::Bool(*b),
+            AxisValue::Text(s) => Value::String(s.clone()),
+        }
+    }
+    /// A total order: numbers, then booleans, then text.
+    pub fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        use AxisValue::*;
+        match (self, o) {
+            (Num(a), Num(b)) => a.total_cmp(b),
+            (Bool(a), Bool(b)) => a.cmp(b),
+            (Text(a), Text(b)) => a.cmp(b),
+            _ => self.rank().cmp(&o.rank()),
+        }
+    }
+    fn rank(&self) -> u8 {
+        match self {
+            AxisValue::Num(_) => 0,
+            AxisValue::Bool(_) => 1,
+            AxisValue::Text(_) => 2,
+        }
+    }
+}
+
+impl std::fmt::Display for AxisValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AxisValue::Num(x) => write!(f, "{x}"),
+            AxisValue::Bool(b) => write!(f, "{b}"),
+            AxisValue::Text(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+/// A sweep axis: a scene path and its values, in the order given.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Axis {
+    pub path: String,
+    pub values: Vec<AxisValue>,
+}
+
+pub(crate) fn set_path(map: &mut Mapping, path: &str, v: Value) -> Result<(), String> {
+    let parts: Vec<&str> = path.split('.').collect();
+    let mut cur = map;
+    for (i, p) in parts.iter().enumerate() {
+        let k = Value::String(p.to_string());
+        if i + 1 == parts.len() {
+            cur.insert(k, v);
+            return Ok(());
+        }
+        let next = cur.entry(k).or_insert_with(|| Value::Mapping(Mapping::new()));
+        cur = match next {
+            Value::Mapping(m) => m,
+            _ => return Err(format!("`{}` is a value, not a section", parts[..=i].join("."))),
+        };
+    }
+    Ok(())
+}
+
+/// Cleans a computed range value to 12 significant digits (so 0.1 + 2 × 0.1
+/// is 0.3, the value a user would type).
+pub(crate) fn clean(x: f64) -> f64 {
+    format!("{x:.11e}").parse().unwrap_or(x)
+}
+
+pub(crate) fn axis_values(ctx: &Ctx, path: &str, v: &Value) -> Result<Vec<AxisValue>, ConfigError> {
+    let at = ["sweep", path];
+    let key = format!("sweep.{path}");
+    let vals = match v {
+        Value::Sequence(s) => s
+            .iter()
+            .map(|x| AxisValue::from_yaml(x).ok_or_else(|| ctx.err(&at, &key, format!("{x:?}"), "sweep values are numbers, booleans or strings")))
+            .collect::<Result<Vec<_>, _>>()?,
+        Value::Mapping(m) => {
+            let get = |k: &str| m.get(Value::String(k.into())).and_then(Value::as_f64);
+            let keys: Vec<String> = m.keys().filter_map(|k| k.as_str().map(str::to_string)).collect();
+            if let Some(bad) = keys.iter().find(|k| !["from", "to", "step"].contains(&k.as_str())) {
+                let hint = crate::suggest::nearest(bad, ["from", "to", "step"]).map(|s| format!(" — did you mean `{s}`?")).unwrap_or_default();
+                return Err(ctx.err(&at, &key, bad, &format!("a range has the keys from, to, step{hint}")));
+            }
+            let (Some(from), Some(to), Some(step)) = (get("from"), get("to"), get("step")) else {
+                return Err(ctx.err(&at, &key, format!("{keys:?}"), "a range needs numbers for from, to and step"));
+            };
+            if !(step > 0.0 && to >= from && from.is_finite() && to.is_finite()) {
+                return Err(ctx.err(&at, &key, format!("{{from: {from}, to: {to}, step: {step}}}"), "use step > 0 and to >= from"));
+            }
+            let n = ((to - from) / step * (1.0 + 1e-9)).floor() as usize + 1;
+            if n > 100_000 {
+                return Err(ctx.err(&at, &key, n, "a range of more than 100000 values is surely a mistake; raise step"));
+            }
+            (0..n).map(|i| AxisValue::Num(clean(from + i as f64 * step))).collect()
+        }
+        other => return Err(ctx.err(&at, &key, format!("{other:?}"), "give a list [a, b, ...] or a range {from, to, step}")),
+    };
+    if vals.is_empty() {
+        return Err(ctx.err(&at, &key, "[]", "an empty sweep runs nothing; give at least one value or remove the axis"));
+    }
+    for (i, a) in vals.iter().enumerate() {
+        if vals[..i].iter().any(|b| b == a) {
+            return Err(ctx.err(&at, &key, a, "appears twice; list each value once"));
+        }
+    }
+    Ok(vals)
+}
+
