@@ -185,11 +185,20 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
     let dem_key = key(v, "dem", &dem_input, &[bed_hash]);
     let sin = steady_input(plan, i);
     let guards = p.scene.params.guards;
-    // fast path: the run's metadata and its steady entry are cached
-    if let Some(series) = cx.store.meta("dem", &dem_key).and_then(|m| stages::series_hash(&m)) {
+    // a cached run is reused only if it passes the current guards
+    let check_guards = || -> Result<(), RunError> {
         if let Some(summary) = cx.store.file("dem", &dem_key, "summary.json") {
             stages::passes_guards(&dem_input, guards, &summary, &p.label)?;
         }
+        Ok(())
+    };
+    let dem_meta = cx.store.meta("dem", &dem_key);
+    let checked = dem_meta.is_some();
+    if checked {
+        check_guards()?;
+    }
+    // fast path: the run's metadata and its steady entry are cached
+    if let Some(series) = dem_meta.and_then(|m| stages::series_hash(&m)) {
         let sk = key(v, "steady", &sin, &[&series]);
         if let Got::Data(h, files) = cx.get("steady", &sk) {
             let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk.clone(), error: e })?;
@@ -200,8 +209,8 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
     }
     let (_, dem_files) = match cx.get("dem", &dem_key) {
         Got::Data(h, f) => {
-            if let Some(summary) = cx.store.file("dem", &dem_key, "summary.json") {
-                stages::passes_guards(&dem_input, guards, &summary, &p.label)?;
+            if !checked {
+                check_guards()?; // written by another process since
             }
             cx.reused("dem");
             (h, f)

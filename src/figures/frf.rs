@@ -149,13 +149,7 @@ impl Figure for FrfFigure<'_> {
                 }
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((style::FAMILY, style::TICK))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        style::legend(&mut chart)?;
         Ok(())
     }
 }
@@ -256,13 +250,7 @@ impl Figure for AddedMass<'_> {
                     chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
                 }
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .label_font((style::FAMILY, style::TICK))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            style::legend(&mut chart)?;
         }
         Ok(())
     }

@@ -99,13 +99,7 @@ where
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((style::FAMILY, style::TICK))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    style::legend(&mut chart)?;
     Ok(())
 }
 

@@ -76,6 +76,23 @@ pub fn render(out: &Path, stem: &str, size: (u32, u32), f: &impl Figure) -> Resu
     Ok(vec![png, svg])
 }
 
+/// The legend box every chart uses (upper right, white, framed).
+pub fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: plotters::coord::CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FAMILY, TICK))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// A padded range over values (ignoring non-finite ones).
 pub fn range(values: impl IntoIterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
