@@ -107,7 +107,7 @@ fn tracked_orientation_follows_the_spin() {
     let mut angle = 0.0;
     for _ in 0..40_000 {
         sim.step().unwrap();
-        angle += sim.particles.wy[0] * p.dt;
+        angle += sim.particles.hwy[0] * p.dt; // the half-step ω is the one each drift uses
     }
     let q = sim.particles.q[0];
     let got = q.angle() * q.axis().map(|a| a.y.signum()).unwrap_or(1.0);

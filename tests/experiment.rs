@@ -119,12 +119,14 @@ fn changing_the_frequency_list_reuses_the_depositions() {
 #[test]
 fn bumping_the_dem_version_reruns_dem_and_what_follows() {
     let d = seeded("version");
-    let r = run_in(&d, TINY, Versions { dem: 2, ..Versions::default() }, 2);
+    let v = Versions::default().dem;
+    let r = run_in(&d, TINY, Versions { dem: v + 1, ..Versions::default() }, 2);
     assert_eq!(counts(&r), (0, 8, 8, 4));
-    let st = status::status(&plan(TINY), &Store::new(d.join("results/cache")), &Versions { dem: 3, ..Versions::default() }, &d.join("results"));
+    let st = status::status(&plan(TINY), &Store::new(d.join("results/cache")), &Versions { dem: v + 2, ..Versions::default() }, &d.join("results"));
     let dem = &st.stages[1];
     assert_eq!(dem.to_run, 8);
-    assert!(dem.reasons.keys().any(|r| r.contains("dem version 2 → 3")), "{:?}", dem.reasons);
+    let why = format!("dem version {} → {}", v + 1, v + 2);
+    assert!(dem.reasons.keys().any(|r| r.contains(&why)), "{:?}", dem.reasons);
 }
 
 #[test]

@@ -133,8 +133,7 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     let mut vmax = f64::INFINITY;
     while sim.t < dp.max_time {
         sim.run(every, every, |_| {})?;
-        let ps = &sim.particles;
-        vmax = (0..ps.len()).map(|i| ps.vx[i].powi(2) + ps.vy[i].powi(2) + ps.vz[i].powi(2)).fold(0.0, f64::max).sqrt();
+        vmax = sim.max_speed();
         calm = if vmax < dp.v_rest { calm + 1 } else { 0 };
         if calm >= dp.hold {
             let positions = sim.positions_box_frame();

@@ -11,6 +11,15 @@
 //! 2. forces at t + δt; F_part is minus the z-sum of every wall force.
 //! 3. second half kick.
 //!
+//! For the particles, the state holds the half-step velocity v(t − δt/2), so
+//! steps 3 and 1 of consecutive steps merge into one kick by δt a(t): the same
+//! velocity Verlet, one pass over the particles fewer, and whole-step
+//! velocities v(t) = v(t − δt/2) + ½δt a(t) are formed only when asked for
+//! ([`super::diagnostics`]). The contact forces kick only the particles they
+//! touched (a flying bed has a few contacts among 250 spheres); gravity, the
+//! drift and the displacement bound are one fused pass. The primary mass, a
+//! single number, keeps the whole-step form.
+//!
 //! Energy is accounted from the integrator's own numbers: the dissipated power
 //! of each contact (F_nd α̇ − F_t·v_t at ṽ) times δt, the dashpot's and the
 //! base's work from the forces the kicks apply. Output goes to
@@ -23,7 +32,7 @@ use super::contact::{self, ContactConsts};
 use super::error::DemError;
 use super::neighbor::{NeighborLists, WALLS};
 use super::params::{Drive, Params};
-use super::state::{BoxState, Particles, Scratch};
+use super::state::{BoxState, Forces, Particles, Scratch};
 
 /// Running totals of one simulation (reported in the summary).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -45,38 +54,16 @@ pub struct Accumulators {
     pub contact_evals: u64,
 }
 
-/// Energy of the current state, J.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Energy {
-    /// Translational kinetic energy of the particles.
-    pub kinetic: f64,
-    /// Rotational kinetic energy of the particles.
-    pub rotational: f64,
-    /// Gravitational potential Σ m g z of the particles (lab frame).
-    pub gravity: f64,
-    /// Hertz elastic energy in all contacts.
-    pub elastic: f64,
-    /// Kinetic energy of the primary mass.
-    pub box_kinetic: f64,
-    /// Spring energy ½K(z − u)².
-    pub spring: f64,
-}
-
-impl Energy {
-    pub fn total(&self) -> f64 {
-        self.kinetic + self.rotational + self.gravity + self.elastic + self.box_kinetic + self.spring
-    }
-}
 
 /// Derived constants of a run.
 #[derive(Debug, Clone, Copy)]
-struct Consts {
-    pair: ContactConsts,
-    wall: ContactConsts,
-    inv_m: f64,
-    inv_i: f64,
-    m: f64,
-    i: f64,
+pub(super) struct Consts {
+    pub(super) pair: ContactConsts,
+    pub(super) wall: ContactConsts,
+    pub(super) inv_m: f64,
+    pub(super) inv_i: f64,
+    pub(super) m: f64,
+    pub(super) i: f64,
 }
 
 /// One DEM run: parameters, state, lists, scratch and totals, kept apart.
@@ -91,9 +78,9 @@ pub struct Simulation {
     pub acc: Accumulators,
     /// F_part at the current step, N.
     pub f_part: f64,
-    lists: NeighborLists,
-    scratch: Scratch,
-    k: Consts,
+    pub(super) lists: NeighborLists,
+    pub(super) scratch: Scratch,
+    pub(super) k: Consts,
     /// Total force on the primary mass at the current step, N.
     f_box: f64,
     /// Spring force at the current step, N (for the base-work trapezoid).
@@ -101,7 +88,7 @@ pub struct Simulation {
     /// Base velocity u̇ at the current step, m/s.
     du_now: f64,
     /// Active contacts at the current step.
-    contacts: usize,
+    pub(super) contacts: usize,
     /// Indices of touching candidate pairs (scratch of the contact loop).
     active: Vec<u32>,
 }
@@ -133,9 +120,9 @@ impl Simulation {
         let mut vmax: f64 = 0.0;
         if let Some(v) = vel {
             for (i, vi) in v.iter().enumerate().take(params.n) {
-                particles.vx[i] = vi[0];
-                particles.vy[i] = vi[1];
-                particles.vz[i] = vi[2];
+                particles.hvx[i] = vi[0];
+                particles.hvy[i] = vi[1];
+                particles.hvz[i] = vi[2];
                 vmax = vmax.max((vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]).sqrt());
             }
         }
@@ -170,13 +157,23 @@ impl Simulation {
             active: Vec::new(),
         };
         sim.place_box(0.0);
-        // the first kick uses v as the prediction of itself
-        sim.scratch.ex.copy_from_slice(&sim.particles.vx);
-        sim.scratch.ey.copy_from_slice(&sim.particles.vy);
-        sim.scratch.ez.copy_from_slice(&sim.particles.vz);
         sim.rebuild()?;
+        // the first evaluation uses v(0) as the prediction of itself; then the
+        // stored half-step velocity v(−δt/2) = v(0) − ½δt a(0) makes the first
+        // merged kick the first half kick
         let vb = sim.boxs.v;
-        sim.compute_forces(vb)?;
+        sim.compute_forces(vb, 0.0)?;
+        let h = 0.5 * sim.params.dt;
+        let (hm, hi, hg) = (h * sim.k.inv_m, h * sim.k.inv_i, h * sim.params.gravity);
+        let (p, f) = (&mut sim.particles, &sim.scratch.now);
+        for i in 0..n {
+            p.hvx[i] -= hm * f.fx[i];
+            p.hvy[i] -= hm * f.fy[i];
+            p.hvz[i] -= hm * f.fz[i] - hg;
+            p.hwx[i] -= hi * f.tx[i];
+            p.hwy[i] -= hi * f.ty[i];
+            p.hwz[i] -= hi * f.tz[i];
+        }
         Ok(sim)
     }
 
@@ -251,56 +248,65 @@ impl Simulation {
         };
         let vb_mid = (self.boxs.z - zb_old) / dt;
 
-        // particles: half kick, drift, predicted velocity for dissipation;
-        // one streaming pass per axis so the loops vectorize
+        // particles: the second half kick of the last step and the first of
+        // this one merged into one kick of the half-step velocity. The contact
+        // forces kick only the particles they touched (all of them in a dense
+        // bed); gravity, the drift and the speed bound go in one pass.
         let p = &mut self.particles;
-        let s = &mut self.scratch;
+        let f = &mut self.scratch.now;
         let n = p.len();
-        let axes = [
-            (&mut p.x, &mut p.vx, &s.fx, &mut s.ex, 0.0),
-            (&mut p.y, &mut p.vy, &s.fy, &mut s.ey, 0.0),
-            (&mut p.z, &mut p.vz, &s.fz, &mut s.ez, g),
-        ];
-        for (x, v, f, e, ga) in axes {
-            for (((x, v), f), e) in x.iter_mut().zip(v.iter_mut()).zip(f.iter()).zip(e.iter_mut()) {
-                let a = f * inv_m - ga;
-                let vh = *v + h * a;
-                *x += dt * vh;
-                *v = vh;
-                *e = vh + h * a;
+        let (dt_m, dt_i) = (dt * inv_m, dt * inv_i);
+        if f.dedup_touched() {
+            // an untouched particle's force is exactly zero: v + 0 = v, so
+            // both branches give the same bits
+            for &i in f.touched() {
+                let i = i as usize;
+                p.hvx[i] += dt_m * f.fx[i];
+                p.hvy[i] += dt_m * f.fy[i];
+                p.hvz[i] += dt_m * f.fz[i];
+                p.hwx[i] += dt_i * f.tx[i];
+                p.hwy[i] += dt_i * f.ty[i];
+                p.hwz[i] += dt_i * f.tz[i];
             }
-        }
-        for (w, t, e) in [(&mut p.wx, &s.tx, &mut s.ewx), (&mut p.wy, &s.ty, &mut s.ewy), (&mut p.wz, &s.tz, &mut s.ewz)] {
-            for ((w, t), e) in w.iter_mut().zip(t.iter()).zip(e.iter_mut()) {
-                let b = t * inv_i;
-                let wh = *w + h * b;
-                *w = wh;
-                *e = wh + h * b;
+        } else {
+            for (v, a, k) in [
+                (&mut p.hvx, &f.fx, dt_m),
+                (&mut p.hvy, &f.fy, dt_m),
+                (&mut p.hvz, &f.fz, dt_m),
+                (&mut p.hwx, &f.tx, dt_i),
+                (&mut p.hwy, &f.ty, dt_i),
+                (&mut p.hwz, &f.tz, dt_i),
+            ] {
+                for (v, a) in v.iter_mut().zip(a.iter()) {
+                    *v += k * a;
+                }
             }
         }
         // largest speed relative to the box, four lanes to break the chain
+        let dtg = dt * g;
         let mut m4 = [0.0f64; 4];
         let mut s4 = [0.0f64; 4]; // NaN or inf anywhere poisons the sums
-        let n4 = n - n % 4;
-        for c in (0..n4).step_by(4) {
-            for l in 0..4 {
-                let rz = p.vz[c + l] - vb_mid;
-                let q = p.vx[c + l] * p.vx[c + l] + p.vy[c + l] * p.vy[c + l] + rz * rz;
+        {
+            let (x, y, z) = (&mut p.x[..n], &mut p.y[..n], &mut p.z[..n]);
+            let (vx, vy, vz) = (&p.hvx[..n], &p.hvy[..n], &mut p.hvz[..n]);
+            for i in 0..n {
+                let l = i % 4;
+                let wz = vz[i] - dtg;
+                vz[i] = wz;
+                x[i] += dt * vx[i];
+                y[i] += dt * vy[i];
+                z[i] += dt * wz;
+                let rz = wz - vb_mid;
+                let q = vx[i] * vx[i] + vy[i] * vy[i] + rz * rz;
                 m4[l] = if q > m4[l] { q } else { m4[l] };
                 s4[l] += q;
             }
-        }
-        for i in n4..n {
-            let rz = p.vz[i] - vb_mid;
-            let q = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + rz * rz;
-            m4[0] = if q > m4[0] { q } else { m4[0] };
-            s4[0] += q;
         }
         let vmax2 = m4[0].max(m4[1]).max(m4[2]).max(m4[3]);
         let vsum = s4[0] + s4[1] + s4[2] + s4[3];
         if !p.q.is_empty() {
             for i in 0..n {
-                let w = Vector3::new(p.wx[i], p.wy[i], p.wz[i]);
+                let w = Vector3::new(p.hwx[i], p.hwy[i], p.hwz[i]);
                 let mut q = UnitQuaternion::from_scaled_axis(w * dt) * p.q[i];
                 q.renormalize_fast();
                 p.q[i] = q;
@@ -316,21 +322,10 @@ impl Simulation {
             self.rebuild()?;
         }
 
-        self.compute_forces(vb_eval)?;
+        self.compute_forces(vb_eval, h)?;
 
-        // second half kick
-        let p = &mut self.particles;
-        let s = &self.scratch;
-        for (v, f, ga) in [(&mut p.vx, &s.fx, 0.0), (&mut p.vy, &s.fy, 0.0), (&mut p.vz, &s.fz, g)] {
-            for (v, f) in v.iter_mut().zip(f.iter()) {
-                *v += h * (f * inv_m - ga);
-            }
-        }
-        for (w, t) in [(&mut p.wx, &s.tx), (&mut p.wy, &s.ty), (&mut p.wz, &s.tz)] {
-            for (w, t) in w.iter_mut().zip(t.iter()) {
-                *w += h * t * inv_i;
-            }
-        }
+        // the primary mass's second half kick; the particles' is merged into
+        // the next step's kick
         match self.params.drive {
             Drive::Coupled { .. } => {
                 self.boxs.v += h * self.f_box / self.params.sdof.m;
@@ -350,13 +345,16 @@ impl Simulation {
     }
 
     /// Evaluates every force at the current positions with predicted
-    /// velocities; sets F_part and the force on the primary mass.
-    fn compute_forces(&mut self, vb_eval: f64) -> Result<(), DemError> {
+    /// velocities ṽ = v(t − δt/2) + `hh` a(t − δt) (`hh` = δt/2; 0 at the
+    /// start, where ṽ = v(0)); sets F_part and the force on the primary mass.
+    fn compute_forces(&mut self, vb_eval: f64, hh: f64) -> Result<(), DemError> {
         let s = &mut self.scratch;
-        for a in [&mut s.fx, &mut s.fy, &mut s.fz, &mut s.tx, &mut s.ty, &mut s.tz] {
-            a.fill(0.0);
-        }
+        std::mem::swap(&mut s.now, &mut s.prev);
+        s.now.clear(self.contacts);
+        let (fp, out) = (&s.prev, &mut s.now);
         let p = &self.particles;
+        let kick = [hh * self.k.inv_m, hh * self.k.inv_i, hh * self.params.gravity];
+        let pred = |i: usize| predicted(p, fp, kick, i);
         let r = self.params.radius;
         let d = 2.0 * r;
         let d2 = d * d;
@@ -372,15 +370,16 @@ impl Simulation {
         let drift = self.lists.drift;
         let active = &mut self.active;
         active.clear();
+        let (px, py, pz) = (&p.x[..], &p.y[..], &p.z[..]);
         for k in 0..li.len() {
             if drift < recheck[k] {
                 continue;
             }
             let i = li[k] as usize;
             let j = lj[k] as usize;
-            let dx = p.x[i] - p.x[j];
-            let dy = p.y[i] - p.y[j];
-            let dz = p.z[i] - p.z[j];
+            let dx = px[i] - px[j];
+            let dy = py[i] - py[j];
+            let dz = pz[i] - pz[j];
             let r2 = dx * dx + dy * dy + dz * dz;
             if r2 < d2 {
                 active.push(k as u32);
@@ -401,13 +400,13 @@ impl Simulation {
             let inv = 1.0 / dist;
             let nv = Vector3::new(dx * inv, dy * inv, dz * inv);
             let alpha = d - dist;
-            let ws = Vector3::new(s.ewx[i] + s.ewx[j], s.ewy[i] + s.ewy[j], s.ewz[i] + s.ewz[j]);
-            let vc = Vector3::new(s.ex[i] - s.ex[j], s.ey[i] - s.ey[j], s.ez[i] - s.ez[j]) - r * ws.cross(&nv);
+            let ((vi, wi), (vj, wj)) = (pred(i), pred(j));
+            let vc = (vi - vj) - r * (wi + wj).cross(&nv);
             let cf = contact::evaluate(&pc, alpha, nv, vc);
             let f = cf.fn_total() * nv + cf.ft;
             let tq = -r * nv.cross(&cf.ft);
-            s.add(i, f, tq);
-            s.add(j, -f, tq);
+            out.add(i, f, tq);
+            out.add(j, -f, tq);
             diss += cf.dissipation;
             amax = amax.max(alpha);
             vimp = vimp.max(cf.alpha_dot);
@@ -423,28 +422,30 @@ impl Simulation {
             let mut nv = Vector3::zeros();
             nv[wall.axis] = sign;
             let wre = &mut self.lists.wrecheck[w];
+            // distance to the wall: sign·coordinate + offset
+            let (coord, off) = match wall.axis {
+                0 => (&p.x, 0.0),
+                1 => (&p.y, 0.0),
+                _ => (&p.z, -self.boxs.z),
+            };
+            let (sd, od) = if wall.upper { (-1.0, l - off) } else { (1.0, off) };
             for (e, &iu) in self.lists.walls[w].iter().enumerate() {
                 if drift < wre[e] {
                     continue;
                 }
                 let i = iu as usize;
-                let q = match wall.axis {
-                    0 => p.x[i],
-                    1 => p.y[i],
-                    _ => p.z[i] - self.boxs.z,
-                };
-                let dist = if wall.upper { l - q } else { q };
+                let dist = sd * coord[i] + od;
                 let alpha = r - dist;
                 if alpha <= 0.0 {
                     wre[e] = drift - alpha;
                     continue;
                 }
-                let wv = Vector3::new(s.ewx[i], s.ewy[i], s.ewz[i]);
-                let vc = Vector3::new(s.ex[i], s.ey[i], s.ez[i] - vb_eval) - r * wv.cross(&nv);
+                let (vi, wi) = pred(i);
+                let vc = Vector3::new(vi.x, vi.y, vi.z - vb_eval) - r * wi.cross(&nv);
                 let cf = contact::evaluate(&wc, alpha, nv, vc);
                 let f = cf.fn_total() * nv + cf.ft;
                 let tq = -r * nv.cross(&cf.ft);
-                s.add(i, f, tq);
+                out.add(i, f, tq);
                 fz_walls += f.z;
                 diss += cf.dissipation;
                 amax = amax.max(alpha);
@@ -486,88 +487,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// Visits every positive overlap in the current lists and at the walls:
-    /// `f(i, alpha, wall)`, α in m. Diagnostics only; the contact loop does
-    /// its own, faster pass.
-    fn for_each_overlap(&self, mut f: impl FnMut(usize, f64, bool)) {
-        let p = &self.particles;
-        let r = self.params.radius;
-        for k in 0..self.lists.pi.len() {
-            let (i, j) = (self.lists.pi[k] as usize, self.lists.pj[k] as usize);
-            let a = 2.0 * r - ((p.x[i] - p.x[j]).powi(2) + (p.y[i] - p.y[j]).powi(2) + (p.z[i] - p.z[j]).powi(2)).sqrt();
-            if a > 0.0 {
-                f(i, a, false);
-            }
-        }
-        let g = self.params.geom;
-        for i in 0..p.len() {
-            let zr = p.z[i] - self.boxs.z;
-            for d in [p.x[i], g.lx - p.x[i], p.y[i], g.ly - p.y[i], zr, g.lz - zr] {
-                if d < r {
-                    f(i, r - d, true);
-                }
-            }
-        }
-    }
-
-    fn worst_overlap_particle(&self) -> usize {
-        let mut best = (0usize, f64::MIN);
-        self.for_each_overlap(|i, a, _| {
-            if a > best.1 {
-                best = (i, a);
-            }
-        });
-        best.0
-    }
-
-    /// Active contacts at the current step.
-    pub fn active_contacts(&self) -> usize {
-        self.contacts
-    }
-
-    /// Candidate pairs and wall entries in the current lists.
-    pub fn list_sizes(&self) -> (usize, usize) {
-        (self.lists.pi.len(), self.lists.wall_candidates())
-    }
-
-    /// Number of neighbour-list builds so far.
-    pub fn list_builds(&self) -> u64 {
-        self.lists.builds
-    }
-
-    /// Energy of the current state (whole-step velocities).
-    pub fn energy(&self) -> Energy {
-        let mut e = Energy::default();
-        (e.kinetic, e.rotational) = self.kinetic_energy();
-        e.gravity = self.particles.z.iter().map(|z| self.k.m * self.params.gravity * z).sum();
-        e.elastic = self.elastic_energy();
-        if let Drive::Coupled { .. } = self.params.drive {
-            let (u, _) = self.base(self.t);
-            e.box_kinetic = 0.5 * self.params.sdof.m * self.boxs.v.powi(2);
-            e.spring = 0.5 * self.params.sdof.k * (self.boxs.z - u).powi(2);
-        }
-        e
-    }
-
-    fn elastic_energy(&self) -> f64 {
-        let (kp, kw) = (self.k.pair.kn, self.k.wall.kn);
-        let mut e = 0.0;
-        self.for_each_overlap(|_, a, wall| e += contact::elastic_energy(if wall { kw } else { kp }, a));
-        e
-    }
-
-    /// Translational and rotational kinetic energy of the particles, J.
-    pub fn kinetic_energy(&self) -> (f64, f64) {
-        let p = &self.particles;
-        let (m, i) = (self.k.m, self.k.i);
-        let (mut t, mut r) = (0.0, 0.0);
-        for k in 0..p.len() {
-            t += 0.5 * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k]);
-            r += 0.5 * i * (p.wx[k] * p.wx[k] + p.wy[k] * p.wy[k] + p.wz[k] * p.wz[k]);
-        }
-        (t, r)
-    }
-
     /// Runs `n_steps` steps, calling `on_sample` every `every` steps (and at
     /// the start when `self.steps == 0`).
     pub fn run(&mut self, n_steps: u64, every: u64, mut on_sample: impl FnMut(&Simulation)) -> Result<(), DemError> {
@@ -584,23 +503,17 @@ impl Simulation {
         Ok(())
     }
 
-    /// Box-frame positions (floor at z = 0), m.
-    pub fn positions_box_frame(&self) -> Vec<[f64; 3]> {
-        let p = &self.particles;
-        (0..p.len()).map(|i| [p.x[i], p.y[i], p.z[i] - self.boxs.z]).collect()
-    }
+}
 
-    /// Lowest and highest particle centre relative to the floor, m.
-    pub fn bed_extent(&self) -> (f64, f64) {
-        let p = &self.particles;
-        let mut lo = f64::INFINITY;
-        let mut hi = f64::NEG_INFINITY;
-        for &z in &p.z {
-            lo = lo.min(z);
-            hi = hi.max(z);
-        }
-        (lo - self.boxs.z, hi - self.boxs.z)
-    }
+/// Predicted velocity and angular velocity of particle `i`:
+/// v(t − δt/2) + `kick`·a(t − δt), with `kick` = [hh/m, hh/I, hh g].
+#[inline(always)]
+fn predicted(p: &Particles, f: &Forces, kick: [f64; 3], i: usize) -> (Vector3<f64>, Vector3<f64>) {
+    let [hm, hi, hg] = kick;
+    (
+        Vector3::new(p.hvx[i] + hm * f.fx[i], p.hvy[i] + hm * f.fy[i], p.hvz[i] + (hm * f.fz[i] - hg)),
+        Vector3::new(p.hwx[i] + hi * f.tx[i], p.hwy[i] + hi * f.ty[i], p.hwz[i] + hi * f.tz[i]),
+    )
 }
 
 /// Rejects positions outside the box and overlapping spheres (O(N²) once).

@@ -10,6 +10,7 @@
 pub mod checks;
 pub mod contact;
 pub mod deposit;
+pub mod diagnostics;
 pub mod engine;
 pub mod error;
 pub mod neighbor;
@@ -18,6 +19,7 @@ pub mod record;
 pub mod scene;
 pub mod state;
 
+pub use diagnostics::{Energy, Velocities};
 pub use engine::Simulation;
 pub use error::DemError;
 pub use params::{ContactLaw, Drive, Material, Params, StiffnessModel};

@@ -135,6 +135,7 @@ impl Recorder {
 /// Takes a snapshot of the current particle state.
 pub fn snapshot(sim: &Simulation) -> Snapshot {
     let p = &sim.particles;
+    let v = sim.velocities();
     let q = if p.q.is_empty() {
         None
     } else {
@@ -150,12 +151,12 @@ pub fn snapshot(sim: &Simulation) -> Snapshot {
         x: p.x.clone(),
         y: p.y.clone(),
         z: p.z.iter().map(|z| z - sim.boxs.z).collect(),
-        vx: p.vx.clone(),
-        vy: p.vy.clone(),
-        vz: p.vz.clone(),
-        wx: p.wx.clone(),
-        wy: p.wy.clone(),
-        wz: p.wz.clone(),
+        vx: v.vx,
+        vy: v.vy,
+        vz: v.vz,
+        wx: v.wx,
+        wy: v.wy,
+        wz: v.wz,
         q,
     }
 }

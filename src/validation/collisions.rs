@@ -69,8 +69,7 @@ fn collide(material: Material, wall: bool, v: f64, steps: f64) -> Result<Collisi
             break;
         }
     }
-    let q = &sim.particles;
-    let e = if wall { q.vz[0] / v } else { (q.vx[1] - q.vx[0]) / v };
+    let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
     Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn })
 }
 
@@ -142,5 +141,5 @@ pub fn rolling(res: Resolution) -> Result<Vec<Check>, DemError> {
     let t_slide = 2.0 * v0 / (7.0 * p.material.friction * p.gravity);
     let n = (1.5 * t_slide / p.dt) as u64;
     sim.run(n, u64::MAX, |_| {})?;
-    Ok(vec![Check::rel("rolling after sliding: v / v0", sim.particles.vx[0] / v0, 5.0 / 7.0, 1e-2)])
+    Ok(vec![Check::rel("rolling after sliding: v / v0", sim.velocity(0).0[0] / v0, 5.0 / 7.0, 1e-2)])
 }
