@@ -371,3 +371,66 @@ fn guards_are_checks_not_inputs() {
     let e = run(&plan(&tight), &Store::new(d.join("results/cache")), &opts).unwrap_err().to_string();
     assert!(e.contains("checks.max_overlap") && e.contains("cached run reached"), "{e}");
 }
+
+const COMPARE: &str = "compare:
+  reference: fine
+  scatter: [fine-seed4]
+  settings:
+    fine: {description: the reference}
+    fine-seed4: {scene: {deposition: {seed: 4}}, sweep: {box.lz: [0.03]}}
+    coarse: {scene: {time: {dt: 1.0e-6}}}
+";
+
+fn comparison_text() -> String {
+    format!("{}{COMPARE}", TINY.replace("name: tiny", "name: tiny-compare"))
+}
+
+#[test]
+fn a_comparison_measures_each_setting_against_the_reference() {
+    use pdlab::experiment::compare::curve_errors;
+    let d = tmp("compare");
+    let text = comparison_text();
+    let p = plan(&text);
+    assert_eq!(p.points.len(), 8 + 4 + 8);
+    let r = run_in(&d, &text, Versions::default(), 2);
+    // the coarse setting shares the reference's bed: deposition ignores the run's δt
+    assert_eq!(r.ran("deposit"), 2, "{:?}", r.executed);
+    let dir = d.join("results/tiny-compare");
+    let df = |n: &str| pdlab::io::read_parquet(&dir.join(n)).unwrap();
+    let f64s = |d: &polars::prelude::DataFrame, c: &str| pdlab::io::f64_column(d, c).unwrap();
+    let settings = df("comparison.parquet");
+    assert_eq!(settings.height(), 3);
+    let names: Vec<String> = settings.column("setting").unwrap().str().unwrap().into_no_null_iter().map(str::to_string).collect();
+    assert_eq!(names, ["coarse", "fine", "fine-seed4"]);
+    let dm = f64s(&settings, "max_abs_dm_eff_mp");
+    // the reference against itself: exactly zero; the others: a real, finite difference
+    assert_eq!(dm[1], 0.0);
+    assert!(dm[0].is_finite() && dm[0] > 0.0 && dm[2].is_finite() && dm[2] > 0.0, "{dm:?}");
+    let points = df("comparison_points.parquet");
+    assert_eq!(points.height(), 20);
+    let xe = f64s(&points, "x_err_rel");
+    assert!(xe.iter().all(|x| x.is_finite()));
+    // the scatter setting widens the goal of the curve it covers, and only that one
+    let fits = pdlab::experiment::runner::Fits::new();
+    assert!(curve_errors(&p, &fits).is_empty());
+    let cf = df("comparison_fits.parquet");
+    let (lz, gm) = (f64s(&cf, "lz"), f64s(&cf, "goal_m_mp"));
+    let scatter = dm[2];
+    for (l, g) in lz.iter().zip(&gm) {
+        let want = if *l == 0.03 { (2.0 * scatter).max(0.05) } else { 0.05 };
+        assert!((g - want).abs() <= 1e-12 * want, "lz {l}: goal {g} vs {want}");
+    }
+    assert!(dir.join("cost.parquet").is_file() && !dir.join("optimum.parquet").exists());
+    // the figure draws from these tables
+    let k = pdlab::experiment::figures_stage::constants(&p);
+    let data = pdlab::figures::FigureData::load(&dir, k, p.numerator).unwrap();
+    let files = pdlab::figures::pareto::speed_error(&data, &d.join("fig")).unwrap();
+    assert_eq!(files.len(), 2);
+}
+
+#[test]
+fn a_comparison_names_an_unknown_reference() {
+    let text = comparison_text().replace("reference: fine", "reference: fin");
+    let e = from_text(&text, "c.yaml").unwrap_err().to_string();
+    assert!(e.contains("compare.reference") && e.contains("did you mean `fine`"), "{e}");
+}

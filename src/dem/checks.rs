@@ -44,6 +44,37 @@ pub fn expected_impact_speed(p: &Params, initial_particle_speed: f64) -> f64 {
     2.0 * v_box + (2.0 * p.gravity * p.geom.lz).sqrt() + 2.0 * initial_particle_speed
 }
 
+/// The shortest Hertz contact time and tangential relaxation time at impact
+/// speed `v` over sphere–sphere and sphere–wall contacts, s.
+pub fn contact_times(p: &Params, v: f64) -> (f64, f64) {
+    let m = p.particle_mass();
+    let mut tc = f64::INFINITY;
+    let mut tau = f64::INFINITY;
+    for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
+        tc = tc.min(hertz_contact_time(m_eff, kn, v));
+        let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
+        if gs > 0.0 {
+            // tangential relaxation of a sphere (rolling-coupled mass 2/7 m_eff)
+            tau = tau.min(2.0 / 7.0 * m_eff / gs);
+        }
+    }
+    (tc, tau)
+}
+
+/// The Hertz contact time at the expected impact speed, s: what
+/// `time.steps_per_contact` divides (see [`expected_impact_speed`]).
+pub fn contact_time(p: &Params, initial_particle_speed: f64) -> Result<f64, DemError> {
+    let v = expected_impact_speed(p, initial_particle_speed);
+    if !(v.is_finite() && v > 0.0) {
+        return Err(DemError::invalid(
+            "time.max_impact_speed",
+            v,
+            "time.steps_per_contact needs a finite impact speed: set time.max_impact_speed",
+        ));
+    }
+    Ok(contact_times(p, v).0)
+}
+
 /// Checks δt against the Hertz contact time and the tangential damping time
 /// at the expected impact speed (sphere–sphere and sphere–wall, the shorter).
 pub fn check_time_step(p: &Params, initial_particle_speed: f64) -> Result<(), DemError> {
@@ -70,19 +101,7 @@ pub fn check_time_step(p: &Params, initial_particle_speed: f64) -> Result<(), De
     if v <= 0.0 {
         return Ok(());
     }
-    let m = p.particle_mass();
-    let cases = [(0.5 * m, p.kn_pair()), (m, p.kn_wall())];
-    let mut tc = f64::INFINITY;
-    let mut tau = f64::INFINITY;
-    for (m_eff, kn) in cases {
-        tc = tc.min(hertz_contact_time(m_eff, kn, v));
-        let amax = hertz_peak_overlap(m_eff, kn, v);
-        let gs = p.material.gamma_s * amax.sqrt();
-        if gs > 0.0 {
-            // tangential relaxation of a sphere (rolling-coupled mass 2/7 m_eff)
-            tau = tau.min(2.0 / 7.0 * m_eff / gs);
-        }
-    }
+    let (tc, tau) = contact_times(p, v);
     let steps = tc / p.dt;
     if steps < p.guards.min_steps_per_contact {
         return Err(DemError::TimeStepTooLarge {

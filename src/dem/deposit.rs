@@ -124,7 +124,7 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     q.orientations = false;
     q.dt = match dp.dt {
         Some(dt) => dt,
-        None => p.dt.max(auto_step(&q, height)),
+        None => auto_step(&q, height),
     };
     let pos = dilute_arrangement(&q, height, dp.seed)?;
     let mut sim = Simulation::new(q.clone(), &pos)?;

@@ -21,8 +21,16 @@
 //!   `time.max_impact_speed` (m/s, default estimated from the drive);
 //!   `time.min_steps_per_contact` 30.
 //! - `deposition.seed` 1, `fill_fraction` 0.15, `v_rest` 2e-3 m/s,
-//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default: the larger of
-//!   time.dt and 1/50 of the contact time at the fill's free-fall speed).
+//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default: 1/50 of
+//!   the contact time at the fill's free-fall speed, whatever time.dt is, so one
+//!   bed serves runs of any δt).
+//! - Shortcuts (issue 6; defaults are the paper's model):
+//!   - `material.softening` s, 1 — softer grains: E/s, and γ_n, γ_s × s^(−3/5),
+//!     which keeps the restitution of every binary collision (it depends only
+//!     on D ∝ γ_n k_n^(−3/5)); contact times grow by s^(2/5).
+//!   - `time.steps_per_contact` N (unset) — δt = t_c/N, with t_c the Hertz
+//!     contact time at the expected impact speed (the one the δt check uses);
+//!     replaces `time.dt`. With softening, the same N gives δt × s^(2/5).
 //! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
 //!   whole run); `output.snapshot` false; `output.orientations` false.
 //! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
@@ -80,6 +88,7 @@ pub struct RawMaterial {
     pub friction: Option<f64>,
     pub gamma_n: Option<f64>,
     pub gamma_s: Option<f64>,
+    pub softening: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -121,6 +130,7 @@ pub struct RawTime {
     pub duration: Option<f64>,
     pub max_impact_speed: Option<f64>,
     pub min_steps_per_contact: Option<f64>,
+    pub steps_per_contact: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -218,16 +228,21 @@ impl RawScene {
                 return Err(DemError::invalid("drive.mode", other, "use `coupled`, `shaker`, `empty` or `fixed`").into())
             }
         };
-        let params = Params {
+        let s = m.softening.unwrap_or(1.0);
+        if !(s.is_finite() && s > 0.0) {
+            return Err(DemError::invalid("material.softening", s, "use a factor > 0 (1 = the given stiffness; 1000 = grains 1000 times softer)").into());
+        }
+        let damping = s.powf(-0.6);
+        let mut params = Params {
             n,
             radius: self.particles.radius.unwrap_or(d.radius),
             density: self.particles.density.unwrap_or(d.density),
             material: Material {
-                young: m.young.unwrap_or(pm.young),
+                young: m.young.unwrap_or(pm.young) / s,
                 poisson: m.poisson.unwrap_or(pm.poisson),
                 friction: m.friction.unwrap_or(pm.friction),
-                gamma_n: m.gamma_n.unwrap_or(pm.gamma_n),
-                gamma_s: m.gamma_s.unwrap_or(pm.gamma_s),
+                gamma_n: m.gamma_n.unwrap_or(pm.gamma_n) * damping,
+                gamma_s: m.gamma_s.unwrap_or(pm.gamma_s) * damping,
             },
             law: ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) },
             geom: BoxGeom {
@@ -251,6 +266,17 @@ impl RawScene {
                 max_impact_speed: self.time.max_impact_speed,
             },
         };
+        if let Some(steps) = self.time.steps_per_contact {
+            if self.time.dt.is_some() {
+                return Err(DemError::invalid("time.steps_per_contact", steps, "set either time.dt or time.steps_per_contact, not both").into());
+            }
+            if !(steps.is_finite() && steps > 0.0) {
+                return Err(DemError::invalid("time.steps_per_contact", steps, "use a number of steps > 0, e.g. 50").into());
+            }
+            params.dt = 1.0; // placeholder for validation; set from the contact time below
+            params.validate()?;
+            params.dt = super::checks::contact_time(&params, 0.0)? / steps;
+        }
         params.validate()?;
         let dd = DepositionParams::default();
         let r = self.deposition;

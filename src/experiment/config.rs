@@ -36,6 +36,16 @@
 //!   `fidelity.default` — the preset used unless `--fidelity NAME` is given
 //!   (`as-written` is the file without overlay). A preset other than the
 //!   default publishes to `results/<name>-<preset>/`.
+//! - `compare` — a speed-against-error study (issue 6): `settings.<name>` are
+//!   overlays like the presets (`description`, `scene`, `sweep`, `record`,
+//!   `analysis.window`), each applied to the experiment on its own; the plan is
+//!   the union of their sweeps, every point tagged with its setting.
+//!   `reference` names the setting the others are measured against;
+//!   `scatter` lists settings that repeat the reference with another seed or
+//!   window, whose deviation from it is the reference's own scatter.
+//!   Publishes `comparison.parquet`, `comparison_points.parquet`,
+//!   `comparison_fits.parquet` and `cost.parquet` (see
+//!   `src/experiment/compare.rs`).
 
 use std::collections::BTreeMap;
 
@@ -71,6 +81,17 @@ pub struct RawExperiment {
     pub figures: Option<Vec<String>>,
     #[serde(default)]
     pub fidelity: RawFidelity,
+    pub compare: Option<RawCompare>,
+}
+
+/// A speed-against-error study: settings measured against a reference.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCompare {
+    pub reference: String,
+    #[serde(default)]
+    pub scatter: Vec<String>,
+    pub settings: BTreeMap<String, RawPreset>,
 }
 
 /// Named fidelity presets: overlays on the experiment (scene keys merged in,

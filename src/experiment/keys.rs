@@ -7,7 +7,7 @@ use super::cache::Store;
 use super::canon::Hash;
 use super::plan::Plan;
 use super::stages::{key, DemInput, DepositInput, FitInput, SteadyInput, Versions};
-use crate::analysis::Numerator;
+use crate::analysis::{Numerator, SteadyOptions};
 
 /// Both numerators are fitted and published.
 pub const NUMERATORS: [Numerator; 2] = [Numerator::Effective, Numerator::Primary];
@@ -38,7 +38,7 @@ pub fn fittable(plan: &Plan, curve: usize) -> bool {
 
 pub fn steady_input(plan: &Plan, i: usize) -> SteadyInput {
     let p = &plan.points[i];
-    SteadyInput { f: p.f, duration: p.scene.run.duration, options: plan.steady }
+    SteadyInput { f: p.f, duration: p.scene.run.duration, options: SteadyOptions { window: p.window, ..plan.steady } }
 }
 
 pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitInput> {

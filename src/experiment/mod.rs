@@ -5,11 +5,13 @@
 //! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
 //! and curves, [`stages`] defines each stage as a pure function of its keyed
 //! input (keys from [`canon`]), [`runner`] executes the missing ones into the
-//! [`cache`] and [`publish`] writes `results/<name>/`. [`status`] explains a
+//! [`cache`] and [`publish`] writes `results/<name>/` ([`compare`] adds the
+//! speed-against-error tables of a comparison). [`status`] explains a
 //! plan against the cache; [`archive`] bundles the published results.
 
 pub mod archive;
 pub mod cache;
+pub mod compare;
 pub mod canon;
 pub mod config;
 pub mod figures_stage;

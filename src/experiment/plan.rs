@@ -28,6 +28,10 @@ pub struct Point {
     pub curve: usize,
     /// Drive frequency, Hz.
     pub f: f64,
+    /// The `compare` setting the point belongs to (None outside a comparison).
+    pub setting: Option<String>,
+    /// The analysis window of this point's setting.
+    pub window: WindowSpec,
 }
 
 /// The points that differ only in `drive.f`.
@@ -69,10 +73,24 @@ pub struct Plan {
     pub figures: Vec<String>,
     /// The fidelity preset applied ("as-written" for none).
     pub fidelity: String,
+    /// The speed-against-error study, if the experiment is one.
+    pub compare: Option<Compare>,
 }
 
+/// A resolved `compare` section (see [`super::compare`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compare {
+    pub reference: String,
+    pub scatter: Vec<String>,
+    /// (name, description) of every setting, in name order.
+    pub settings: Vec<(String, String)>,
+}
+
+/// The pseudo-axis that tags each point of a comparison with its setting.
+pub const SETTING: &str = "setting";
+
 /// The figures a plan may ask for (drawn by issue 5's figures module).
-pub const FIGURES: &[&str] = &["fig1b", "fig2", "fig3", "fig4", "fig5", "fig6", "added-mass"];
+pub const FIGURES: &[&str] = &["fig1b", "fig2", "fig3", "fig4", "fig5", "fig6", "added-mass", "speed-error"];
 
 pub(crate) struct Ctx<'a> {
     file: &'a str,
@@ -93,7 +111,7 @@ impl Ctx<'_> {
 
 fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigError> {
     let mut m = base.clone();
-    for (path, v) in coords {
+    for (path, v) in coords.iter().filter(|(p, _)| p != SETTING) {
         set_path(&mut m, path, v.to_yaml()).map_err(|e| ctx.err(&["sweep", path], &format!("sweep.{path}"), v, &e))?;
     }
     let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
@@ -183,6 +201,13 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
         let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
         return Err(ctx.err(&["fidelity"], "fidelity", &name, &format!("{hint}presets: {}", known.join(", "))));
     };
+    overlay(raw, p);
+    Ok(name)
+}
+
+/// Applies a preset or a comparison setting: scene keys merged in, sweep
+/// axes, the record window and the analysis window replaced.
+fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
     merge(&mut raw.scene, &p.scene);
     for (k, v) in p.sweep {
         raw.sweep.insert(k, v);
@@ -193,7 +218,6 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
     if let Some(a) = p.analysis {
         raw.analysis.window = a.window;
     }
-    Ok(name)
 }
 
 /// Resolves a parsed experiment at its default fidelity. `file` names it in
@@ -212,86 +236,50 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
         return Err(ctx.err(&["name"], "name", &name, "use letters, digits, - and _ only (it names results/<name>/)"));
     }
-    // axes in path order: the file's key order plays no part
-    let mut axes = Vec::new();
-    for (path, v) in &raw.sweep {
-        axes.push(Axis { path: path.clone(), values: axis_values(&ctx, path, v)? });
-    }
-    // the product, each point resolved
-    let mut coords_list: Vec<Coords> = vec![Vec::new()];
-    for a in &axes {
-        coords_list = coords_list
-            .into_iter()
-            .flat_map(|c| a.values.iter().map(move |v| {
-                let mut c = c.clone();
-                c.push((a.path.clone(), v.clone()));
-                c
-            }))
-            .collect();
-    }
-    coords_list.sort_by(cmp_coords);
     let a = &raw.analysis;
-    let dw = WindowSpec::default();
-    let window = WindowSpec { fraction: a.window.fraction.unwrap_or(dw.fraction), min_periods: a.window.min_periods.unwrap_or(dw.min_periods) };
-    let record = WindowSpec { fraction: raw.record.fraction.unwrap_or(window.fraction), min_periods: raw.record.min_periods.unwrap_or(window.min_periods) };
-    if record.fraction < window.fraction || record.min_periods < window.min_periods {
-        return Err(ctx.err(
-            &["record"],
-            "record",
-            format!("{{fraction: {}, min_periods: {}}}", record.fraction, record.min_periods),
-            &format!(
-                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}}}); raise record.fraction/min_periods",
-                window.fraction, window.min_periods
-            ),
-        ));
-    }
     let ds = SteadyOptions::default();
-    let steady = SteadyOptions {
-        window,
+    let steady_base = SteadyOptions {
+        window: WindowSpec::default(),
         amplitude: a.amplitude.unwrap_or(ds.amplitude),
         steady_tol: a.steady_tol.unwrap_or(ds.steady_tol),
         min_samples_per_period: a.min_samples_per_period.unwrap_or(ds.min_samples_per_period),
     };
-    if !(steady.steady_tol > 0.0) {
-        return Err(ctx.err(&["analysis", "steady_tol"], "analysis.steady_tol", steady.steady_tol, "use a fraction > 0, e.g. 0.02"));
+    if !(steady_base.steady_tol > 0.0) {
+        return Err(ctx.err(&["analysis", "steady_tol"], "analysis.steady_tol", steady_base.steady_tol, "use a fraction > 0, e.g. 0.02"));
     }
+    // a comparison is the union of its settings, each an overlay on the experiment
+    let (variants, compare) = match raw.compare.clone() {
+        None => (vec![(None, raw.clone())], None),
+        Some(c) => {
+            let known: Vec<&str> = c.settings.keys().map(String::as_str).collect();
+            for (key, name) in std::iter::once(("compare.reference", &c.reference)).chain(c.scatter.iter().map(|s| ("compare.scatter", s))) {
+                if !c.settings.contains_key(name) {
+                    let hint = crate::suggest::nearest(name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+                    return Err(ctx.err(&["compare"], key, name, &format!("{hint}settings: {}", known.join(", "))));
+                }
+            }
+            let variants = c
+                .settings
+                .iter()
+                .map(|(n, s)| {
+                    let mut r = raw.clone();
+                    overlay(&mut r, s.clone());
+                    (Some(n.clone()), r)
+                })
+                .collect::<Vec<_>>();
+            let settings = c.settings.iter().map(|(n, s)| (n.clone(), s.description.clone().unwrap_or_default())).collect();
+            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings }))
+        }
+    };
     let mut points = Vec::new();
     let mut curves: Vec<Curve> = Vec::new();
-    for coords in coords_list {
-        let mut scene = scene_of(&ctx, &raw.scene, &coords)?;
-        let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
-        let Some(f) = drive_f(&scene.params.drive) else {
-            return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
-        };
-        let w = crate::analysis::steady::window(scene.run.duration, f, &record)
-            .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
-        // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
-        let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
-        scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
-        let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
-        let ci = match curves.iter().position(|c| c.coords == curve_coords) {
-            Some(i) => i,
-            None => {
-                let p = &scene.params;
-                let model = match p.drive {
-                    Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
-                    _ => None,
-                };
-                curves.push(Curve {
-                    label: curve_coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(","),
-                    coords: curve_coords,
-                    points: Vec::new(),
-                    c: p.sdof.c,
-                    lz: p.geom.lz,
-                    seed: scene.deposition.seed,
-                    model,
-                });
-                curves.len() - 1
-            }
-        };
-        curves[ci].points.push(points.len());
-        points.push(Point { label, coords, scene, curve: ci, f });
+    let mut first: Option<(Vec<Axis>, WindowSpec, WindowSpec)> = None;
+    for (setting, r) in &variants {
+        let (axes, record, window) = points_of(&ctx, r, setting.as_deref(), &mut points, &mut curves)?;
+        first.get_or_insert((axes, record, window));
     }
+    let (axes, record, window) = first.expect("at least one variant");
+    let steady = SteadyOptions { window, ..steady_base };
     for c in &mut curves {
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
     }
@@ -323,7 +311,95 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         snapshot,
         figures,
         fidelity,
+        compare,
     })
+}
+
+/// The points and curves of one experiment (one comparison setting, tagged
+/// `setting`), appended to `points` and `curves`; returns its axes and its
+/// record and analysis windows.
+fn points_of(
+    ctx: &Ctx,
+    raw: &RawExperiment,
+    setting: Option<&str>,
+    points: &mut Vec<Point>,
+    curves: &mut Vec<Curve>,
+) -> Result<(Vec<Axis>, WindowSpec, WindowSpec), ConfigError> {
+    // axes in path order: the file's key order plays no part
+    let mut axes = Vec::new();
+    for (path, v) in &raw.sweep {
+        axes.push(Axis { path: path.clone(), values: axis_values(ctx, path, v)? });
+    }
+    // the product, each point resolved
+    let mut coords_list: Vec<Coords> = vec![Vec::new()];
+    for a in &axes {
+        coords_list = coords_list
+            .into_iter()
+            .flat_map(|c| a.values.iter().map(move |v| {
+                let mut c = c.clone();
+                c.push((a.path.clone(), v.clone()));
+                c
+            }))
+            .collect();
+    }
+    if let Some(s) = setting {
+        for c in &mut coords_list {
+            let at = c.iter().position(|(p, _)| p.as_str() > SETTING).unwrap_or(c.len());
+            c.insert(at, (SETTING.to_string(), AxisValue::Text(s.to_string())));
+        }
+    }
+    coords_list.sort_by(cmp_coords);
+    let an = &raw.analysis;
+    let dw = WindowSpec::default();
+    let window = WindowSpec { fraction: an.window.fraction.unwrap_or(dw.fraction), min_periods: an.window.min_periods.unwrap_or(dw.min_periods) };
+    let record = WindowSpec { fraction: raw.record.fraction.unwrap_or(window.fraction), min_periods: raw.record.min_periods.unwrap_or(window.min_periods) };
+    if record.fraction < window.fraction || record.min_periods < window.min_periods {
+        return Err(ctx.err(
+            &["record"],
+            "record",
+            format!("{{fraction: {}, min_periods: {}}}", record.fraction, record.min_periods),
+            &format!(
+                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}}}); raise record.fraction/min_periods",
+                window.fraction, window.min_periods
+            ),
+        ));
+    }
+    for coords in coords_list {
+        let mut scene = scene_of(ctx, &raw.scene, &coords)?;
+        let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+        let Some(f) = drive_f(&scene.params.drive) else {
+            return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
+        };
+        let w = crate::analysis::steady::window(scene.run.duration, f, &record)
+            .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
+        // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
+        let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
+        scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
+        let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
+        let ci = match curves.iter().position(|c| c.coords == curve_coords) {
+            Some(i) => i,
+            None => {
+                let p = &scene.params;
+                let model = match p.drive {
+                    Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
+                    _ => None,
+                };
+                curves.push(Curve {
+                    label: curve_coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(","),
+                    coords: curve_coords,
+                    points: Vec::new(),
+                    c: p.sdof.c,
+                    lz: p.geom.lz,
+                    seed: scene.deposition.seed,
+                    model,
+                });
+                curves.len() - 1
+            }
+        };
+        curves[ci].points.push(points.len());
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window });
+    }
+    Ok((axes, record, window))
 }
 
 /// Reads, parses and resolves an experiment file at its default fidelity.

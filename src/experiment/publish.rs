@@ -7,6 +7,9 @@
 //! - `snapshot.parquet`: the final particles of `publish.snapshot`;
 //! - `optimum.parquet`: per dashpot and numerator, the Lz of largest C_eff
 //!   and the Lz where M_eff crosses M, with uncertainties;
+//! - for a comparison (`compare`), the tables of [`super::compare`] instead
+//!   of `optimum.parquet`; `cost.parquet` among them holds measured timings,
+//!   the one published table that is not deterministic;
 //! - `manifest.json`: the code version, stage versions, the resolved plan,
 //!   every entry's key and content hash, and each table's blake3.
 //!
@@ -172,10 +175,17 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         .collect();
     let mut ft = with_str(fits_frame(&fit_rows)?, "curve", fits.keys().map(|&(ci, _)| plan.curves[ci].label.clone()).collect())?;
     files.push(("fits.parquet".into(), io::parquet_bytes(&mut ft)?));
-    // the optimal box height per dashpot and numerator (paper §5)
-    files.push(("optimum.parquet".into(), io::parquet_bytes(&mut optimum_frame(plan, fits)?)?));
-    // time series and snapshot
     let keys = plan_keys(plan, store, versions);
+    if plan.compare.is_some() {
+        // a speed-against-error study: its tables instead of the optimum
+        for (name, mut df) in super::compare::tables(plan, store, &keys, steady, fits)? {
+            files.push((name.into(), io::parquet_bytes(&mut df)?));
+        }
+    } else {
+        // the optimal box height per dashpot and numerator (paper §5)
+        files.push(("optimum.parquet".into(), io::parquet_bytes(&mut optimum_frame(plan, fits)?)?));
+    }
+    // time series and snapshot
     let dem_key = |i: usize| keys.dem[i].clone().ok_or_else(|| PublishError::Missing { stage: "dem".into(), key: plan.points[i].label.clone() });
     if !plan.timeseries.is_empty() {
         let mut all: Option<DataFrame> = None;

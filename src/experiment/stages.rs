@@ -99,9 +99,9 @@ impl DepositInput {
         p.sdof = Sdof::paper(0.0);
         p.drive = Drive::Fixed;
         p.orientations = false;
-        if let Some(dt) = scene.deposition.dt {
-            p.dt = dt;
-        }
+        // the settling step is deposition.dt, or derived from the material
+        // alone: the run's δt plays no part
+        p.dt = scene.deposition.dt.unwrap_or(1.0);
         DepositInput { params: p, deposition: scene.deposition }
     }
 }

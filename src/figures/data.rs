@@ -64,6 +64,8 @@ pub struct FigureData {
     pub numerator: Numerator,
     pub series: Vec<Series>,
     pub snapshot: Option<Particles>,
+    /// The settings of a comparison experiment (speed-error figure).
+    pub comparison: Option<Vec<super::pareto::SettingPoint>>,
 }
 
 fn terr(dir: &Path) -> impl Fn(String) -> FigureError + '_ {
@@ -104,7 +106,8 @@ impl FigureData {
         } else {
             None
         };
-        Ok(FigureData { consts, frf, fits, numerator, series, snapshot })
+        let comparison = super::pareto::load(dir)?;
+        Ok(FigureData { consts, frf, fits, numerator, series, snapshot, comparison })
     }
 
     /// The distinct primary dashpots, ascending.

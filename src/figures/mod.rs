@@ -7,7 +7,8 @@
 //! - [`frf`]: Fig. 2, Fig. 3 and the frequency-by-frequency added mass;
 //! - [`lz`]: Fig. 4, Fig. 5 and Fig. 6(h);
 //! - [`trajectories`]: Fig. 6 (a)–(g);
-//! - [`snapshot`]: Fig. 1b.
+//! - [`snapshot`]: Fig. 1b;
+//! - [`pareto`]: the speed-against-error figure of a comparison.
 //!
 //! Text uses a font compiled into the binary (no system font lookup), so the
 //! PNGs are the same on any machine.
@@ -15,6 +16,7 @@
 pub mod data;
 pub mod frf;
 pub mod lz;
+pub mod pareto;
 pub mod snapshot;
 pub mod style;
 pub mod trajectories;
@@ -48,6 +50,7 @@ pub fn draw(names: &[String], d: &FigureData, out: &Path) -> Result<Vec<PathBuf>
             "fig5" => lz::fig5(d, out)?,
             "fig6" => trajectories::fig6(d, out)?,
             "added-mass" => frf::added_mass(d, out)?,
+            "speed-error" => pareto::speed_error(d, out)?,
             other => {
                 return Err(FigureError::MissingData {
                     figure: other.into(),

@@ -1,0 +1,91 @@
+# Speed against error (issue 6): every shortcut measured against runs at the
+# paper's model and time step. Each setting is an overlay on the experiment
+# below (like a fidelity preset); all of them run the same checked points:
+# C = 7.6, Lz = 0.057 (dense, near the lid), 0.1225 (near the optimum,
+# chaotic) and 0.372 m (a gas), at the frequencies that decide the fit.
+#
+# The reference is the paper's model (E, γ_n, γ_s of Table 1) and time step
+# (8.75e-8 s), run for 2 s and analysed over the last 1 s (15 periods at
+# 15 Hz): 13.12 s per run would cost ~10 core-hours for these 15 runs alone.
+# `paper-seed2` repeats it from another deposition: the reference's own
+# scatter, against which each shortcut's error is judged.
+name: speed-vs-error
+description: >
+  Error against cost of pdlab's shortcuts (softer grains, larger time steps,
+  shorter runs), measured against the paper's model and time step on
+  C = 7.6 N s/m, Lz = 0.057, 0.1225, 0.372 m near the resonance.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500, c: 7.6}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 8.75e-8, duration: 2.0}
+  deposition: {seed: 1}
+  output: {sample_rate: 4000}
+sweep:
+  box.lz: [0.057, 0.1225, 0.372]
+  drive.f: [12, 14, 15, 16, 18]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+compare:
+  reference: paper
+  scatter: [paper-seed2]
+  settings:
+    paper:
+      description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
+    paper-seed2:
+      description: as paper at Lz = 0.1225 m (the chaotic regime), from the bed of deposition seed 2
+      scene:
+        deposition: {seed: 2}
+      sweep:
+        box.lz: [0.1225]
+    soft10:
+      description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        checks: {max_overlap: 0.4}
+    soft100:
+      description: E/100, dt x 100^(2/5); 2 s runs
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7}
+        checks: {max_overlap: 0.4}
+    soft1000:
+      description: E/1000, dt x 1000^(2/5); 2 s runs
+      scene:
+        material: {softening: 1000}
+        time: {dt: 1.387e-6}
+        checks: {max_overlap: 0.4}
+    soft1000-dt2:
+      description: E/1000 at twice its scaled time step; 2 s runs
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+    soft1000-1s:
+      description: E/1000, 1 s runs, last 0.5 s analysed
+      scene:
+        material: {softening: 1000}
+        time: {dt: 1.387e-6, duration: 1.0}
+        checks: {max_overlap: 0.4}
+    soft1000-0.6s:
+      description: E/1000, 0.6 s runs, last 0.18 s analysed (the provisional default)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 1.387e-6, duration: 0.6}
+        checks: {max_overlap: 0.4}
+      record: {fraction: 0.3, min_periods: 2}
+      analysis: {window: {fraction: 0.3, min_periods: 2}}
+    soft100-1s:
+      description: E/100, 1 s runs, last 0.5 s analysed
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7, duration: 1.0}
+        checks: {max_overlap: 0.4}

@@ -1,0 +1,141 @@
+//! The speed-against-error figure of a comparison experiment (issue 6):
+//! for each setting, the largest |ΔM_eff|/m_p (a) and |ΔC_eff|/C_eff (b)
+//! over the checked curves against the measured core-seconds per run, with
+//! the goals as dashed lines and the Pareto front of (cost, score) joined.
+//! Reads `comparison.parquet` and `cost.parquet` (see
+//! [`crate::experiment::compare`]).
+
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::data::FigureData;
+use super::style::{self, render, DrawResult, Figure, BLUE_, GREY, RED_};
+use super::FigureError;
+use crate::experiment::compare::{pareto, GOAL_C_REL, GOAL_M_MP};
+
+/// One setting of the comparison, as drawn.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SettingPoint {
+    pub setting: String,
+    pub role: String,
+    /// Measured core-seconds per run.
+    pub cost: f64,
+    pub dm_mp: f64,
+    pub dc_rel: f64,
+    pub score: f64,
+}
+
+/// Reads the comparison tables of `dir` (None if it is not a comparison).
+pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
+    let (cp, cs) = (dir.join("comparison.parquet"), dir.join("cost.parquet"));
+    if !cp.is_file() || !cs.is_file() {
+        return Ok(None);
+    }
+    let e = |x: polars::error::PolarsError| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() };
+    let read = |p: &Path| crate::io::read_parquet(p).map_err(|x| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() });
+    let (a, b) = (read(&cp)?, read(&cs)?);
+    let text = |df: &polars::prelude::DataFrame, n: &str| -> Result<Vec<String>, FigureError> {
+        Ok(df.column(n).map_err(e)?.str().map_err(e)?.into_no_null_iter().map(str::to_string).collect())
+    };
+    let f = |df: &polars::prelude::DataFrame, n: &str| crate::io::f64_column(df, n).map_err(e);
+    let (names, roles) = (text(&a, "setting")?, text(&a, "role")?);
+    let (dm, dc, score) = (f(&a, "max_abs_dm_eff_mp")?, f(&a, "max_abs_dc_eff_rel")?, f(&a, "score")?);
+    let (cost_names, cost) = (text(&b, "setting")?, f(&b, "core_s_per_run")?);
+    Ok(Some(
+        (0..names.len())
+            .map(|i| SettingPoint {
+                setting: names[i].clone(),
+                role: roles[i].clone(),
+                cost: cost_names.iter().position(|n| n == &names[i]).map_or(f64::NAN, |j| cost[j]),
+                dm_mp: dm[i],
+                dc_rel: dc[i],
+                score: score[i],
+            })
+            .collect(),
+    ))
+}
+
+struct Pareto<'a> {
+    pts: &'a [SettingPoint],
+}
+
+fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, pts: &[SettingPoint], mass: bool, caption: &str) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let err = |p: &SettingPoint| if mass { p.dm_mp } else { p.dc_rel };
+    let goal = if mass { GOAL_M_MP } else { GOAL_C_REL };
+    let shown: Vec<&SettingPoint> = pts.iter().filter(|p| p.cost.is_finite() && err(p).is_finite()).collect();
+    let costs: Vec<f64> = shown.iter().map(|p| p.cost).collect();
+    let lo = costs.iter().copied().fold(f64::INFINITY, f64::min).max(1e-3) / 1.6;
+    let hi = costs.iter().copied().fold(0.0, f64::max).max(lo * 4.0) * 1.6;
+    let ymax = shown.iter().map(|p| err(p)).fold(2.0 * goal, f64::max) * 1.15;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (style::FAMILY, style::LABEL))
+        .margin(14)
+        .x_label_area_size(48)
+        .y_label_area_size(75)
+        .build_cartesian_2d((lo..hi).log_scale(), 0.0..ymax)?;
+    chart
+        .configure_mesh()
+        .x_desc("measured cost per run (core-seconds, log)")
+        .x_labels(6)
+        .x_label_formatter(&|v| if *v >= 10.0 { format!("{v:.0}") } else if *v >= 1.0 { format!("{v:.1}") } else { format!("{v:.2}") })
+        .y_desc(if mass { "max |ΔM_eff| / m_p" } else { "max |ΔC_eff| / C_eff" })
+        .label_style((style::FAMILY, style::TICK))
+        .axis_desc_style((style::FAMILY, style::LABEL))
+        .draw()?;
+    chart
+        .draw_series(DashedLineSeries::new([(lo, goal), (hi, goal)], 6, 4, BLACK.stroke_width(1)))?
+        .label(format!("goal {goal}"))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(1)));
+    let items: Vec<(f64, f64)> = shown.iter().map(|p| if p.role == "shortcut" { (p.cost, p.score) } else { (f64::NAN, f64::NAN) }).collect();
+    let front = pareto(&items);
+    let mut line: Vec<(f64, f64)> = shown.iter().zip(&front).filter(|(_, &f)| f).map(|(p, _)| (p.cost, err(p))).collect();
+    line.sort_by(|a, b| a.0.total_cmp(&b.0));
+    chart
+        .draw_series(LineSeries::new(line, RED_.stroke_width(style::LINE)))?
+        .label("Pareto front (cost, score)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], RED_.stroke_width(style::LINE)));
+    for (p, &f) in shown.iter().zip(&front) {
+        let col = match p.role.as_str() {
+            "reference" => BLACK,
+            "scatter" => GREY,
+            _ if f => RED_,
+            _ => BLUE_,
+        };
+        let at = (p.cost, err(p));
+        let font = TextStyle::from((style::FAMILY, style::TICK).into_font()).color(&col);
+        chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, col.filled()) + Text::new(p.setting.clone(), (7, -16), font)])?;
+    }
+    style::legend(&mut chart)?;
+    Ok(())
+}
+
+impl Figure for Pareto<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let (a, b) = root.split_horizontally(root.dim_in_pixel().0 / 2);
+        panel(&a, self.pts, true, "(a) effective mass error against cost")?;
+        panel(&b, self.pts, false, "(b) effective damping error against cost")?;
+        Ok(())
+    }
+}
+
+/// The speed-against-error figure (`speed-error`): black is the reference
+/// (zero error by definition, drawn for its cost), grey its own scatter
+/// (another seed), red the Pareto front of the shortcuts, blue the others.
+pub fn speed_error(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
+    let Some(pts) = &d.comparison else {
+        return Err(FigureError::MissingData {
+            figure: "speed-error".into(),
+            what: "the tables of a comparison".into(),
+            fix: "add a `compare` section with settings to the experiment".into(),
+        });
+    };
+    render(out, "speed-error", (1400, 560), &Pareto { pts })
+}
