@@ -434,3 +434,29 @@ fn a_comparison_names_an_unknown_reference() {
     let e = from_text(&text, "c.yaml").unwrap_err().to_string();
     assert!(e.contains("compare.reference") && e.contains("did you mean `fine`"), "{e}");
 }
+
+#[test]
+fn rigid_points_skip_the_dem_and_are_the_rigid_added_mass() {
+    let d = seeded("rigid");
+    let text = format!("{TINY}shortcuts: {{rigid_below_g: 0.8}}\n");
+    let p = plan(&text);
+    let rigid: Vec<f64> = p.points.iter().filter(|q| q.rigid.is_some()).map(|q| q.f).collect();
+    // 6 Hz: ω²X = 0.78 g for the rigid system; 10 Hz and above exceed 0.8 g
+    assert_eq!(rigid, [6.0, 6.0]);
+    let r = run_in(&d, &text, Versions::default(), 2);
+    // the other 6 runs are cached; the fits read the rigid points instead of the 6 Hz runs
+    assert_eq!(counts(&r), (0, 0, 0, 4), "{:?}", r.executed);
+    let frf = pdlab::io::read_parquet(&d.join("results/tiny/frf.parquet")).unwrap();
+    let flags: Vec<bool> = frf.column("rigid").unwrap().bool().unwrap().into_no_null_iter().collect();
+    let f = pdlab::io::f64_column(&frf, "f").unwrap();
+    let m_add = pdlab::io::f64_column(&frf, "m_add").unwrap();
+    let m_p = p.points[0].scene.params.total_particle_mass();
+    for i in 0..f.len() {
+        assert_eq!(flags[i], f[i] == 6.0);
+        if flags[i] {
+            assert_eq!(m_add[i], m_p);
+        }
+    }
+    let bad = from_text(&TINY.replace("name: tiny", "name: tiny\nshortcuts: {rigid_below_g: 1.5}"), "r.yaml").unwrap_err().to_string();
+    assert!(bad.contains("shortcuts.rigid_below_g") && bad.contains("(0, 1]"), "{bad}");
+}

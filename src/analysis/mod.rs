@@ -12,6 +12,7 @@ pub mod fit;
 pub mod harmonic;
 pub mod model;
 pub mod optimum;
+pub mod rigid;
 pub mod steady;
 
 pub use error::AnalysisError;

@@ -132,6 +132,9 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         let why: Vec<String> = st.reasons.iter().map(|(r, n)| format!("{n} × {r}")).collect();
         println!("{:8} {:>7} {:>7}  {}", st.stage, st.cached, st.to_run, why.join("; "));
     }
+    if s.rigid > 0 {
+        println!("rigid    {:>7} points skip the DEM: the box stays below shortcuts.rigid_below_g × g, so the bed rests on the floor", s.rigid);
+    }
     let calib = if s.calibrated_on > 0 {
         format!("median {:.2} µs/step over {} cached runs", s.s_per_step * 1e6, s.calibrated_on)
     } else {

@@ -137,7 +137,11 @@ struct RunInfo {
     wall_s: f64,
 }
 
-fn run_info(store: &Store, keys: &PlanKeys, i: usize) -> RunInfo {
+fn run_info(plan: &Plan, store: &Store, keys: &PlanKeys, i: usize) -> RunInfo {
+    if plan.points[i].rigid.is_some() {
+        // the rigid shortcut: no run
+        return RunInfo { steps: 0.0, max_overlap: 0.0, wall_s: 0.0 };
+    }
     let k = keys.dem[i].as_ref();
     let summary: serde_json::Value =
         k.and_then(|k| store.file("dem", k, "summary.json")).and_then(|b| serde_json::from_slice(&b).ok()).unwrap_or_default();
@@ -151,7 +155,7 @@ fn run_info(store: &Store, keys: &PlanKeys, i: usize) -> RunInfo {
 /// The four comparison tables, as (file name, frame).
 pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> PolarsResult<Vec<(&'static str, DataFrame)>> {
     let Some(cmp) = &plan.compare else { return Ok(Vec::new()) };
-    let info: Vec<RunInfo> = (0..plan.points.len()).map(|i| run_info(store, keys, i)).collect();
+    let info: Vec<RunInfo> = (0..plan.points.len()).map(|i| run_info(plan, store, keys, i)).collect();
     let setting = |i: usize| plan.points[i].setting.clone().unwrap_or_default();
     let cz = |i: usize| (plan.points[i].scene.params.sdof.c, plan.points[i].scene.params.geom.lz, plan.points[i].f);
     let reference_x = |i: usize| {

@@ -36,6 +36,11 @@
 //!   `fidelity.default` — the preset used unless `--fidelity NAME` is given
 //!   (`as-written` is the file without overlay). A preset other than the
 //!   default publishes to `results/<name>-<preset>/`.
+//! - `shortcuts.rigid_below_g` (unset) — skip the DEM at points where the
+//!   rigid system's (M + m_p) peak box acceleration ω²X is below this
+//!   fraction of g: the bed cannot leave the floor, and the point is the rigid
+//!   added mass exactly (`src/analysis/rigid.rs`). Presets and settings may
+//!   set it.
 //! - `compare` — a speed-against-error study (issue 6): `settings.<name>` are
 //!   overlays like the presets (`description`, `scene`, `sweep`, `record`,
 //!   `analysis.window`), each applied to the experiment on its own; the plan is
@@ -82,6 +87,18 @@ pub struct RawExperiment {
     #[serde(default)]
     pub fidelity: RawFidelity,
     pub compare: Option<RawCompare>,
+    #[serde(default)]
+    pub shortcuts: RawShortcuts,
+}
+
+/// Shortcuts of the experiment runner (the scene's own are in the scene).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShortcuts {
+    /// Skip the DEM where the rigid system's peak box acceleration is below
+    /// this fraction of g (the bed cannot leave the floor): the point is the
+    /// rigid added mass, exactly. Unset: every point runs the DEM.
+    pub rigid_below_g: Option<f64>,
 }
 
 /// A speed-against-error study: settings measured against a reference.
@@ -115,6 +132,7 @@ pub struct RawPreset {
     pub sweep: BTreeMap<String, serde_yaml::Value>,
     pub record: Option<RawRecord>,
     pub analysis: Option<RawWindowOnly>,
+    pub shortcuts: Option<RawShortcuts>,
 }
 
 /// The analysis window of a preset (the only analysis key a preset sets).

@@ -27,7 +27,20 @@ pub struct PlanKeys {
     pub deposit: Vec<Hash>,
     pub dem: Vec<Option<Hash>>,
     pub steady: Vec<Option<Hash>>,
+    /// What each fit reads for a point: its steady entry's content hash, or
+    /// the rigid hash of a point that skips the DEM.
+    pub point: Vec<Option<Hash>>,
     pub fits: Vec<FitKey>,
+}
+
+/// Version of the rigid shortcut (bump when `analysis::rigid` changes).
+pub const RIGID_VERSION: u32 = 1;
+
+/// The hash that stands for a rigid point's steady entry: blake3 over the
+/// stage name, its version and the point's values (None for a DEM point).
+pub fn rigid_hash(plan: &Plan, i: usize) -> Option<Hash> {
+    let sp = plan.points[i].rigid.as_ref()?;
+    Some(super::canon::stage_key("rigid", &[("rigid", RIGID_VERSION)], &super::canon::value(sp), &[]))
 }
 
 /// Curves that can be fitted: a base-driven model and at least 3 points.
@@ -53,7 +66,7 @@ pub fn plan_keys(plan: &Plan, store: &Store, v: &Versions) -> PlanKeys {
         .points
         .iter()
         .zip(&deposit)
-        .map(|(p, dk)| content("deposit", dk).map(|h| key(v, "dem", &DemInput::of(&p.scene), &[&h])))
+        .map(|(p, dk)| if p.rigid.is_some() { None } else { content("deposit", dk).map(|h| key(v, "dem", &DemInput::of(&p.scene), &[&h])) })
         .collect();
     let steady: Vec<Option<Hash>> = (0..plan.points.len())
         .map(|i| {
@@ -61,10 +74,11 @@ pub fn plan_keys(plan: &Plan, store: &Store, v: &Versions) -> PlanKeys {
             series.map(|h| key(v, "steady", &steady_input(plan, i), &[&h]))
         })
         .collect();
+    let point: Vec<Option<Hash>> = (0..plan.points.len()).map(|i| rigid_hash(plan, i).or_else(|| steady[i].as_ref().and_then(|k| content("steady", k)))).collect();
     let mut fits = Vec::new();
     for ci in (0..plan.curves.len()).filter(|&c| fittable(plan, c)) {
         for numerator in NUMERATORS {
-            let hashes: Option<Vec<Hash>> = plan.curves[ci].points.iter().map(|&i| steady[i].as_ref().and_then(|k| content("steady", k))).collect();
+            let hashes: Option<Vec<Hash>> = plan.curves[ci].points.iter().map(|&i| point[i].clone()).collect();
             let k = hashes.map(|h| {
                 let refs: Vec<&str> = h.iter().map(String::as_str).collect();
                 key(v, "fit", &fit_input(plan, ci, numerator).expect("fittable"), &refs)
@@ -72,5 +86,5 @@ pub fn plan_keys(plan: &Plan, store: &Store, v: &Versions) -> PlanKeys {
             fits.push(FitKey { curve: ci, numerator, key: k });
         }
     }
-    PlanKeys { deposit, dem, steady, fits }
+    PlanKeys { deposit, dem, steady, point, fits }
 }

@@ -10,7 +10,8 @@ use serde_yaml::{Mapping, Value};
 use super::config::{locate, ConfigError, RawExperiment, RawSelect};
 use super::sweep::{axis_values, set_path};
 pub use super::sweep::{Axis, AxisValue};
-use crate::analysis::{FrfModel, Numerator, SteadyOptions, WindowSpec};
+use crate::analysis::rigid::{rigid_point, RigidSystem};
+use crate::analysis::{FrfModel, Numerator, SteadyOptions, SteadyPoint, WindowSpec};
 use crate::dem::record::RunSpec;
 use crate::dem::scene::{RawScene, Scene};
 use crate::dem::Drive;
@@ -32,6 +33,9 @@ pub struct Point {
     pub setting: Option<String>,
     /// The analysis window of this point's setting.
     pub window: WindowSpec,
+    /// The steady point of a rigid bed where `shortcuts.rigid_below_g`
+    /// skips the DEM (None: the point runs the DEM).
+    pub rigid: Option<SteadyPoint>,
 }
 
 /// The points that differ only in `drive.f`.
@@ -160,12 +164,15 @@ fn drive_f(d: &Drive) -> Option<f64> {
 }
 
 fn select(ctx: &Ctx, points: &[Point], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
-    points
+    let what = format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f);
+    let i = points
         .iter()
         .position(|p| p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f)
-        .ok_or_else(|| {
-            ctx.err(&["publish"], key, format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f), "no sweep point has this (c, lz, f); add it to the sweep or fix the selection")
-        })
+        .ok_or_else(|| ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"))?;
+    if points[i].rigid.is_some() {
+        return Err(ctx.err(&["publish"], key, &what, "this point skips the DEM (shortcuts.rigid_below_g), so it has no run to publish; select another"));
+    }
+    Ok(i)
 }
 
 fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
@@ -217,6 +224,9 @@ fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
     }
     if let Some(a) = p.analysis {
         raw.analysis.window = a.window;
+    }
+    if let Some(s) = p.shortcuts {
+        raw.shortcuts = s;
     }
 }
 
@@ -364,6 +374,12 @@ fn points_of(
             ),
         ));
     }
+    let below = raw.shortcuts.rigid_below_g;
+    if let Some(b) = below {
+        if !(b.is_finite() && b > 0.0 && b <= 1.0) {
+            return Err(ctx.err(&["shortcuts", "rigid_below_g"], "shortcuts.rigid_below_g", b, "use a fraction of g in (0, 1], e.g. 0.8, or remove it"));
+        }
+    }
     for coords in coords_list {
         let mut scene = scene_of(ctx, &raw.scene, &coords)?;
         let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
@@ -397,7 +413,13 @@ fn points_of(
             }
         };
         curves[ci].points.push(points.len());
-        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window });
+        let rigid = below.and_then(|b| {
+            let p = &scene.params;
+            let Drive::Coupled { u, .. } = p.drive else { return None };
+            let s = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
+            (p.n > 0 && u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
+        });
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window, rigid });
     }
     Ok((axes, record, window))
 }

@@ -167,6 +167,8 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     let mut frf = frf_frame(&rows)?;
     frf = with_str(frf, "curve", plan.points.iter().map(|p| plan.curves[p.curve].label.clone()).collect())?;
     frf.with_column(Column::new("seed".into(), plan.points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;
+    // true where the point is the rigid added mass (shortcuts.rigid_below_g), not a DEM run
+    frf.with_column(Column::new("rigid".into(), plan.points.iter().map(|p| p.rigid.is_some()).collect::<Vec<bool>>()))?;
     files.push(("frf.parquet".into(), io::parquet_bytes(&mut frf)?));
     // fits
     let fit_rows: Vec<FitRow> = fits

@@ -146,7 +146,7 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunError> {
     let v = &cx.opts.versions;
     let mut unique: BTreeMap<Hash, (DepositInput, String, f64, crate::dem::params::Guards)> = BTreeMap::new();
-    for p in &plan.points {
+    for p in plan.points.iter().filter(|p| p.rigid.is_none()) {
         let input = DepositInput::of(&p.scene);
         let k = key(v, "deposit", &input, &[]);
         unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.radius, p.scene.params.guards));
@@ -180,6 +180,10 @@ enum PointResult {
 fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) -> Result<PointResult, RunError> {
     let v = &cx.opts.versions;
     let p = &plan.points[i];
+    if let (Some(sp), Some(h)) = (p.rigid, super::keys::rigid_hash(plan, i)) {
+        cx.reused("rigid");
+        return Ok(PointResult::Done(h, sp));
+    }
     let (bed_hash, bed) = &beds[&key(v, "deposit", &DepositInput::of(&p.scene), &[])];
     let dem_input = DemInput::of(&p.scene);
     let dem_key = key(v, "dem", &dem_input, &[bed_hash]);
@@ -308,7 +312,8 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     let beds = deposits(&cx, plan)?;
     // progress total: the DEM runs not in the cache
     let keys = super::keys::plan_keys(plan, store, &opts.versions);
-    let missing: Vec<usize> = (0..plan.points.len()).filter(|&i| keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
+    let missing: Vec<usize> =
+        (0..plan.points.len()).filter(|&i| plan.points[i].rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
     let total: u64 = missing.iter().map(|&i| DemInput::of(&plan.points[i].scene).steps()).sum();
     opts.progress.start(total, missing.len());
     // one job per point: runs differ in cost by 10× (a jammed bed against a

@@ -33,6 +33,8 @@ pub struct Status {
     /// Seconds per step used for the estimate, and how many cached runs calibrated it.
     pub s_per_step: f64,
     pub calibrated_on: usize,
+    /// Points that skip the DEM (rigid bed, `shortcuts.rigid_below_g`).
+    pub rigid: usize,
 }
 
 impl Status {
@@ -115,7 +117,12 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let (mut dep, mut dem, mut st, mut fit) = (mk("deposit"), mk("dem"), mk("steady"), mk("fit"));
     let mut seen_dep: BTreeMap<&Hash, ()> = BTreeMap::new();
     let mut steps = 0u64;
+    let mut rigid = 0;
     for (i, p) in plan.points.iter().enumerate() {
+        if p.rigid.is_some() {
+            rigid += 1;
+            continue;
+        }
         let old = old_pts.get(&p.label);
         let dk = &keys.deposit[i];
         if seen_dep.insert(dk, ()).is_none() {
@@ -168,5 +175,5 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     } else {
         rates[rates.len() / 2]
     };
-    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on }
+    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, rigid }
 }
