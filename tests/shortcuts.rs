@@ -1,0 +1,152 @@
+//! Hard cases of the speed shortcuts (issue 6), each against an independent
+//! result: the rigid-bed shortcut against the DEM below g; softened grains
+//! (`material.softening`) in the tightest box (a jammed bed), the tallest (a
+//! gas) and at the resonance where impacts are fastest, with the energy
+//! balance and the impact-speed bound checked; and a time step
+//! (`time.steps_per_contact`) just under and just over the stability limit.
+
+use std::sync::OnceLock;
+
+use pdlab::analysis::rigid::{rigid_point, RigidSystem};
+use pdlab::analysis::{steady_point, SteadyOptions, WindowSpec};
+use pdlab::dem::checks::{contact_time, expected_impact_speed};
+use pdlab::dem::deposit::{deposit, Bed};
+use pdlab::dem::record::{run_scene, RunOutput, RunSpec};
+use pdlab::dem::scene::{parse_scene, Scene};
+use pdlab::dem::{DemError, Drive};
+
+/// The paper's scene with grains 1000 times softer at the scaled time step
+/// (the provisional default fidelity), `extra` YAML lines added.
+fn scene(n: usize, lz: f64, c: f64, f: f64, extra: &str) -> Scene {
+    parse_scene(&format!(
+        "particles: {{n: {n}}}\nmaterial: {{softening: 1000}}\nbox: {{lz: {lz}}}\nsdof: {{c: {c}}}\ndrive: {{f: {f}}}\n\
+         checks: {{max_overlap: 0.4}}\n{extra}"
+    ))
+    .unwrap()
+}
+
+fn soft_bed() -> &'static Bed {
+    static B: OnceLock<Bed> = OnceLock::new();
+    B.get_or_init(|| {
+        let s = scene(250, 0.372, 7.6, 15.0, "time: {dt: 1.387e-6}\n");
+        deposit(&s.params, &s.deposition).unwrap()
+    })
+}
+
+fn run(s: &Scene, bed: &Bed, duration: f64) -> Result<RunOutput, DemError> {
+    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false }, |_| {})
+}
+
+/// The energy balance of a driven run: |ΔE + dissipated − work| ≤ 1e-3 of the work.
+fn balanced(out: &RunOutput, what: &str) {
+    let s = &out.summary;
+    assert!(s.w_drive.abs() > 0.0, "{what}: the drive did no work");
+    assert!(s.energy_residual.abs() <= 1e-3 * s.w_drive.abs(), "{what}: residual {} J of {} J", s.energy_residual, s.w_drive);
+}
+
+/// Below g the bed rests on the floor: the DEM's steady amplitude equals the
+/// rigid added mass's (M + m_p) within 0.5%, and its added mass is m_p within 2%.
+#[test]
+fn rigid_shortcut_matches_the_dem_below_g() {
+    // 100 spheres, C = 26.3 (transient time 2M/C = 0.18 s), 4 Hz: ω²X = 0.29 g
+    let s = scene(100, 0.057, 26.3, 4.0, "time: {dt: 1.387e-6}\n");
+    let bed = deposit(&s.params, &s.deposition).unwrap();
+    let out = run(&s, &bed, 1.2).unwrap();
+    let opts = SteadyOptions { window: WindowSpec { fraction: 0.4, min_periods: 2 }, ..SteadyOptions::default() };
+    let dem = steady_point(&out.series, 1.2, 4.0, &opts).unwrap();
+    let p = &s.params;
+    let Drive::Coupled { u, .. } = p.drive else { panic!("coupled") };
+    let sys = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
+    assert!(sys.peak_acceleration(4.0) < 0.35 * p.gravity);
+    let rigid = rigid_point(&sys, 4.0);
+    eprintln!("rigid shortcut at 4 Hz: X DEM {:.6e} rigid {:.6e} ({:+.2e}); m_add DEM {:.5} m_p {:.5}", dem.x, rigid.x, dem.x / rigid.x - 1.0, dem.m_add, sys.m_p);
+    assert!((dem.x - rigid.x).abs() <= 5e-3 * rigid.x, "X: DEM {} vs rigid {}", dem.x, rigid.x);
+    assert!((dem.m_add - sys.m_p).abs() <= 0.02 * sys.m_p, "m_add: DEM {} vs m_p {}", dem.m_add, sys.m_p);
+}
+
+/// The tightest box of the paper (Lz = 0.042 m): the lid presses on the bed
+/// (a jammed bed); the run is stable and balances its energy.
+#[test]
+fn tightest_box_jammed_bed() {
+    let s = scene(250, 0.042, 7.6, 14.5, "time: {dt: 1.387e-6}\n");
+    let out = run(&s, soft_bed(), 0.1).unwrap();
+    balanced(&out, "Lz 0.042");
+    // at least one contact per sphere on average: the bed never comes apart
+    assert!(out.summary.contacts_per_step > 250.0, "a jammed bed keeps its contacts: {}", out.summary.contacts_per_step);
+}
+
+/// The tallest box (Lz = 0.372 m) at the resonance: a gas that spreads far
+/// above the bed's resting height, with the energy balanced.
+#[test]
+fn tallest_box_gas() {
+    let s = scene(250, 0.372, 7.6, 15.0, "time: {dt: 1.387e-6}\n");
+    let out = run(&s, soft_bed(), 0.3).unwrap();
+    balanced(&out, "Lz 0.372");
+    let top = out.series.z_high.iter().copied().fold(f64::MIN, f64::max);
+    assert!(top > 2.0 * soft_bed().top, "the bed flew to {top} m (rests at {} m)", soft_bed().top);
+}
+
+/// At the resonance of C = 7.6 the impacts are fastest: the measured largest
+/// impact speed stays below the bound the time step is checked against, and
+/// the contact is resolved by at least the required steps at that speed.
+#[test]
+fn resonance_impacts_stay_inside_the_time_step_bound() {
+    let s = scene(250, 0.1225, 7.6, 14.5, "time: {dt: 1.387e-6}\n");
+    let out = run(&s, soft_bed(), 0.3).unwrap();
+    balanced(&out, "resonance");
+    let bound = expected_impact_speed(&s.params, 0.0);
+    let v = out.summary.max_impact_speed;
+    assert!(v > 0.1 && v <= bound, "impact speed {v} m/s, bound {bound} m/s");
+    assert!(out.summary.max_overlap_rel < 0.4);
+}
+
+/// `time.steps_per_contact` just above the 30-step limit runs; just below it
+/// is refused before running, naming the field and a step that works; and a
+/// step far past the limit with the check switched off stops the run with an
+/// error instead of producing numbers.
+#[test]
+fn time_step_just_under_and_over_the_stability_limit() {
+    let ok = scene(250, 0.1225, 7.6, 14.5, "time: {steps_per_contact: 30.5}\n");
+    let tc = contact_time(&ok.params, 0.0).unwrap();
+    assert!((ok.params.dt - tc / 30.5).abs() <= 1e-12 * ok.params.dt);
+    run(&ok, soft_bed(), 0.002).unwrap();
+    let over = scene(250, 0.1225, 7.6, 14.5, "time: {steps_per_contact: 29.5}\n");
+    match run(&over, soft_bed(), 0.002) {
+        Err(e @ DemError::TimeStepTooLarge { .. }) => {
+            let m = e.to_string();
+            assert!(m.contains("time.dt") && m.contains("e-"), "{m}");
+        }
+        other => panic!("expected a refused time step, got {:?}", other.map(|o| o.summary)),
+    }
+    // far over the limit with the contact-time check off: the friction check
+    // or the run-time guards stop it with an error, never numbers
+    let wild = scene(250, 0.1225, 7.6, 14.5, "time: {steps_per_contact: 1.5, min_steps_per_contact: 1}\n");
+    let e = run(&wild, soft_bed(), 0.3).unwrap_err();
+    assert!(
+        matches!(e, DemError::FrictionStepTooLarge { .. } | DemError::OverlapTooLarge { .. } | DemError::NonFinite { .. } | DemError::ParticleEscaped { .. }),
+        "{e}"
+    );
+    // both keys at once is a clear error
+    let both = parse_scene("time: {dt: 1.0e-7, steps_per_contact: 50}\n").unwrap_err().to_string();
+    assert!(both.contains("time.steps_per_contact") && both.contains("not both"), "{both}");
+}
+
+/// Softening keeps the binary restitution: E/s and γ × s^(−3/5) give the
+/// same D = (γ_n/k_n)(k_n/m_eff)^{2/5} v^{1/5} (the only parameter of ε).
+#[test]
+fn softening_keeps_the_restitution_parameter() {
+    let d = |s: &Scene| {
+        let p = &s.params;
+        let m = 0.5 * p.particle_mass();
+        let k = p.kn_pair();
+        p.material.gamma_n / k * (k / m).powf(0.4)
+    };
+    let hard = parse_scene("{}").unwrap();
+    for s in [10.0, 1000.0] {
+        let soft = parse_scene(&format!("material: {{softening: {s}}}\n")).unwrap();
+        assert!((d(&soft) / d(&hard) - 1.0).abs() < 1e-12, "s = {s}");
+        assert!((soft.params.material.young * s / hard.params.material.young - 1.0).abs() < 1e-12);
+    }
+    let e = parse_scene("material: {softening: 0}\n").unwrap_err().to_string();
+    assert!(e.contains("material.softening"), "{e}");
+}
