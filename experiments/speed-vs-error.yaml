@@ -89,3 +89,15 @@ compare:
         material: {softening: 100}
         time: {dt: 5.521e-7, duration: 1.0}
         checks: {max_overlap: 0.4}
+    soft1000-spc50:
+      description: E/1000 at 50 steps per contact time at the expected impact speed (dt per point, about 4x soft1000's)
+      scene:
+        material: {softening: 1000}
+        time: {dt: null, steps_per_contact: 50}
+        checks: {max_overlap: 0.4}
+    soft1000-auto:
+      description: E/1000, stopped when the per-period amplitude is steady (2% over 5 periods, after 0.3 s; at most 2 s)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 1.387e-6, steady_stop: {tolerance: 0.02, periods: 5, min_time: 0.3}}
+        checks: {max_overlap: 0.4}

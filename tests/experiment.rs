@@ -460,3 +460,28 @@ fn rigid_points_skip_the_dem_and_are_the_rigid_added_mass() {
     let bad = from_text(&TINY.replace("name: tiny", "name: tiny\nshortcuts: {rigid_below_g: 1.5}"), "r.yaml").unwrap_err().to_string();
     assert!(bad.contains("shortcuts.rigid_below_g") && bad.contains("(0, 1]"), "{bad}");
 }
+
+#[test]
+fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
+    let d = tmp("stop");
+    let text = TINY.replace("time: {dt: 5.0e-7, duration: 0.5}", "time: {dt: 5.0e-7, duration: 0.5, steady_stop: {tolerance: 0.2, periods: 2}}");
+    let r = run_in(&d, &text, Versions::default(), 2);
+    assert_eq!(counts(&r), (1, 8, 8, 4));
+    let frf = pdlab::io::read_parquet(&d.join("results/tiny/frf.parquet")).unwrap();
+    assert_eq!(frf.height(), 8);
+    // at least one run stopped before 0.5 s, and its window ends where it stopped
+    let windows = pdlab::io::f64_column(&frf, "window_s").unwrap();
+    assert!(windows.iter().all(|w| *w > 0.0));
+    let store = Store::new(d.join("results/cache"));
+    let p = plan(&text);
+    let keys = pdlab::experiment::keys::plan_keys(&p, &store, &Versions::default());
+    let ends: Vec<f64> = keys
+        .dem
+        .iter()
+        .map(|k| {
+            let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
+            s["t_end"].as_f64().unwrap()
+        })
+        .collect();
+    assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
+}

@@ -34,7 +34,7 @@ fn soft_bed() -> &'static Bed {
 }
 
 fn run(s: &Scene, bed: &Bed, duration: f64) -> Result<RunOutput, DemError> {
-    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false }, |_| {})
+    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None }, |_| {})
 }
 
 /// The energy balance of a driven run: |ΔE + dissipated − work| ≤ 1e-3 of the work.
@@ -149,4 +149,29 @@ fn softening_keeps_the_restitution_parameter() {
     }
     let e = parse_scene("material: {softening: 0}\n").unwrap_err().to_string();
     assert!(e.contains("material.softening"), "{e}");
+}
+
+/// The automatic steady stop on the empty box (the linear system, whose
+/// transient decays as e^(−Ct/2M)): it stops well before the duration limit
+/// with the amplitude at the analytic steady state (paper Eq. 5).
+#[test]
+fn steady_stop_ends_the_run_at_the_steady_state() {
+    let s = parse_scene(
+        "drive: {mode: empty, f: 10}\nsdof: {c: 26.3}\ntime: {dt: 1.0e-5, duration: 5.0, steady_stop: {tolerance: 1.0e-3, periods: 5}}\n\
+         output: {sample_rate: 4000}\n",
+    )
+    .unwrap();
+    let spec = RunSpec { window: (2.5, 5.0), ..s.run };
+    let out = run_scene(&s.params, &[], &spec, |_| {}).unwrap();
+    let t_end = out.summary.t_end;
+    assert!(t_end < 2.5, "stopped at {t_end} s");
+    // the recorded tail keeps the planned window's length, 2.5 s (all of this run)
+    assert!(out.series.t[0] <= (t_end - 2.5).max(0.0) + 1e-3, "tail from {} s", out.series.t[0]);
+    let opts = SteadyOptions { window: WindowSpec { fraction: 0.4, min_periods: 2 }, ..SteadyOptions::default() };
+    let x = steady_point(&out.series, t_end, 10.0, &opts).unwrap().x;
+    let w = 2.0 * std::f64::consts::PI * 10.0;
+    let want = 0.0045 * pdlab::dem::checks::sdof_transmissibility(2.37, 21500.0, 26.3, w);
+    assert!((x / want - 1.0).abs() < 5e-3, "X {x} vs {want}");
+    let e = parse_scene("time: {steady_stop: {periods: 0}}\n").unwrap_err().to_string();
+    assert!(e.contains("time.steady_stop.periods"), "{e}");
 }

@@ -23,6 +23,64 @@ pub struct RunSpec {
     pub window: (f64, f64),
     /// Write a particle snapshot at the end.
     pub snapshot: bool,
+    /// Stop once the box amplitude is steady (None: run the whole duration).
+    /// Left out of the serialisation when unset, so runs without it keep
+    /// their cache keys.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steady_stop: Option<SteadyStop>,
+}
+
+/// The automatic steady-state stop (`time.steady_stop`): at each drive
+/// period the box's half peak-to-peak over that period is recorded; the run
+/// stops at the first period end, after `min_time`, where the mean of the last
+/// `periods` amplitudes differs from the mean of the `periods` before them by
+/// at most `tolerance` of it. `duration` stays the upper limit. The recorded
+/// tail keeps the length of the planned window [start, duration], ending at
+/// the stop.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SteadyStop {
+    /// Relative tolerance on the amplitude.
+    pub tolerance: f64,
+    /// Periods in each of the two compared blocks.
+    pub periods: u32,
+    /// Earliest stop, s.
+    pub min_time: f64,
+}
+
+/// Per-period amplitudes of the box and the stop test of [`SteadyStop`].
+struct StopWatch {
+    rule: SteadyStop,
+    period: f64,
+    next: f64,
+    lo: f64,
+    hi: f64,
+    amps: Vec<f64>,
+}
+
+impl StopWatch {
+    fn new(rule: SteadyStop, f: f64) -> Self {
+        StopWatch { rule, period: 1.0 / f, next: 1.0 / f, lo: f64::INFINITY, hi: f64::NEG_INFINITY, amps: Vec::new() }
+    }
+
+    /// Feeds the box position z at time t; true when the run may stop.
+    fn feed(&mut self, t: f64, z: f64) -> bool {
+        self.lo = self.lo.min(z);
+        self.hi = self.hi.max(z);
+        if t + 1e-12 < self.next {
+            return false;
+        }
+        self.amps.push(0.5 * (self.hi - self.lo));
+        self.next += self.period;
+        (self.lo, self.hi) = (z, z);
+        let p = self.rule.periods as usize;
+        let n = self.amps.len();
+        if t < self.rule.min_time || n < 2 * p {
+            return false;
+        }
+        let last = self.amps[n - p..].iter().sum::<f64>() / p as f64;
+        let before = self.amps[n - 2 * p..n - p].iter().sum::<f64>() / p as f64;
+        (last - before).abs() <= self.rule.tolerance * last
+    }
 }
 
 /// Time series at the sample rate. `f_part` is the mean over the interval
@@ -46,6 +104,16 @@ pub struct TimeSeries {
     pub z_high: Vec<f64>,
     /// Particle kinetic energy (translation and rotation), J.
     pub ke: Vec<f64>,
+}
+
+impl TimeSeries {
+    /// Drops the samples before `t0`, s.
+    fn trim_before(&mut self, t0: f64) {
+        let k = self.t.iter().position(|&t| t >= t0).unwrap_or(self.t.len());
+        for c in [&mut self.t, &mut self.z, &mut self.zdot, &mut self.u, &mut self.f_part, &mut self.z_low, &mut self.z_high, &mut self.ke] {
+            c.drain(..k);
+        }
+    }
 }
 
 /// Particle state at the end of a run (box frame: floor at z = 0).
@@ -185,7 +253,14 @@ pub fn run_scene_cancellable(
     let n_steps = (spec.duration / params.dt).round() as u64;
     let every = ((1.0 / (spec.sample_rate * params.dt)).round() as u64).max(1);
     let e0 = sim.energy().total();
-    let mut rec = Recorder { window: spec.window, last_impulse: 0.0, last_t: 0.0, series: TimeSeries::default() };
+    // with a steady stop the end is unknown: record everything, trim at the end
+    let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
+    let mut rec = Recorder { window, last_impulse: 0.0, last_t: 0.0, series: TimeSeries::default() };
+    let mut watch = match (spec.steady_stop, params.drive.omega()) {
+        (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
+        _ => None,
+    };
+    let mut stopped = false;
     let chunk = (n_steps / 100).max(every);
     let chunk = chunk - chunk % every;
     let start = std::time::Instant::now();
@@ -197,7 +272,17 @@ pub fn run_scene_cancellable(
             sim.step()?;
             if sim.steps % every == 0 {
                 rec.sample(&sim);
+                if let Some(w) = watch.as_mut() {
+                    if w.feed(sim.t, sim.boxs.z) {
+                        stopped = true;
+                        break;
+                    }
+                }
             }
+        }
+        if stopped {
+            progress(1.0);
+            break;
         }
         done += k;
         progress(done as f64 / n_steps as f64);
@@ -206,6 +291,11 @@ pub fn run_scene_cancellable(
         }
     }
     let wall = start.elapsed().as_secs_f64();
+    if spec.steady_stop.is_some() {
+        // keep a tail as long as the planned window: it covers any analysis
+        // window the planned one covered, the run being no longer
+        rec.series.trim_before(sim.t - (spec.duration - spec.window.0));
+    }
     let e1 = sim.energy().total();
     let a = sim.acc;
     let summary = Summary {

@@ -31,6 +31,10 @@
 //!   - `time.steps_per_contact` N (unset) — δt = t_c/N, with t_c the Hertz
 //!     contact time at the expected impact speed (the one the δt check uses);
 //!     replaces `time.dt`. With softening, the same N gives δt × s^(2/5).
+//!   - `time.steady_stop` (unset) `{tolerance: 0.01, periods: 5, min_time: 0}`
+//!     — stop once the box's per-period amplitude is steady (the mean of the
+//!     last `periods` within `tolerance` of the `periods` before); `duration`
+//!     is then the upper limit (see `record::SteadyStop`).
 //! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
 //!   whole run); `output.snapshot` false; `output.orientations` false.
 //! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
@@ -41,7 +45,7 @@ use serde::Deserialize;
 use super::deposit::DepositionParams;
 use super::error::DemError;
 use super::params::{BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
-use super::record::RunSpec;
+use super::record::{RunSpec, SteadyStop};
 
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -131,6 +135,31 @@ pub struct RawTime {
     pub max_impact_speed: Option<f64>,
     pub min_steps_per_contact: Option<f64>,
     pub steps_per_contact: Option<f64>,
+    pub steady_stop: Option<RawSteadyStop>,
+}
+
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSteadyStop {
+    pub tolerance: Option<f64>,
+    pub periods: Option<u32>,
+    pub min_time: Option<f64>,
+}
+
+impl RawSteadyStop {
+    fn resolve(self) -> Result<SteadyStop, DemError> {
+        let s = SteadyStop { tolerance: self.tolerance.unwrap_or(0.01), periods: self.periods.unwrap_or(5), min_time: self.min_time.unwrap_or(0.0) };
+        if !(s.tolerance.is_finite() && s.tolerance > 0.0) {
+            return Err(DemError::invalid("time.steady_stop.tolerance", s.tolerance, "use a fraction > 0, e.g. 0.01"));
+        }
+        if s.periods == 0 {
+            return Err(DemError::invalid("time.steady_stop.periods", 0, "use at least 1 period per block, e.g. 5"));
+        }
+        if !(s.min_time.is_finite() && s.min_time >= 0.0) {
+            return Err(DemError::invalid("time.steady_stop.min_time", s.min_time, "use a time >= 0 s"));
+        }
+        Ok(s)
+    }
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -299,6 +328,7 @@ impl RawScene {
             sample_rate: self.output.sample_rate.unwrap_or(2000.0),
             window: (window[0], window[1]),
             snapshot: self.output.snapshot.unwrap_or(false),
+            steady_stop: self.time.steady_stop.map(|s| s.resolve()).transpose()?,
         };
         let positions = if n == 0 { Some(Vec::new()) } else { self.particles.positions };
         Ok(Scene { params, deposition, run, positions })

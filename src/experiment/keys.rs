@@ -51,7 +51,7 @@ pub fn fittable(plan: &Plan, curve: usize) -> bool {
 
 pub fn steady_input(plan: &Plan, i: usize) -> SteadyInput {
     let p = &plan.points[i];
-    SteadyInput { f: p.f, duration: p.scene.run.duration, options: SteadyOptions { window: p.window, ..plan.steady } }
+    SteadyInput { f: p.f, duration: p.scene.run.duration, options: SteadyOptions { window: p.window, ..plan.steady }, stops_itself: p.scene.run.steady_stop.is_some() }
 }
 
 pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitInput> {

@@ -198,15 +198,21 @@ pub fn series_hash(meta: &super::cache::Meta) -> Option<Hash> {
 pub struct SteadyInput {
     /// Drive frequency, Hz.
     pub f: f64,
-    /// Run length, s.
+    /// Run length, s (the upper limit when the run stops itself).
     pub duration: f64,
     pub options: SteadyOptions,
+    /// The run stops itself once steady (`time.steady_stop`): the window is
+    /// then measured back from its last sample. Not serialised when false,
+    /// so other points keep their keys.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub stops_itself: bool,
 }
 
 pub fn run_steady(input: &SteadyInput, series_parquet: &[u8], label: &str) -> Result<(Output, SteadyPoint), StageError> {
     let t = table("steady", label);
     let series = io::read_timeseries(&io::frame_from_bytes(series_parquet).map_err(&t)?).map_err(&t)?;
-    let p = steady_point(&series, input.duration, input.f, &input.options)
+    let duration = if input.stops_itself { series.t.last().copied().unwrap_or(input.duration) } else { input.duration };
+    let p = steady_point(&series, duration, input.f, &input.options)
         .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::analysis::steady_frame(&[p]).map_err(&t)?).map_err(&t)?;
     Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0 }, p))
