@@ -311,7 +311,9 @@ fn status_says_why_entries_must_run() {
     let store = Store::new(d.join("results/cache"));
     let v = Versions::default();
     let st = status::status(&plan(&TINY.replace("dt: 5.0e-7", "dt: 4.0e-7")), &store, &v, &d.join("results"));
-    assert!(st.stages[0].reasons.keys().any(|r| r.contains("params.dt: 5e-7 → 4e-7")), "{:?}", st.stages[0].reasons);
+    // the bed is shared across time steps; the runs say what changed
+    assert_eq!(st.stages[0].to_run, 0, "{:?}", st.stages[0].reasons);
+    assert!(st.stages[1].reasons.keys().any(|r| r.contains("params.dt: 5e-7 → 4e-7")), "{:?}", st.stages[1].reasons);
     let st = status::status(&plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]")), &store, &v, &d.join("results"));
     assert_eq!((st.stages[1].cached, st.stages[1].to_run), (8, 4));
     assert_eq!(st.stages[1].reasons.get("new point"), Some(&4));

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use pdlab::analysis::fit::FitResult;
 use pdlab::analysis::{Numerator, SteadyPoint};
 use pdlab::figures::data::{Constants, Particles, Series};
+use pdlab::figures::pareto::SettingPoint;
 use pdlab::figures::{self, FigureData, FigureError};
 use pdlab::io::analysis::{FitRow, FrfRow};
 
@@ -77,7 +78,22 @@ fn fixture() -> FigureData {
         y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
         z: (0..n).map(|i| 0.003 + 0.006 * (i / 25) as f64).collect(),
     });
-    FigureData { consts, frf, fits, numerator: Numerator::Effective, series, snapshot }
+    let setting = |s: &str, role: &str, cost: f64, dm: f64, dc: f64| SettingPoint {
+        setting: s.into(),
+        role: role.into(),
+        cost,
+        dm_mp: dm,
+        dc_rel: dc,
+        score: (dm / 0.05).max(dc / 0.05),
+    };
+    let comparison = Some(vec![
+        setting("paper", "reference", 300.0, 0.0, 0.0),
+        setting("paper-seed2", "scatter", 310.0, 0.03, 0.06),
+        setting("soft100", "shortcut", 40.0, 0.02, 0.03),
+        setting("soft1000", "shortcut", 10.0, 0.04, 0.08),
+        setting("soft1000-dt2", "shortcut", 12.0, 0.09, 0.1),
+    ]);
+    FigureData { consts, frf, fits, numerator: Numerator::Effective, series, snapshot, comparison }
 }
 
 fn out(tag: &str) -> PathBuf {
@@ -118,6 +134,7 @@ fn every_figure_writes_png_and_svg_with_data() {
         ("fig5", "fig5", (900, 650)),
         ("added-mass", "added-mass", (900, 1000)),
         ("fig6", "fig6", (1400, 1000)),
+        ("speed-error", "speed-error", (1400, 560)),
     ] {
         let files = figures::draw(&[name.to_string()], &d, &dir).unwrap();
         assert_eq!(files.len(), 2);
