@@ -46,26 +46,28 @@ publish:
   # Fig. 1b
   snapshot: {c: 7.6, lz: 0.1225, f: 15.0}
 fidelity:
-  default: provisional
+  default: fast
   presets:
-    provisional:
+    fast:
       description: >
-        Until the speed-against-error study (issue 6) chooses the default:
-        grains 1000 times softer (E/1000, damping x 1000^(-3/5), the same binary
-        restitution), dt 15.8 times the paper's, 0.6 s runs analysed over
-        their last 30%, 10 box heights and 16 frequencies around the resonance
-        (8-25 Hz). Near resonance these grains overlap by up to ~35% of R, so
-        the overlap guard is raised to 40%. Its error against paper fidelity
-        is not measured yet.
+        The default, chosen by the speed-against-error study
+        (experiments/speed-vs-error.yaml, results/speed-vs-error/): grains
+        1000 times softer (material.softening: 1000: E/1000, damping x
+        1000^(-3/5), the same binary restitution) at twice the time step that
+        softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s,
+        10 box heights, and 24 frequencies over 0.5-30 Hz: below 6 Hz the box
+        stays under 0.8 g, the bed rests on the floor, and those 12 points are
+        the rigid added mass (shortcuts.rigid_below_g) with no DEM run.
       scene:
-        material: {young: 2.03e8, gamma_n: 58.0, gamma_s: 174.0}
-        time: {dt: 1.38e-6, duration: 0.6}
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 2.0}
         checks: {max_overlap: 0.4}
         deposition: {dt: null, fill_fraction: 0.3}
         output: {sample_rate: 4000}
       sweep:
         box.lz: [0.042, 0.057, 0.072, 0.087, 0.1095, 0.1225, 0.147, 0.185, 0.222, 0.372]
-        drive.f: [8, 10, 11, 12, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 19, 22, 25]
-      record: {fraction: 0.3, min_periods: 2}
+        drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 18, 22, 30]
+      record: {fraction: 0.5, min_periods: 2}
       analysis:
-        window: {fraction: 0.3, min_periods: 2}
+        window: {fraction: 0.5, min_periods: 2}
+      shortcuts: {rigid_below_g: 0.8}

@@ -4,9 +4,10 @@
 # so δt can be 1000^(2/5) = 15.8 times the paper's, and 0.6 s runs analysed
 # over their last 30%. Impacts near resonance reach ~5 m/s, where these soft
 # grains overlap by 15–35% of R, so the overlap guard is raised to 40%. Its
-# numbers are a preview; their error against paper fidelity is measured in
-# issue 6 (results/speed-vs-error/). Its runs are a subset of those of
-# experiments/paper.yaml at its default fidelity, so either reuses the other's.
+# numbers are a preview: the speed-against-error study
+# (results/speed-vs-error/, setting soft1000-0.6s) measures 0.6 s runs off
+# by up to ~0.27 m_p in M_eff, because the transient has not died out;
+# `make figures` uses 2 s runs.
 name: quick
 description: >
   Quick preview of Sánchez & Pugnaloni's study: both dashpots, four box

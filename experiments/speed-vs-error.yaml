@@ -33,6 +33,7 @@ analysis:
   window: {fraction: 0.5, min_periods: 2}
   amplitude: first-harmonic
   numerator: effective
+figures: [speed-error]
 compare:
   reference: paper
   scatter: [paper-seed2]
@@ -46,11 +47,13 @@ compare:
       sweep:
         box.lz: [0.1225]
     soft10:
-      description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs
+      description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs; the gas (Lz = 0.372 m) only, for cost
       scene:
         material: {softening: 10}
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.372]
     soft100:
       description: E/100, dt x 100^(2/5); 2 s runs
       scene:

@@ -30,6 +30,8 @@ enum Cmd {
     Gc(cli::experiment::GcArgs),
     /// Bundle an experiment's YAML, results and figures, or check a bundle.
     Archive(cli::experiment::ArchiveArgs),
+    /// Print a Parquet table (a published result) in full.
+    Show(cli::show::ShowArgs),
 }
 
 fn main() {
@@ -43,6 +45,7 @@ fn main() {
         Cmd::Verify(a) => cli::experiment::verify(a),
         Cmd::Gc(a) => cli::experiment::gc(a),
         Cmd::Archive(a) => cli::experiment::archive(a),
+        Cmd::Show(a) => cli::show::run(a),
     };
     if let Err(e) = res {
         eprintln!("error: {e:#}");

@@ -85,6 +85,7 @@ fn fixture() -> FigureData {
         dm_mp: dm,
         dc_rel: dc,
         score: (dm / 0.05).max(dc / 0.05),
+        full: role != "scatter",
     };
     let comparison = Some(vec![
         setting("paper", "reference", 300.0, 0.0, 0.0),

@@ -3,5 +3,6 @@
 
 pub mod bench;
 pub mod experiment;
+pub mod show;
 pub mod sim;
 pub mod validate;

@@ -13,7 +13,8 @@
 //!   c_eff_se, dm_eff_mp = (M_eff − M_eff,ref)/m_p, dc_eff_rel =
 //!   (C_eff − C_eff,ref)/C_eff,ref, goal_m_mp, goal_c_rel (the tolerances that
 //!   curve is judged by), within (both inside).
-//! - `comparison.parquet`: per setting, its role, runs, mean steps per run,
+//! - `comparison.parquet`: per setting, its role, runs, whether it covers
+//!   every curve of the reference (`all_curves`), mean steps per run,
 //!   the largest and median |x_err_rel|, the largest |dm_eff_mp| and
 //!   |dc_eff_rel|, whether every checked curve is within its goal, and the
 //!   error score max(|ΔM|/goal_M, |ΔC|/goal_C) over curves (≤ 1: the goal holds).
@@ -198,6 +199,8 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
     // settings
     let names: Vec<String> = cmp.settings.iter().map(|(s, _)| s.clone()).collect();
     let of = |s: &str| -> Vec<usize> { (0..n).filter(|&i| setting(i) == s).collect() };
+    let ref_curves = ce.iter().filter(|e| e.setting == cmp.reference).count();
+    let mut full = vec![];
     let (mut role_c, mut desc, mut runs, mut steps, mut xmax, mut xmed, mut dm, mut dc, mut within, mut score) =
         (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
     let (mut core_s, mut per_run, mut us, mut study_h) = (vec![], vec![], vec![], vec![]);
@@ -205,6 +208,7 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
         let pts = of(s);
         let cs: Vec<&CurveError> = ce.iter().filter(|e| &e.setting == s).collect();
         role_c.push(role(cmp, s).to_string());
+        full.push(cs.len() == ref_curves);
         desc.push(d.clone());
         runs.push(pts.len() as u32);
         let st: f64 = pts.iter().map(|&i| info[i].steps).sum();
@@ -226,6 +230,7 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
         Column::new("role".into(), role_c),
         Column::new("description".into(), desc),
         Column::new("runs".into(), runs),
+        Column::new("all_curves".into(), full),
         Column::new("steps_per_run".into(), steps),
         Column::new("max_abs_x_err_rel".into(), xmax),
         Column::new("median_abs_x_err_rel".into(), xmed),

@@ -386,11 +386,20 @@ fn points_of(
         let Some(f) = drive_f(&scene.params.drive) else {
             return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
         };
-        let w = crate::analysis::steady::window(scene.run.duration, f, &record)
-            .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
-        // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
-        let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
-        scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
+        let rigid = below.and_then(|b| {
+            let p = &scene.params;
+            let Drive::Coupled { u, .. } = p.drive else { return None };
+            let s = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
+            (p.n > 0 && u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
+        });
+        // a rigid point has no run, so no window to fit in it
+        if rigid.is_none() {
+            let w = crate::analysis::steady::window(scene.run.duration, f, &record)
+                .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
+            // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
+            let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
+            scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
+        }
         let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
         let ci = match curves.iter().position(|c| c.coords == curve_coords) {
             Some(i) => i,
@@ -413,12 +422,6 @@ fn points_of(
             }
         };
         curves[ci].points.push(points.len());
-        let rigid = below.and_then(|b| {
-            let p = &scene.params;
-            let Drive::Coupled { u, .. } = p.drive else { return None };
-            let s = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
-            (p.n > 0 && u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
-        });
         points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window, rigid });
     }
     Ok((axes, record, window))

@@ -25,6 +25,8 @@ pub struct SettingPoint {
     pub dm_mp: f64,
     pub dc_rel: f64,
     pub score: f64,
+    /// It ran every checked curve (a partial setting joins no front).
+    pub full: bool,
 }
 
 /// Reads the comparison tables of `dir` (None if it is not a comparison).
@@ -43,6 +45,13 @@ pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
     let (names, roles) = (text(&a, "setting")?, text(&a, "role")?);
     let (dm, dc, score) = (f(&a, "max_abs_dm_eff_mp")?, f(&a, "max_abs_dc_eff_rel")?, f(&a, "score")?);
     let (cost_names, cost) = (text(&b, "setting")?, f(&b, "core_s_per_run")?);
+    let full: Vec<bool> = a
+        .column("all_curves")
+        .map_err(|x| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() })?
+        .bool()
+        .map_err(|x| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() })?
+        .into_no_null_iter()
+        .collect();
     Ok(Some(
         (0..names.len())
             .map(|i| SettingPoint {
@@ -52,6 +61,7 @@ pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
                 dm_mp: dm[i],
                 dc_rel: dc[i],
                 score: score[i],
+                full: full[i],
             })
             .collect(),
     ))
@@ -91,7 +101,7 @@ where
         .draw_series(DashedLineSeries::new([(lo, goal), (hi, goal)], 6, 4, BLACK.stroke_width(1)))?
         .label(format!("goal {goal}"))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(1)));
-    let items: Vec<(f64, f64)> = shown.iter().map(|p| if p.role == "shortcut" { (p.cost, p.score) } else { (f64::NAN, f64::NAN) }).collect();
+    let items: Vec<(f64, f64)> = shown.iter().map(|p| if p.role == "shortcut" && p.full { (p.cost, p.score) } else { (f64::NAN, f64::NAN) }).collect();
     let front = pareto(&items);
     let mut line: Vec<(f64, f64)> = shown.iter().zip(&front).filter(|(_, &f)| f).map(|(p, _)| (p.cost, err(p))).collect();
     line.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -108,7 +118,9 @@ where
         };
         let at = (p.cost, err(p));
         let font = TextStyle::from((style::FAMILY, style::TICK).into_font()).color(&col);
-        chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, col.filled()) + Text::new(p.setting.clone(), (7, -16), font)])?;
+        // a setting that ran only some curves: hollow, and named so
+        let (name, fill) = if p.full { (p.setting.clone(), col.filled()) } else { (format!("{} (partial)", p.setting), col.stroke_width(2)) };
+        chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, fill) + Text::new(name, (7, -16), font)])?;
     }
     style::legend(&mut chart)?;
     Ok(())
@@ -128,7 +140,8 @@ impl Figure for Pareto<'_> {
 
 /// The speed-against-error figure (`speed-error`): black is the reference
 /// (zero error by definition, drawn for its cost), grey its own scatter
-/// (another seed), red the Pareto front of the shortcuts, blue the others.
+/// (another seed), red the Pareto front of the shortcuts, blue the others;
+/// hollow marks ran only some of the checked curves and join no front.
 pub fn speed_error(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
     let Some(pts) = &d.comparison else {
         return Err(FigureError::MissingData {

@@ -1,0 +1,27 @@
+//! `pdlab show FILE.parquet [--columns a,b,...]`: prints a published table
+//! (every row) so results can be read without Python.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+
+#[derive(Args)]
+pub struct ShowArgs {
+    /// A Parquet table, e.g. results/speed-vs-error/comparison.parquet.
+    pub file: PathBuf,
+    /// Only these columns, comma-separated.
+    #[arg(long, value_delimiter = ',')]
+    pub columns: Vec<String>,
+}
+
+pub fn run(a: ShowArgs) -> Result<()> {
+    let df = pdlab::io::read_parquet(&a.file).with_context(|| format!("reading {}", a.file.display()))?;
+    let df = if a.columns.is_empty() { df } else { df.select(a.columns.iter().map(String::as_str)).context("selecting --columns")? };
+    std::env::set_var("POLARS_FMT_MAX_ROWS", "-1");
+    std::env::set_var("POLARS_FMT_MAX_COLS", "-1");
+    std::env::set_var("POLARS_FMT_STR_LEN", "60");
+    std::env::set_var("POLARS_FMT_TABLE_WIDTH", "250");
+    println!("{df}");
+    Ok(())
+}
