@@ -33,6 +33,25 @@ analysis:
   window: {fraction: 0.5, min_periods: 2}
   amplitude: first-harmonic
   numerator: effective
+publish:
+  # the reference runs' recorded tails (the last 1 s of each): a dataset at the
+  # paper's model and time step; (c, lz, f) selects the first setting, `paper`
+  timeseries:
+    - {c: 7.6, lz: 0.057, f: 12}
+    - {c: 7.6, lz: 0.057, f: 14}
+    - {c: 7.6, lz: 0.057, f: 15}
+    - {c: 7.6, lz: 0.057, f: 16}
+    - {c: 7.6, lz: 0.057, f: 18}
+    - {c: 7.6, lz: 0.1225, f: 12}
+    - {c: 7.6, lz: 0.1225, f: 14}
+    - {c: 7.6, lz: 0.1225, f: 15}
+    - {c: 7.6, lz: 0.1225, f: 16}
+    - {c: 7.6, lz: 0.1225, f: 18}
+    - {c: 7.6, lz: 0.372, f: 12}
+    - {c: 7.6, lz: 0.372, f: 14}
+    - {c: 7.6, lz: 0.372, f: 15}
+    - {c: 7.6, lz: 0.372, f: 16}
+    - {c: 7.6, lz: 0.372, f: 18}
 figures: [speed-error]
 compare:
   reference: paper

@@ -45,7 +45,8 @@ fn balanced(out: &RunOutput, what: &str) {
 }
 
 /// Below g the bed rests on the floor: the DEM's steady amplitude equals the
-/// rigid added mass's (M + m_p) within 0.5%, and its added mass is m_p within 2%.
+/// rigid added mass's (M + m_p) within 2e-4, and its added mass is m_p within
+/// 0.5% (measured: 1.5e-5 and 0.03%).
 #[test]
 fn rigid_shortcut_matches_the_dem_below_g() {
     // 100 spheres, C = 26.3 (transient time 2M/C = 0.18 s), 4 Hz: ω²X = 0.29 g
@@ -60,8 +61,8 @@ fn rigid_shortcut_matches_the_dem_below_g() {
     assert!(sys.peak_acceleration(4.0) < 0.35 * p.gravity);
     let rigid = rigid_point(&sys, 4.0);
     eprintln!("rigid shortcut at 4 Hz: X DEM {:.6e} rigid {:.6e} ({:+.2e}); m_add DEM {:.5} m_p {:.5}", dem.x, rigid.x, dem.x / rigid.x - 1.0, dem.m_add, sys.m_p);
-    assert!((dem.x - rigid.x).abs() <= 5e-3 * rigid.x, "X: DEM {} vs rigid {}", dem.x, rigid.x);
-    assert!((dem.m_add - sys.m_p).abs() <= 0.02 * sys.m_p, "m_add: DEM {} vs m_p {}", dem.m_add, sys.m_p);
+    assert!((dem.x - rigid.x).abs() <= 2e-4 * rigid.x, "X: DEM {} vs rigid {}", dem.x, rigid.x);
+    assert!((dem.m_add - sys.m_p).abs() <= 5e-3 * sys.m_p, "m_add: DEM {} vs m_p {}", dem.m_add, sys.m_p);
 }
 
 /// The tightest box of the paper (Lz = 0.042 m): the lid presses on the bed

@@ -101,8 +101,7 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     };
     let delta = |r: &FitResult, refr: &FitResult| ((r.m_eff - refr.m_eff) / m_p, (r.c_eff - refr.c_eff) / refr.c_eff);
     let mut out = Vec::new();
-    for (&(ci, n), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
-        let _ = n;
+    for (&(ci, _), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
         let s = setting_of(ci);
         let (c, lz) = (plan.curves[ci].c, plan.curves[ci].lz);
         let refr = find(&cmp.reference, c, lz);
