@@ -325,7 +325,13 @@ fn the_paper_experiment_declares_the_whole_study() {
     let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/paper.yaml"));
     // the default fidelity: a subset of the study, published as results/paper/
     let d = pdlab::experiment::plan::load(path).unwrap();
-    assert_eq!((d.name.as_str(), d.fidelity.as_str()), ("paper", "provisional"));
+    assert_eq!((d.name.as_str(), d.fidelity.as_str()), ("paper", "fast"));
+    // it spans 0.5–30 Hz; below 6 Hz the rigid box stays under 0.8 g, so those points skip the DEM
+    let f: Vec<f64> = d.curves[0].points.iter().map(|&i| d.points[i].f).collect();
+    assert_eq!((f[0], *f.last().unwrap()), (0.5, 30.0));
+    let rigid: Vec<f64> = d.curves[0].points.iter().filter(|&&i| d.points[i].rigid.is_some()).map(|&i| d.points[i].f).collect();
+    assert_eq!(rigid.len(), 12);
+    assert!(rigid.iter().all(|&f| f <= 6.0));
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
     assert_eq!(p.name, "paper-as-written");
