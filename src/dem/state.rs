@@ -90,7 +90,7 @@ impl Forces {
     /// each once, and returns true; returns false, leaving them, when they
     /// are so many that a full pass is cheaper.
     pub fn dedup_touched(&mut self) -> bool {
-        if !self.sparse || self.touched.len() > self.fx.len() / 4 {
+        if !self.touched_is_cheap() {
             return false;
         }
         self.touched.sort_unstable();
@@ -104,11 +104,17 @@ impl Forces {
         &self.touched
     }
 
+    /// Whether `touched` is complete and short enough that visiting it beats
+    /// a full pass over the particles.
+    fn touched_is_cheap(&self) -> bool {
+        self.sparse && self.touched.len() <= self.fx.len() / 4
+    }
+
     /// Sets every force and torque to zero, expecting about `contacts`
     /// contacts before the next clear (a dense bed stops tracking which
     /// particles were touched).
     pub fn clear(&mut self, contacts: usize) {
-        if !self.sparse || self.touched.len() > self.fx.len() / 4 {
+        if !self.touched_is_cheap() {
             for a in [&mut self.fx, &mut self.fy, &mut self.fz, &mut self.tx, &mut self.ty, &mut self.tz] {
                 a.fill(0.0);
             }

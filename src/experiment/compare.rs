@@ -95,14 +95,14 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     let Some(cmp) = &plan.compare else { return Vec::new() };
     let num = plan.numerator.name();
     let m_p = plan.points[0].scene.params.total_particle_mass();
-    let setting_of = |ci: usize| plan.points[plan.curves[ci].points[0]].setting.clone().unwrap_or_default();
+    let setting_of = |ci: usize| plan.points[plan.curves[ci].points[0]].setting.as_deref().unwrap_or_default();
     let find = |s: &str, c: f64, lz: f64| -> Option<&FitResult> {
         fits.iter().find(|(&(ci, n), _)| n == num && setting_of(ci) == s && plan.curves[ci].c == c && plan.curves[ci].lz == lz).map(|(_, r)| r)
     };
     let delta = |r: &FitResult, refr: &FitResult| ((r.m_eff - refr.m_eff) / m_p, (r.c_eff - refr.c_eff) / refr.c_eff);
     let mut out = Vec::new();
     for (&(ci, _), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
-        let s = setting_of(ci);
+        let s = setting_of(ci).to_string();
         let (c, lz) = (plan.curves[ci].c, plan.curves[ci].lz);
         let refr = find(&cmp.reference, c, lz);
         let (dm, dc) = refr.map_or((f64::NAN, f64::NAN), |rr| delta(r, rr));
@@ -156,7 +156,7 @@ fn run_info(plan: &Plan, store: &Store, keys: &PlanKeys, i: usize) -> RunInfo {
 pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> PolarsResult<Vec<(&'static str, DataFrame)>> {
     let Some(cmp) = &plan.compare else { return Ok(Vec::new()) };
     let info: Vec<RunInfo> = (0..plan.points.len()).map(|i| run_info(plan, store, keys, i)).collect();
-    let setting = |i: usize| plan.points[i].setting.clone().unwrap_or_default();
+    let setting = |i: usize| plan.points[i].setting.as_deref().unwrap_or_default();
     let cz = |i: usize| (plan.points[i].scene.params.sdof.c, plan.points[i].scene.params.geom.lz, plan.points[i].f);
     let reference_x = |i: usize| {
         (0..plan.points.len()).find(|&j| setting(j) == cmp.reference && cz(j) == cz(i)).map_or(f64::NAN, |j| steady[j].1.x)

@@ -47,9 +47,9 @@ pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
     let (cost_names, cost) = (text(&b, "setting")?, f(&b, "core_s_per_run")?);
     let full: Vec<bool> = a
         .column("all_curves")
-        .map_err(|x| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() })?
+        .map_err(e)?
         .bool()
-        .map_err(|x| FigureError::Tables { dir: dir.to_path_buf(), error: x.to_string() })?
+        .map_err(e)?
         .into_no_null_iter()
         .collect();
     Ok(Some(
