@@ -24,7 +24,7 @@ fn main() -> anyhow::Result<()> {
     base.dt = dt;
     let bed = deposit(&base, &DepositionParams { dt: Some(4e-7), ..Default::default() })?;
     eprintln!("bed: top {:.4} m, height {:.4} m, settled in {:.2} s", bed.top, bed.height, bed.settle_time);
-    let opts = SteadyOptions { window: WindowSpec { fraction: 1.0 / 3.0, min_periods: 2 }, ..Default::default() };
+    let opts = SteadyOptions { window: WindowSpec::last(1.0 / 3.0, 2), ..Default::default() };
     let freqs: Vec<f64> = (0..13).map(|i| 6.0 + 1.5 * i as f64).collect();
     let rows: Vec<FrfRow> = freqs
         .par_iter()
@@ -32,7 +32,7 @@ fn main() -> anyhow::Result<()> {
             let mut p = base.clone();
             p.drive = Drive::Coupled { f, u: 0.0045 };
             let w = window(duration, f, &opts.window)?;
-            let spec = RunSpec { duration, sample_rate: 20_000.0, window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None };
+            let spec = RunSpec { duration, sample_rate: 20_000.0, window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false };
             let run = run_scene(&p, &bed.positions, &spec, |_| {})?;
             let point = steady_point(&run.series, duration, f, &opts)?;
             eprintln!("f {f:5.2} Hz: X {:.3e} m (pp {:.3e}), m_add {:.4} kg, c_add {:.2} N s/m, steady {} ({:.3}), {:.0} s",

@@ -212,6 +212,19 @@ fn windows_below_two_periods_are_widened() {
 }
 
 #[test]
+fn a_skipped_tail_moves_the_window_back() {
+    // 10 s at 1 Hz: 20% of the run ending 10% before its end
+    let w = window(10.0, 1.0, &WindowSpec { fraction: 0.2, min_periods: 2, skip: 0.1 }).unwrap();
+    assert_eq!(w.n_periods, 2);
+    assert!((w.t0 - 7.0).abs() < 1e-12 && (w.t1 - 9.0).abs() < 1e-12, "{w:?}");
+    // a run that spans (5, 15) s: the same window 5 s later
+    let w = pdlab::analysis::steady::window_in((5.0, 15.0), 1.0, &WindowSpec { fraction: 0.2, min_periods: 2, skip: 0.1 }).unwrap();
+    assert!((w.t0 - 12.0).abs() < 1e-12 && (w.t1 - 14.0).abs() < 1e-12, "{w:?}");
+    let e = window(10.0, 1.0, &WindowSpec { fraction: 0.5, min_periods: 2, skip: 0.6 }).unwrap_err().to_string();
+    assert!(e.contains("analysis.window.skip") && e.contains("skip + fraction ≤ 1"), "{e}");
+}
+
+#[test]
 fn steady_point_input_errors_are_named() {
     let s = series(7.0, 2.0, 5000.0, 0.0, (0.0, 0.0));
     let e = steady_point(&s, 13.12, 7.0, &SteadyOptions::default()).unwrap_err();
@@ -223,7 +236,7 @@ fn steady_point_input_errors_are_named() {
 
 fn coupled_run(p: &Params, positions: &[[f64; 3]], duration: f64, f: f64, opts: &SteadyOptions) -> pdlab::analysis::SteadyPoint {
     let w = window(duration, f, &opts.window).unwrap();
-    let spec = RunSpec { duration, sample_rate: 20.0 * f.max(50.0), window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None };
+    let spec = RunSpec { duration, sample_rate: 20.0 * f.max(50.0), window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false };
     let out = run_scene(p, positions, &spec, |_| {}).unwrap();
     steady_point(&out.series, duration, f, opts).unwrap()
 }
@@ -233,7 +246,7 @@ fn empty_box_dem_frf_fits_to_m_and_c() {
     // Real runs of the engine: the fitted system of the empty box is (M, C)
     // within 1e-4, with either numerator, and the particles add nothing.
     let c = 26.3;
-    let opts = SteadyOptions { window: WindowSpec { fraction: 0.25, min_periods: 2 }, ..Default::default() };
+    let opts = SteadyOptions { window: WindowSpec::last(0.25, 2), ..Default::default() };
     let f: Vec<f64> = (1..=14).map(|i| 2.0 * i as f64).collect();
     let mut d = FrfData::default();
     for &fi in &f {
@@ -263,7 +276,7 @@ fn a_sphere_riding_the_floor_adds_its_mass() {
     p.n = 1;
     let mass = p.particle_mass();
     let r = p.radius;
-    let s = coupled_run(&p, &[[0.018, 0.018, r]], 3.0, 5.0, &SteadyOptions { window: WindowSpec { fraction: 0.3, min_periods: 2 }, ..Default::default() });
+    let s = coupled_run(&p, &[[0.018, 0.018, r]], 3.0, 5.0, &SteadyOptions { window: WindowSpec::last(0.3, 2), ..Default::default() });
     eprintln!("riding sphere: m_add/m - 1 = {:.3e}, c_add = {:.3e} N s/m", s.m_add / mass - 1.0, s.c_add);
     assert!(rel(s.m_add, mass) < 1e-3, "m_add {} vs {mass}", s.m_add);
     let w = 2.0 * PI * 5.0;

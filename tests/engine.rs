@@ -22,7 +22,7 @@ fn coupled(f: f64) -> Params {
 }
 
 fn spec(snapshot: bool) -> RunSpec {
-    RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot, steady_stop: None }
+    RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot, steady_stop: None, keep_end: false }
 }
 
 fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>) {

@@ -34,7 +34,7 @@ fn soft_bed() -> &'static Bed {
 }
 
 fn run(s: &Scene, bed: &Bed, duration: f64) -> Result<RunOutput, DemError> {
-    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None }, |_| {})
+    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: false }, |_| {})
 }
 
 /// The energy balance of a driven run: |ΔE + dissipated − work| ≤ 1e-3 of the work.
@@ -53,7 +53,7 @@ fn rigid_shortcut_matches_the_dem_below_g() {
     let s = scene(100, 0.057, 26.3, 4.0, "time: {dt: 1.387e-6}\n");
     let bed = deposit(&s.params, &s.deposition).unwrap();
     let out = run(&s, &bed, 1.2).unwrap();
-    let opts = SteadyOptions { window: WindowSpec { fraction: 0.4, min_periods: 2 }, ..SteadyOptions::default() };
+    let opts = SteadyOptions { window: WindowSpec::last(0.4, 2), ..SteadyOptions::default() };
     let dem = steady_point(&out.series, 1.2, 4.0, &opts).unwrap();
     let p = &s.params;
     let Drive::Coupled { u, .. } = p.drive else { panic!("coupled") };
@@ -168,7 +168,7 @@ fn steady_stop_ends_the_run_at_the_steady_state() {
     assert!(t_end < 2.5, "stopped at {t_end} s");
     // the recorded tail keeps the planned window's length, 2.5 s (all of this run)
     assert!(out.series.t[0] <= (t_end - 2.5).max(0.0) + 1e-3, "tail from {} s", out.series.t[0]);
-    let opts = SteadyOptions { window: WindowSpec { fraction: 0.4, min_periods: 2 }, ..SteadyOptions::default() };
+    let opts = SteadyOptions { window: WindowSpec::last(0.4, 2), ..SteadyOptions::default() };
     let x = steady_point(&out.series, t_end, 10.0, &opts).unwrap().x;
     let w = 2.0 * std::f64::consts::PI * 10.0;
     let want = 0.0045 * pdlab::dem::checks::sdof_transmissibility(2.37, 21500.0, 26.3, w);

@@ -40,11 +40,28 @@ pub struct WindowSpec {
     /// At the paper's lowest frequencies (0.5–1.5 Hz) the primary system's
     /// transient (2M/C ≤ 0.62 s) has long died out by then.
     pub min_periods: u32,
+    /// Fraction of the run, at its end, left out: the window ends at
+    /// (1 − skip) × duration. Default 0. Windows at several `skip` of one
+    /// long run measure the window-to-window scatter. Not serialised when 0,
+    /// so keys of windows without it are unchanged.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub skip: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl Default for WindowSpec {
     fn default() -> Self {
-        WindowSpec { fraction: 0.1, min_periods: 2 }
+        WindowSpec { fraction: 0.1, min_periods: 2, skip: 0.0 }
+    }
+}
+
+impl WindowSpec {
+    /// The last `fraction` of a run, at least `min_periods` periods.
+    pub fn last(fraction: f64, min_periods: u32) -> Self {
+        WindowSpec { fraction, min_periods, skip: 0.0 }
     }
 }
 
@@ -60,10 +77,17 @@ pub struct Window {
     pub widened: bool,
 }
 
-/// The steady window of a run of `duration` s driven at `f` Hz: the last
-/// `fraction` of the run trimmed to a whole number of periods (at least
-/// `min_periods`), ending at the end of the run.
+/// The steady window of a run of `duration` s driven at `f` Hz: `fraction`
+/// of the run trimmed to a whole number of periods (at least `min_periods`),
+/// ending at the end of the run, or `skip` × duration before it.
 pub fn window(duration: f64, f: f64, spec: &WindowSpec) -> Result<Window, AnalysisError> {
+    window_in((0.0, duration), f, spec)
+}
+
+/// [`window`] of a run that spans `(start, end)`, s: a run continued from a
+/// neighbour's end state starts at its own time origin.
+pub fn window_in(span: (f64, f64), f: f64, spec: &WindowSpec) -> Result<Window, AnalysisError> {
+    let duration = span.1 - span.0;
     if !(spec.fraction > 0.0 && spec.fraction <= 1.0) {
         return Err(AnalysisError::option("analysis.window.fraction", spec.fraction, "use a fraction in (0, 1], e.g. 0.1"));
     }
@@ -76,18 +100,22 @@ pub fn window(duration: f64, f: f64, spec: &WindowSpec) -> Result<Window, Analys
     if !(duration.is_finite() && duration > 0.0) {
         return Err(AnalysisError::option("run.duration", duration, "must be > 0 s"));
     }
+    if !(spec.skip >= 0.0 && spec.skip + spec.fraction <= 1.0 + 1e-12) {
+        return Err(AnalysisError::option("analysis.window.skip", spec.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
+    }
+    let end = span.1 - duration * spec.skip;
     let period = 1.0 / f;
     let mut n = (spec.fraction * duration / period * (1.0 + 1e-12)).floor() as u32;
     let widened = n < spec.min_periods;
     n = n.max(spec.min_periods);
-    if n as f64 * period > duration * (1.0 + 1e-12) {
+    if n as f64 * period > (end - span.0) * (1.0 + 1e-12) {
         return Err(AnalysisError::option(
             "run.duration",
             duration,
             &format!("the steady window needs {n} periods of {period} s at {f} Hz; run at least {} s", 2.0 * n as f64 * period),
         ));
     }
-    Ok(Window { t0: duration - n as f64 * period, t1: duration, n_periods: n, widened })
+    Ok(Window { t0: end - n as f64 * period, t1: end, n_periods: n, widened })
 }
 
 /// Options of the steady-state analysis.
@@ -163,10 +191,15 @@ fn parts(s: &TimeSeries, r: std::ops::Range<usize>, omega: f64) -> Result<Parts,
 /// The steady state of a run of `duration` s driven at `f` Hz. The series
 /// must be uniformly sampled and cover the window.
 pub fn steady_point(series: &TimeSeries, duration: f64, f: f64, opts: &SteadyOptions) -> Result<SteadyPoint, AnalysisError> {
+    steady_point_in(series, (0.0, duration), f, opts)
+}
+
+/// [`steady_point`] of a run that spans `(start, end)`, s.
+pub fn steady_point_in(series: &TimeSeries, span: (f64, f64), f: f64, opts: &SteadyOptions) -> Result<SteadyPoint, AnalysisError> {
     if !(opts.steady_tol.is_finite() && opts.steady_tol > 0.0) {
         return Err(AnalysisError::option("analysis.steady_tol", opts.steady_tol, "use a fraction > 0, e.g. 0.02"));
     }
-    let w = window(duration, f, &opts.window)?;
+    let w = window_in(span, f, &opts.window)?;
     let t = &series.t;
     if t.len() < 3 {
         return Err(AnalysisError::TooFewPoints { what: "time series".into(), n: t.len(), min: 3, fix: "record the steady window".into() });

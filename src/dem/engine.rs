@@ -30,6 +30,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use super::checks;
 use super::contact::{self, ContactConsts};
 use super::error::DemError;
+use super::handoff::EndState;
 use super::neighbor::{NeighborLists, WALLS};
 use super::params::{Drive, Params};
 use super::state::{BoxState, Forces, Particles, Scratch};
@@ -73,6 +74,8 @@ pub struct Simulation {
     pub boxs: BoxState,
     /// Current time, s.
     pub t: f64,
+    /// Time at the start of the run, s (0 unless continued).
+    pub t0: f64,
     /// Steps taken.
     pub steps: u64,
     pub acc: Accumulators,
@@ -103,6 +106,29 @@ impl Simulation {
 
     /// As [`Simulation::new`], with initial particle velocities, m/s.
     pub fn with_velocities(params: Params, pos: &[[f64; 3]], vel: Option<&[[f64; 3]]>) -> Result<Self, DemError> {
+        Self::start(params, pos, vel, None, None)
+    }
+
+    /// A run that continues from `end`, the end state of another run (a
+    /// neighbouring frequency): positions, velocities, spins, the primary
+    /// mass and the time, which sets the drive's phase (see
+    /// [`super::handoff::resume_time`]). Orientations restart at identity.
+    pub fn resume(params: Params, end: &EndState, t: f64) -> Result<Self, DemError> {
+        let pos: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.x[i], end.y[i], end.z[i]]).collect();
+        let vel: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.vx[i], end.vy[i], end.vz[i]]).collect();
+        let spin: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.wx[i], end.wy[i], end.wz[i]]).collect();
+        Self::start(params, &pos, Some(&vel), Some(&spin), Some((end.box_z, end.box_v, t)))
+    }
+
+    /// The common start: positions (box frame), velocities and spins (else
+    /// at rest), and the primary mass's (z, ż, t) (else at rest at t = 0).
+    fn start(
+        params: Params,
+        pos: &[[f64; 3]],
+        vel: Option<&[[f64; 3]]>,
+        spin: Option<&[[f64; 3]]>,
+        primary: Option<(f64, f64, f64)>,
+    ) -> Result<Self, DemError> {
         params.validate()?;
         if pos.len() != params.n {
             return Err(DemError::invalid(
@@ -111,11 +137,20 @@ impl Simulation {
                 &format!("must equal the number of initial positions ({})", pos.len()),
             ));
         }
-        check_positions(&params, pos)?;
-        let z0 = match params.drive {
-            Drive::Coupled { .. } => -params.total_particle_mass() * params.gravity / params.sdof.k,
-            _ => 0.0,
+        // a continued state is a running bed: its overlaps are contacts, and
+        // rebuild() still checks that every sphere is inside the box
+        if primary.is_none() {
+            check_positions(&params, pos)?;
+        }
+        let (z0, v0, t0) = match (params.drive, primary) {
+            (Drive::Coupled { .. }, Some(b)) => b,
+            (_, Some((_, _, t))) => (0.0, 0.0, t),
+            (Drive::Coupled { .. }, None) => (-params.total_particle_mass() * params.gravity / params.sdof.k, 0.0, 0.0),
+            _ => (0.0, 0.0, 0.0),
         };
+        if !(t0.is_finite() && t0 >= 0.0 && z0.is_finite() && v0.is_finite()) {
+            return Err(DemError::invalid("start state", format!("t = {t0}, z = {z0}, ż = {v0}"), "a continued run needs a finite end state of its neighbour"));
+        }
         let mut particles = Particles::at_rest(pos, z0, params.orientations);
         let mut vmax: f64 = 0.0;
         if let Some(v) = vel {
@@ -124,6 +159,13 @@ impl Simulation {
                 particles.hvy[i] = vi[1];
                 particles.hvz[i] = vi[2];
                 vmax = vmax.max((vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]).sqrt());
+            }
+        }
+        if let Some(w) = spin {
+            for (i, wi) in w.iter().enumerate().take(params.n) {
+                particles.hwx[i] = wi[0];
+                particles.hwy[i] = wi[1];
+                particles.hwz[i] = wi[2];
             }
         }
         checks::check_time_step(&params, vmax)?;
@@ -142,8 +184,9 @@ impl Simulation {
         let mut sim = Simulation {
             params,
             particles,
-            boxs: BoxState { z: z0, v: 0.0 },
-            t: 0.0,
+            boxs: BoxState { z: z0, v: v0 },
+            t: t0,
+            t0,
             steps: 0,
             acc: Accumulators::default(),
             f_part: 0.0,
@@ -156,7 +199,7 @@ impl Simulation {
             contacts: 0,
             active: Vec::new(),
         };
-        sim.place_box(0.0);
+        sim.place_box(t0);
         sim.rebuild()?;
         // the first evaluation uses v(0) as the prediction of itself; then the
         // stored half-step velocity v(−δt/2) = v(0) − ½δt a(0) makes the first
@@ -312,7 +355,7 @@ impl Simulation {
                 p.q[i] = q;
             }
         }
-        self.t = (self.steps + 1) as f64 * dt;
+        self.t = self.t0 + (self.steps + 1) as f64 * dt;
         self.steps += 1;
         if !(vsum.is_finite() && self.boxs.z.is_finite()) {
             return Err(DemError::NonFinite { t: self.t, what: "a velocity".into() });

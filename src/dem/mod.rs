@@ -4,7 +4,8 @@
 //! [`params`]; [`deposit`] builds a settled bed (reusable by any box at least as
 //! tall as it); [`engine::Simulation`] integrates spheres and the primary mass
 //! together with velocity Verlet, evaluating the [`contact`] law over
-//! [`neighbor`] lists; [`record`] samples the time series and the summary that
+//! [`neighbor`] lists; [`handoff`] carries a run's end state to the next
+//! frequency; [`record`] samples the time series and the summary that
 //! [`crate::io`] writes as Parquet.
 
 pub mod checks;
@@ -13,6 +14,7 @@ pub mod deposit;
 pub mod diagnostics;
 pub mod engine;
 pub mod error;
+pub mod handoff;
 pub mod neighbor;
 pub mod params;
 pub mod record;

@@ -10,6 +10,7 @@ use serde::Serialize;
 
 use super::engine::Simulation;
 use super::error::DemError;
+use super::handoff::{end_state, resume_time, EndState};
 use super::params::Params;
 
 /// How long to run and what to record.
@@ -28,6 +29,10 @@ pub struct RunSpec {
     /// their cache keys.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steady_stop: Option<SteadyStop>,
+    /// Keep the end state ([`RunOutput::end`]) for a run that continues from
+    /// it. Not serialised when false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub keep_end: bool,
 }
 
 /// The automatic steady-state stop (`time.steady_stop`): at each drive
@@ -167,6 +172,18 @@ pub struct RunOutput {
     pub series: TimeSeries,
     pub snapshot: Option<Snapshot>,
     pub summary: Summary,
+    /// The end state, when [`RunSpec::keep_end`].
+    pub end: Option<EndState>,
+}
+
+/// Where a run starts.
+#[derive(Debug, Clone, Copy)]
+pub enum Start<'a> {
+    /// A bed at rest (box frame), the primary mass at its static equilibrium, t = 0.
+    Bed(&'a [[f64; 3]]),
+    /// The end state of a neighbouring run; the drive's phase carries over
+    /// ([`super::handoff::resume_time`]).
+    Continue(&'a EndState),
 }
 
 /// Collects samples inside the window.
@@ -241,21 +258,38 @@ pub fn run_scene_cancellable(
     params: &Params,
     positions: &[[f64; 3]],
     spec: &RunSpec,
-    mut progress: impl FnMut(f64),
+    progress: impl FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<RunOutput, DemError> {
+    run_from(params, Start::Bed(positions), spec, progress, cancel)
+}
+
+/// Runs `params` from `start` over `spec`: the window, the steady stop and
+/// the duration count from the run's own start time.
+pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<RunOutput, DemError> {
     for (f, v) in [("run.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(DemError::invalid(f, v, "must be a finite number > 0"));
         }
     }
-    let mut sim = Simulation::new(params.clone(), positions)?;
+    let mut sim = match start {
+        Start::Bed(positions) => Simulation::new(params.clone(), positions)?,
+        Start::Continue(end) => {
+            let f = params.drive.omega() / (2.0 * std::f64::consts::PI);
+            if end.x.len() != params.n || !(f > 0.0) {
+                return Err(DemError::invalid("start state", format!("{} spheres", end.x.len()), "a run continues only from a run of the same scene at another drive frequency"));
+            }
+            Simulation::resume(params.clone(), end, resume_time(end, f))?
+        }
+    };
+    let t_start = sim.t;
     let n_steps = (spec.duration / params.dt).round() as u64;
     let every = ((1.0 / (spec.sample_rate * params.dt)).round() as u64).max(1);
     let e0 = sim.energy().total();
     // with a steady stop the end is unknown: record everything, trim at the end
     let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
-    let mut rec = Recorder { window, last_impulse: 0.0, last_t: 0.0, series: TimeSeries::default() };
+    let window = (t_start + window.0, t_start + window.1);
+    let mut rec = Recorder { window, last_impulse: 0.0, last_t: t_start, series: TimeSeries::default() };
     let mut watch = match (spec.steady_stop, params.drive.omega()) {
         (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
         _ => None,
@@ -273,7 +307,7 @@ pub fn run_scene_cancellable(
             if sim.steps % every == 0 {
                 rec.sample(&sim);
                 if let Some(w) = watch.as_mut() {
-                    if w.feed(sim.t, sim.boxs.z) {
+                    if w.feed(sim.t - t_start, sim.boxs.z) {
                         stopped = true;
                         break;
                     }
@@ -313,5 +347,6 @@ pub fn run_scene_cancellable(
         list_builds: sim.list_builds(),
     };
     let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
-    Ok(RunOutput { series: rec.series, snapshot: snap, summary })
+    let end = if spec.keep_end { Some(end_state(&sim)) } else { None };
+    Ok(RunOutput { series: rec.series, snapshot: snap, summary, end })
 }

@@ -329,6 +329,7 @@ impl RawScene {
             window: (window[0], window[1]),
             snapshot: self.output.snapshot.unwrap_or(false),
             steady_stop: self.time.steady_stop.map(|s| s.resolve()).transpose()?,
+            keep_end: false,
         };
         let positions = if n == 0 { Some(Vec::new()) } else { self.particles.positions };
         Ok(Scene { params, deposition, run, positions })

@@ -13,7 +13,8 @@
 //!   c_eff_se, dm_eff_mp = (M_eff − M_eff,ref)/m_p, dc_eff_rel =
 //!   (C_eff − C_eff,ref)/C_eff,ref, goal_m_mp, goal_c_rel (the tolerances that
 //!   curve is judged by), within (both inside).
-//! - `comparison.parquet`: per setting, its role, runs, whether it covers
+//! - `comparison.parquet`: per setting, its role, what it is measured
+//!   against (the reference, or its `against`), runs, whether it covers
 //!   every curve of the reference (`all_curves`), mean steps per run,
 //!   the largest and median |x_err_rel|, the largest |dm_eff_mp| and
 //!   |dc_eff_rel|, whether every checked curve is within its goal, and the
@@ -104,13 +105,14 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     for (&(ci, _), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
         let s = setting_of(ci).to_string();
         let (c, lz) = (plan.curves[ci].c, plan.curves[ci].lz);
-        let refr = find(&cmp.reference, c, lz);
+        let refr = find(cmp.against_of(&s), c, lz);
         let (dm, dc) = refr.map_or((f64::NAN, f64::NAN), |rr| delta(r, rr));
-        // the reference's scatter on this curve: its largest deviation in any replica
+        // the reference's scatter on this curve: the largest deviation of any
+        // replica from what it repeats
         let mut sm: f64 = 0.0;
         let mut sc: f64 = 0.0;
         for rep in &cmp.scatter {
-            if let (Some(x), Some(rr)) = (find(rep, c, lz), refr) {
+            if let (Some(x), Some(rr)) = (find(rep, c, lz), find(cmp.against_of(rep), c, lz)) {
                 let (a, b) = delta(x, rr);
                 sm = sm.max(a.abs());
                 sc = sc.max(b.abs());
@@ -159,7 +161,8 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
     let setting = |i: usize| plan.points[i].setting.as_deref().unwrap_or_default();
     let cz = |i: usize| (plan.points[i].scene.params.sdof.c, plan.points[i].scene.params.geom.lz, plan.points[i].f);
     let reference_x = |i: usize| {
-        (0..plan.points.len()).find(|&j| setting(j) == cmp.reference && cz(j) == cz(i)).map_or(f64::NAN, |j| steady[j].1.x)
+        let against = cmp.against_of(setting(i));
+        (0..plan.points.len()).find(|&j| setting(j) == against && cz(j) == cz(i)).map_or(f64::NAN, |j| steady[j].1.x)
     };
     // points
     let n = plan.points.len();
@@ -198,7 +201,7 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
     // settings
     let names: Vec<String> = cmp.settings.iter().map(|(s, _)| s.clone()).collect();
     let of = |s: &str| -> Vec<usize> { (0..n).filter(|&i| setting(i) == s).collect() };
-    let ref_curves = ce.iter().filter(|e| e.setting == cmp.reference).count();
+    let curves_of = |s: &str| ce.iter().filter(|e| e.setting == s).count();
     let mut full = vec![];
     let (mut role_c, mut desc, mut runs, mut steps, mut xmax, mut xmed, mut dm, mut dc, mut within, mut score) =
         (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
@@ -207,7 +210,7 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
         let pts = of(s);
         let cs: Vec<&CurveError> = ce.iter().filter(|e| &e.setting == s).collect();
         role_c.push(role(cmp, s).to_string());
-        full.push(cs.len() == ref_curves);
+        full.push(cs.len() == curves_of(cmp.against_of(s)));
         desc.push(d.clone());
         runs.push(pts.len() as u32);
         let st: f64 = pts.iter().map(|&i| info[i].steps).sum();
@@ -227,6 +230,7 @@ pub fn tables(plan: &Plan, store: &Store, keys: &PlanKeys, steady: &[(Hash, Stea
     let settings = DataFrame::new(vec![
         Column::new("setting".into(), names.clone()),
         Column::new("role".into(), role_c),
+        Column::new("against".into(), cmp.settings.iter().map(|(s, _)| cmp.against_of(s).to_string()).collect::<Vec<_>>()),
         Column::new("description".into(), desc),
         Column::new("runs".into(), runs),
         Column::new("all_curves".into(), full),

@@ -18,6 +18,9 @@
 //!   the DEM stage keeps (trimmed to whole periods, at least min_periods); the
 //!   analysis window must lie inside it. Default: the analysis defaults.
 //! - `analysis.window.fraction` 0.1, `analysis.window.min_periods` 2,
+//!   `analysis.window.skip` 0 (the fraction of the run at its end left out:
+//!   windows at several skips of one long run give the window-to-window
+//!   scatter),
 //!   `analysis.amplitude` `first-harmonic` | `half-peak-to-peak`,
 //!   `analysis.steady_tol` 0.02, `analysis.min_samples_per_period` 20 — see
 //!   `src/analysis/steady.rs`; `analysis.numerator` `effective` | `primary`
@@ -41,13 +44,23 @@
 //!   fraction of g: the bed cannot leave the floor, and the point is the rigid
 //!   added mass exactly (`src/analysis/rigid.rs`). Presets and settings may
 //!   set it.
+//! - `shortcuts.neighbour_start` (unset) — `{duration, order}`: each curve's
+//!   DEM runs become a chain in frequency order (`ascending`, the default, or
+//!   `descending`). The first runs from rest for `time.duration`; each other
+//!   starts from the end state of the one before (particles, primary mass,
+//!   the drive's phase) and runs `duration` s. A run's key holds the content
+//!   hash of its neighbour's end state, so changing a frequency reruns the
+//!   chain from there on. Runs of a chain are sequential; chains run in
+//!   parallel. Not with `time.steady_stop`.
 //! - `compare` — a speed-against-error study (issue 6): `settings.<name>` are
 //!   overlays like the presets (`description`, `scene`, `sweep`, `record`,
 //!   `analysis.window`), each applied to the experiment on its own; the plan is
 //!   the union of their sweeps, every point tagged with its setting.
 //!   `reference` names the setting the others are measured against;
 //!   `scatter` lists settings that repeat the reference with another seed or
-//!   window, whose deviation from it is the reference's own scatter.
+//!   window, whose deviation from it is the reference's own scatter. A
+//!   setting's `against` measures it against another setting instead (a
+//!   window of a long run against that run's paper window, say).
 //!   Publishes `comparison.parquet`, `comparison_points.parquet`,
 //!   `comparison_fits.parquet` and `cost.parquet` (see
 //!   `src/experiment/compare.rs`).
@@ -99,6 +112,20 @@ pub struct RawShortcuts {
     /// this fraction of g (the bed cannot leave the floor): the point is the
     /// rigid added mass, exactly. Unset: every point runs the DEM.
     pub rigid_below_g: Option<f64>,
+    /// Start each run of a curve from the end state of the previous one.
+    pub neighbour_start: Option<RawNeighbourStart>,
+}
+
+/// `shortcuts.neighbour_start`: each FRF curve's DEM runs form a chain in
+/// frequency order; the first runs from the bed at rest for `time.duration`,
+/// every other continues from its neighbour's end state for `duration`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawNeighbourStart {
+    /// Length of a continued run, s.
+    pub duration: f64,
+    /// `ascending` (default) or `descending` frequency.
+    pub order: Option<crate::experiment::plan::ChainOrder>,
 }
 
 /// A speed-against-error study: settings measured against a reference.
@@ -133,6 +160,9 @@ pub struct RawPreset {
     pub record: Option<RawRecord>,
     pub analysis: Option<RawWindowOnly>,
     pub shortcuts: Option<RawShortcuts>,
+    /// Comparison settings only: the setting this one is measured against
+    /// (default: `compare.reference`).
+    pub against: Option<String>,
 }
 
 /// The analysis window of a preset (the only analysis key a preset sets).
@@ -154,6 +184,7 @@ pub struct RawRecord {
 pub struct RawWindow {
     pub fraction: Option<f64>,
     pub min_periods: Option<u32>,
+    pub skip: Option<f64>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

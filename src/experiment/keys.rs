@@ -43,6 +43,16 @@ pub fn rigid_hash(plan: &Plan, i: usize) -> Option<Hash> {
     Some(super::canon::stage_key("rigid", &[("rigid", RIGID_VERSION)], &super::canon::value(sp), &[]))
 }
 
+/// The key of a point's DEM run from its bed's content hash and, for a
+/// continued run, the content hash of its neighbour's end state.
+pub fn dem_key(v: &Versions, p: &super::plan::Point, bed: &str, end: Option<&str>) -> Hash {
+    let input = DemInput::of(&p.scene);
+    match end {
+        None => key(v, "dem", &input, &[bed]),
+        Some(e) => key(v, "dem", &input, &[bed, e]),
+    }
+}
+
 /// Curves that can be fitted: a base-driven model and at least 3 points.
 pub fn fittable(plan: &Plan, curve: usize) -> bool {
     let c = &plan.curves[curve];
@@ -51,7 +61,13 @@ pub fn fittable(plan: &Plan, curve: usize) -> bool {
 
 pub fn steady_input(plan: &Plan, i: usize) -> SteadyInput {
     let p = &plan.points[i];
-    SteadyInput { f: p.f, duration: p.scene.run.duration, options: SteadyOptions { window: p.window, ..plan.steady }, stops_itself: p.scene.run.steady_stop.is_some() }
+    SteadyInput {
+        f: p.f,
+        duration: p.scene.run.duration,
+        options: SteadyOptions { window: p.window, ..plan.steady },
+        stops_itself: p.scene.run.steady_stop.is_some(),
+        continued: p.after.is_some(),
+    }
 }
 
 pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitInput> {
@@ -62,12 +78,24 @@ pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitI
 pub fn plan_keys(plan: &Plan, store: &Store, v: &Versions) -> PlanKeys {
     let content = |stage: &str, k: &Hash| store.meta(stage, k).map(|m| m.content_hash);
     let deposit: Vec<Hash> = plan.points.iter().map(|p| key(v, "deposit", &DepositInput::of(&p.scene), &[])).collect();
-    let dem: Vec<Option<Hash>> = plan
-        .points
-        .iter()
-        .zip(&deposit)
-        .map(|(p, dk)| if p.rigid.is_some() { None } else { content("deposit", dk).map(|h| key(v, "dem", &DemInput::of(&p.scene), &[&h])) })
-        .collect();
+    // in chain order: a continued run's key needs its neighbour's end state
+    let mut dem: Vec<Option<Hash>> = vec![None; plan.points.len()];
+    for chain in &plan.chains {
+        for &i in chain {
+            let p = &plan.points[i];
+            if p.rigid.is_some() {
+                continue;
+            }
+            let Some(bed) = content("deposit", &deposit[i]) else { continue };
+            dem[i] = match p.after {
+                None => Some(dem_key(v, p, &bed, None)),
+                Some(j) => {
+                    let end = dem[j].as_ref().and_then(|k| store.meta("dem", k)).and_then(|m| super::stages::end_hash(&m));
+                    end.map(|e| dem_key(v, p, &bed, Some(&e)))
+                }
+            };
+        }
+    }
     let steady: Vec<Option<Hash>> = (0..plan.points.len())
         .map(|i| {
             let series = dem[i].as_ref().and_then(|k| store.meta("dem", k)).and_then(|m| super::stages::series_hash(&m));

@@ -36,6 +36,28 @@ pub struct Point {
     /// The steady point of a rigid bed where `shortcuts.rigid_below_g`
     /// skips the DEM (None: the point runs the DEM).
     pub rigid: Option<SteadyPoint>,
+    /// The point whose end state this run continues from
+    /// (`shortcuts.neighbour_start`; None: from the bed at rest).
+    pub after: Option<usize>,
+}
+
+/// The frequency order of a chain of runs (`shortcuts.neighbour_start.order`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ChainOrder {
+    #[default]
+    Ascending,
+    Descending,
+}
+
+/// A resolved `shortcuts.neighbour_start` of one curve, with the record
+/// window its continued runs need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NeighbourStart {
+    /// Length of a continued run, s.
+    pub duration: f64,
+    pub order: ChainOrder,
+    pub record: WindowSpec,
 }
 
 /// The points that differ only in `drive.f`.
@@ -52,6 +74,8 @@ pub struct Curve {
     /// The fixed part of Eq. 5 (the numerator is chosen per fit); `None` for
     /// a shaker, which has no base motion to fit against.
     pub model: Option<FrfModel>,
+    /// The curve's runs form a chain (`shortcuts.neighbour_start`).
+    pub neighbour: Option<NeighbourStart>,
 }
 
 /// A validated experiment.
@@ -79,6 +103,10 @@ pub struct Plan {
     pub fidelity: String,
     /// The speed-against-error study, if the experiment is one.
     pub compare: Option<Compare>,
+    /// The order the points run in: each chain is sequential (a run continues
+    /// from the one before it), chains are independent. Every point is in
+    /// exactly one; without `shortcuts.neighbour_start` each is alone.
+    pub chains: Vec<Vec<usize>>,
 }
 
 /// A resolved `compare` section (see [`super::compare`]).
@@ -88,6 +116,15 @@ pub struct Compare {
     pub scatter: Vec<String>,
     /// (name, description) of every setting, in name order.
     pub settings: Vec<(String, String)>,
+    /// Settings measured against another than the reference: name → that one.
+    pub against: std::collections::BTreeMap<String, String>,
+}
+
+impl Compare {
+    /// The setting `s` is measured against.
+    pub fn against_of<'a>(&'a self, s: &str) -> &'a str {
+        self.against.get(s).map_or(self.reference.as_str(), String::as_str)
+    }
 }
 
 /// The pseudo-axis that tags each point of a comparison with its setting.
@@ -208,6 +245,9 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
         let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
         return Err(ctx.err(&["fidelity"], "fidelity", &name, &format!("{hint}presets: {}", known.join(", "))));
     };
+    if let Some(a) = &p.against {
+        return Err(ctx.err(&["fidelity", "presets", &name, "against"], &format!("fidelity.presets.{name}.against"), a, "only comparison settings are measured against another; remove it"));
+    }
     overlay(raw, p);
     Ok(name)
 }
@@ -262,7 +302,12 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         None => (vec![(None, raw.clone())], None),
         Some(c) => {
             let known: Vec<&str> = c.settings.keys().map(String::as_str).collect();
-            for (key, name) in std::iter::once(("compare.reference", &c.reference)).chain(c.scatter.iter().map(|s| ("compare.scatter", s))) {
+            let againsts: Vec<(String, &String)> = c.settings.iter().filter_map(|(n, s)| s.against.as_ref().map(|a| (format!("compare.settings.{n}.against"), a))).collect();
+            for (key, name) in std::iter::once(("compare.reference".to_string(), &c.reference))
+                .chain(c.scatter.iter().map(|s| ("compare.scatter".to_string(), s)))
+                .chain(againsts.iter().cloned())
+            {
+                let key = key.as_str();
                 if !c.settings.contains_key(name) {
                     let hint = crate::suggest::nearest(name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
                     return Err(ctx.err(&["compare"], key, name, &format!("{hint}settings: {}", known.join(", "))));
@@ -278,7 +323,8 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
                 })
                 .collect::<Vec<_>>();
             let settings = c.settings.iter().map(|(n, s)| (n.clone(), s.description.clone().unwrap_or_default())).collect();
-            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings }))
+            let against = c.settings.iter().filter_map(|(n, s)| s.against.clone().map(|a| (n.clone(), a))).collect();
+            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings, against }))
         }
     };
     let mut points = Vec::new();
@@ -293,6 +339,7 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     for c in &mut curves {
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
     }
+    let chains = chain_points(&ctx, &mut points, &curves)?;
     let timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
     let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
     if let Some(i) = snapshot {
@@ -322,7 +369,64 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         figures,
         fidelity,
         compare,
+        chains,
     })
+}
+
+/// Sets `scene.run` to a run of `duration` s that records the tail `record`,
+/// which must hold the analysis window `analysis`.
+fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, analysis: &WindowSpec, duration: f64, label: &str) -> Result<(), ConfigError> {
+    let w = crate::analysis::steady::window(duration, f, record)
+        .map_err(|e| ctx.err(&["scene", "time"], "time.duration", duration, &format!("at {label}: {e}")))?;
+    let a = crate::analysis::steady::window(duration, f, analysis)
+        .map_err(|e| ctx.err(&["analysis", "window"], "analysis.window", duration, &format!("at {label}: {e}")))?;
+    if a.t0 < w.t0 - 1e-9 {
+        return Err(ctx.err(
+            &["record"],
+            "record.fraction",
+            record.fraction,
+            &format!(
+                "at {label} the analysis window ({:.4}–{:.4} s, {} periods) starts before the recorded tail ({:.4} s); raise record.fraction or lower analysis.window.min_periods/skip",
+                a.t0, a.t1, a.n_periods, w.t0
+            ),
+        ));
+    }
+    // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
+    let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
+    scene.run = RunSpec { duration, window: (t0, duration), snapshot: false, ..scene.run };
+    Ok(())
+}
+
+/// The chains of runs: per curve with `neighbour_start`, its DEM points in
+/// frequency order, each after the first continuing from the one before it
+/// for the continued duration; every other point alone.
+fn chain_points(ctx: &Ctx, points: &mut [Point], curves: &[Curve]) -> Result<Vec<Vec<usize>>, ConfigError> {
+    let mut chained = vec![false; points.len()];
+    let mut chains = Vec::new();
+    for c in curves {
+        let Some(nb) = c.neighbour else { continue };
+        let mut dem: Vec<usize> = c.points.iter().copied().filter(|&i| points[i].rigid.is_none()).collect();
+        if nb.order == ChainOrder::Descending {
+            dem.reverse();
+        }
+        for (k, &i) in dem.iter().enumerate() {
+            points[i].scene.run.keep_end = true;
+            chained[i] = true;
+            if k > 0 {
+                let (f, label) = (points[i].f, points[i].label.clone());
+                let window = points[i].window;
+                set_run_length(ctx, &mut points[i].scene, f, &nb.record, &window, nb.duration, &label)?;
+                points[i].scene.run.keep_end = true;
+                points[i].after = Some(dem[k - 1]);
+            }
+        }
+        chains.push(dem);
+    }
+    chains.extend((0..points.len()).filter(|&i| !chained[i]).map(|i| vec![i]));
+    // the most expensive first would be better balanced, but cost is unknown here:
+    // chains go in index order
+    chains.sort_by_key(|c| c[0]);
+    Ok(chains)
 }
 
 /// The points and curves of one experiment (one comparison setting, tagged
@@ -361,16 +465,23 @@ fn points_of(
     coords_list.sort_by(cmp_coords);
     let an = &raw.analysis;
     let dw = WindowSpec::default();
-    let window = WindowSpec { fraction: an.window.fraction.unwrap_or(dw.fraction), min_periods: an.window.min_periods.unwrap_or(dw.min_periods) };
-    let record = WindowSpec { fraction: raw.record.fraction.unwrap_or(window.fraction), min_periods: raw.record.min_periods.unwrap_or(window.min_periods) };
-    if record.fraction < window.fraction || record.min_periods < window.min_periods {
+    let window = WindowSpec {
+        fraction: an.window.fraction.unwrap_or(dw.fraction),
+        min_periods: an.window.min_periods.unwrap_or(dw.min_periods),
+        skip: an.window.skip.unwrap_or(0.0),
+    };
+    if !(window.skip >= 0.0 && window.skip + window.fraction <= 1.0) {
+        return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", window.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
+    }
+    let record = WindowSpec::last(raw.record.fraction.unwrap_or(window.fraction + window.skip), raw.record.min_periods.unwrap_or(window.min_periods));
+    if record.fraction < window.fraction + window.skip || record.min_periods < window.min_periods {
         return Err(ctx.err(
             &["record"],
             "record",
             format!("{{fraction: {}, min_periods: {}}}", record.fraction, record.min_periods),
             &format!(
-                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}}}); raise record.fraction/min_periods",
-                window.fraction, window.min_periods
+                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}, skip: {}}}); raise record.fraction/min_periods",
+                window.fraction, window.min_periods, window.skip
             ),
         ));
     }
@@ -380,8 +491,26 @@ fn points_of(
             return Err(ctx.err(&["shortcuts", "rigid_below_g"], "shortcuts.rigid_below_g", b, "use a fraction of g in (0, 1], e.g. 0.8, or remove it"));
         }
     }
+    let neighbour = match raw.shortcuts.neighbour_start {
+        None => None,
+        Some(nb) => {
+            let key = "shortcuts.neighbour_start.duration";
+            if !(nb.duration.is_finite() && nb.duration > 0.0) {
+                return Err(ctx.err(&["shortcuts", "neighbour_start", "duration"], key, nb.duration, "the length of a continued run must be > 0 s, e.g. 1.0"));
+            }
+            Some(NeighbourStart { duration: nb.duration, order: nb.order.unwrap_or_default(), record })
+        }
+    };
     for coords in coords_list {
         let mut scene = scene_of(ctx, &raw.scene, &coords)?;
+        if neighbour.is_some() && scene.run.steady_stop.is_some() {
+            return Err(ctx.err(
+                &["shortcuts", "neighbour_start"],
+                "shortcuts.neighbour_start",
+                "(set)",
+                "a continued run has a fixed length; remove time.steady_stop or the neighbour start",
+            ));
+        }
         let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
         let Some(f) = drive_f(&scene.params.drive) else {
             return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
@@ -394,11 +523,8 @@ fn points_of(
         });
         // a rigid point has no run, so no window to fit in it
         if rigid.is_none() {
-            let w = crate::analysis::steady::window(scene.run.duration, f, &record)
-                .map_err(|e| ctx.err(&["scene", "time"], "time.duration", scene.run.duration, &format!("at {label}: {e}")))?;
-            // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
-            let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
-            scene.run = RunSpec { window: (t0, scene.run.duration), snapshot: false, ..scene.run };
+            let d = scene.run.duration;
+            set_run_length(ctx, &mut scene, f, &record, &window, d, &label)?;
         }
         let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
         let ci = match curves.iter().position(|c| c.coords == curve_coords) {
@@ -417,12 +543,13 @@ fn points_of(
                     lz: p.geom.lz,
                     seed: scene.deposition.seed,
                     model,
+                    neighbour: neighbour.filter(|_| p.n > 0),
                 });
                 curves.len() - 1
             }
         };
         curves[ci].points.push(points.len());
-        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window, rigid });
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window, rigid, after: None });
     }
     Ok((axes, record, window))
 }

@@ -18,6 +18,7 @@ use super::publish::{publish, Published};
 use super::stages::{self, key, DemInput, DepositInput, Output, StageError, Versions};
 use crate::analysis::{FitResult, Numerator, SteadyPoint};
 use crate::dem::deposit::Bed;
+use crate::dem::handoff::EndState;
 
 /// Progress of the DEM runs, in steps (the CLI draws it as a bar).
 pub trait Progress: Send + Sync {
@@ -88,6 +89,8 @@ pub enum RunError {
     Several { n: usize, first: Box<StageError> },
     #[error("cannot read the cached {stage} entry {key}: {error}")]
     Entry { stage: String, key: String, error: polars::error::PolarsError },
+    #[error("the cached dem entry {key} has no end state for the next run of its chain; run `pdlab verify`, or remove results/cache/dem/{key}.* and rerun")]
+    NoEndState { key: String },
     #[error("cannot publish the results: {0}")]
     Publish(String),
     #[error(transparent)]
@@ -100,6 +103,9 @@ struct Ctx<'a> {
     store: &'a Store,
     opts: &'a RunOptions,
     log: Mutex<Report>,
+    /// One lock per DEM key in flight: two points with the same run (settings
+    /// that differ only in their analysis) compute it once.
+    locks: Mutex<BTreeMap<Hash, Arc<Mutex<()>>>>,
 }
 
 enum Got {
@@ -129,6 +135,10 @@ impl Ctx<'_> {
         let meta = self.store.store(stage, key, version, super::canon::value(input), &out.files, wall, out.work)?;
         self.log.lock().unwrap().executed.push(Executed { stage: stage.into(), label: label.into(), key: key.into() });
         Ok((meta.content_hash, out.files.into_iter().map(|(_, b)| b).collect()))
+    }
+
+    fn key_lock(&self, key: &str) -> Arc<Mutex<()>> {
+        self.locks.lock().unwrap().entry(key.into()).or_default().clone()
     }
 
     fn cancelled(&self) -> bool {
@@ -171,22 +181,67 @@ fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunErr
     done.into_iter().collect()
 }
 
+/// A run's end state with its content hash: what the next run of a chain
+/// starts from and puts in its key.
+type End = (Hash, EndState);
+
 enum PointResult {
-    Done(Hash, SteadyPoint),
+    /// The steady entry's content hash and point, and the run's end state
+    /// where it keeps one.
+    Done(Hash, SteadyPoint, Option<End>),
     Cancelled,
+    /// Not run: an earlier run of its chain failed.
+    Blocked,
+}
+
+/// The end state stored with a DEM entry (None: the entry has none, or its
+/// file does not match its hash).
+fn stored_end(cx: &Ctx, key: &str) -> Option<End> {
+    let meta = cx.store.meta("dem", key)?;
+    let hash = stages::end_hash(&meta)?;
+    let bytes = cx.store.file("dem", key, stages::END_FILE)?;
+    let e = crate::io::frame_from_bytes(&bytes).and_then(|df| crate::io::read_end_state(&df)).ok()?;
+    Some((hash, e))
+}
+
+/// One chain of points, in order: each continues from the end state of the
+/// one before it (or starts from its bed when alone).
+fn chain(cx: &Ctx, plan: &Plan, chain: &[usize], beds: &BTreeMap<Hash, (Hash, Bed)>) -> Vec<(usize, Result<PointResult, RunError>)> {
+    let mut out = Vec::with_capacity(chain.len());
+    let mut prev: Option<End> = None;
+    let mut stop: Option<PointResult> = None;
+    for &i in chain {
+        if let Some(s) = &stop {
+            out.push((i, Ok(if matches!(s, PointResult::Cancelled) { PointResult::Cancelled } else { PointResult::Blocked })));
+            continue;
+        }
+        let start = if plan.points[i].after.is_some() { prev.take() } else { None };
+        let r = point(cx, plan, i, beds, start.as_ref());
+        match &r {
+            Ok(PointResult::Done(_, _, end)) => prev = end.clone(),
+            Ok(PointResult::Cancelled) => stop = Some(PointResult::Cancelled),
+            _ => stop = Some(PointResult::Blocked),
+        }
+        out.push((i, r));
+    }
+    out
 }
 
 /// One point: its DEM run (if missing or needed) and its steady analysis.
-fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) -> Result<PointResult, RunError> {
+/// `start`: the end state it continues from (a chained point after the first).
+fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, start: Option<&End>) -> Result<PointResult, RunError> {
     let v = &cx.opts.versions;
     let p = &plan.points[i];
     if let (Some(sp), Some(h)) = (p.rigid, super::keys::rigid_hash(plan, i)) {
         cx.reused("rigid");
-        return Ok(PointResult::Done(h, sp));
+        return Ok(PointResult::Done(h, sp, None));
     }
     let (bed_hash, bed) = &beds[&key(v, "deposit", &DepositInput::of(&p.scene), &[])];
     let dem_input = DemInput::of(&p.scene);
-    let dem_key = key(v, "dem", &dem_input, &[bed_hash]);
+    let dem_key = super::keys::dem_key(v, p, bed_hash, start.map(|s| s.0.as_str()));
+    let lock = cx.key_lock(&dem_key);
+    let _held = lock.lock().unwrap_or_else(|e| e.into_inner());
+    let keeps_end = p.scene.run.keep_end;
     let sin = steady_input(plan, i);
     let guards = p.scene.params.guards;
     // a cached run is reused only if it passes the current guards
@@ -201,14 +256,17 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
     if checked {
         check_guards()?;
     }
-    // fast path: the run's metadata and its steady entry are cached
-    if let Some(series) = dem_meta.and_then(|m| stages::series_hash(&m)) {
+    // fast path: the run's metadata and its steady entry (and the end state
+    // it keeps) are cached
+    let end_ok = !keeps_end || stored_end(cx, &dem_key).is_some();
+    if let Some(series) = dem_meta.and_then(|m| stages::series_hash(&m)).filter(|_| end_ok) {
         let sk = key(v, "steady", &sin, &[&series]);
         if let Got::Data(h, files) = cx.get("steady", &sk) {
             let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk.clone(), error: e })?;
             cx.reused("dem");
             cx.reused("steady");
-            return Ok(PointResult::Done(h, sp));
+            let end = if keeps_end { stored_end(cx, &dem_key) } else { None };
+            return Ok(PointResult::Done(h, sp, end));
         }
     }
     let (_, dem_files) = match cx.get("dem", &dem_key) {
@@ -234,7 +292,8 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
             if trace {
                 eprintln!("dem start {}", p.label);
             }
-            let (res, wall) = timed(|| stages::run_dem(&dem_input, guards, &bed.positions, &p.label, progress, &cx.opts.cancel));
+            let from = start.map(|s| &s.1);
+            let (res, wall) = timed(|| stages::run_dem(&dem_input, guards, &bed.positions, from, &p.label, progress, &cx.opts.cancel));
             if trace {
                 eprintln!("dem end   {} {wall:.1} s {}", p.label, if res.is_ok() { "ok" } else { "error" });
             }
@@ -257,7 +316,18 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>) ->
         }
     };
     let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk, error: e })?;
-    Ok(PointResult::Done(h, sp))
+    let end = if keeps_end {
+        let meta = cx.store.meta("dem", &dem_key);
+        let e = meta.as_ref().and_then(|m| stages::read_end(m, &dem_files).map(|r| (stages::end_hash(m), r)));
+        match e {
+            Some((Some(h), Ok(e))) => Some((h, e)),
+            Some((_, Err(error))) => return Err(RunError::Entry { stage: "dem".into(), key: dem_key, error }),
+            _ => return Err(RunError::NoEndState { key: dem_key }),
+        }
+    } else {
+        None
+    };
+    Ok(PointResult::Done(h, sp, end))
 }
 
 /// The fitted curves: (curve, numerator) → result.
@@ -301,7 +371,7 @@ pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunE
 }
 
 fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
-    let cx = Ctx { store, opts, log: Mutex::new(Report::default()) };
+    let cx = Ctx { store, opts, log: Mutex::new(Report::default()), locks: Mutex::default() };
     for (ci, c) in plan.curves.iter().enumerate() {
         if c.model.is_none() {
             cx.log.lock().unwrap().warnings.push(format!("{}: no base motion (shaker), so no FRF fit", c.label));
@@ -318,16 +388,21 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     opts.progress.start(total, missing.len());
     // one job per point: runs differ in cost by 10× (a jammed bed against a
     // gas), and rayon does not split a chunk once a thread is working on it
-    let results: Vec<Result<PointResult, RunError>> =
-        (0..plan.points.len()).into_par_iter().with_max_len(1).map(|i| point(&cx, plan, i, &beds)).collect();
+    let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> =
+        plan.chains.par_iter().with_max_len(1).map(|c| chain(&cx, plan, c, &beds)).collect();
     opts.progress.finish();
+    let mut results: Vec<Option<Result<PointResult, RunError>>> = (0..plan.points.len()).map(|_| None).collect();
+    for (i, r) in done.into_iter().flatten() {
+        results[i] = Some(r);
+    }
     let mut steady = Vec::with_capacity(results.len());
     let mut errors = Vec::new();
     let mut cancelled = false;
     for r in results {
-        match r {
-            Ok(PointResult::Done(h, p)) => steady.push((h, p)),
+        match r.expect("every point is in one chain") {
+            Ok(PointResult::Done(h, p, _)) => steady.push((h, p)),
             Ok(PointResult::Cancelled) => cancelled = true,
+            Ok(PointResult::Blocked) => {}
             Err(e) => errors.push(e),
         }
     }
@@ -344,7 +419,7 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         report.cancelled = true;
         return Ok(report);
     }
-    let cx = Ctx { store, opts, log: Mutex::new(report) };
+    let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default() };
     let fitted = fits(&cx, plan, &steady)?;
     let mut report = cx.log.into_inner().unwrap();
     report.executed.sort();

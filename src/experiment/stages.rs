@@ -6,7 +6,9 @@
 //!
 //! - deposit: the bed of one (particles, material, cross-section, deposition)
 //!   — shared by every box height and frequency.
-//! - dem: one run (all of [`Params`] and the recorded tail) from its bed.
+//! - dem: one run (all of [`Params`] and the recorded tail) from its bed, or
+//!   from the end state of the curve's previous run
+//!   (`shortcuts.neighbour_start`).
 //! - steady: one [`SteadyPoint`] from one run's recorded tail.
 //! - fit: one [`FitResult`] per curve and numerator from its steady points.
 
@@ -16,10 +18,12 @@ use serde::Serialize;
 
 use super::canon::{self, Hash};
 use crate::analysis::fit::{fit_frf, FitOptions, FitResult, FrfData};
-use crate::analysis::{steady_point, FrfModel, Numerator, SteadyOptions, SteadyPoint};
+use crate::analysis::steady::steady_point_in;
+use crate::analysis::{FrfModel, Numerator, SteadyOptions, SteadyPoint};
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
 use crate::dem::params::{Guards, Sdof};
-use crate::dem::record::{run_scene_cancellable, RunSpec, Summary};
+use crate::dem::handoff::EndState;
+use crate::dem::record::{run_from, RunSpec, Start, Summary};
 use crate::dem::scene::Scene;
 use crate::dem::{Drive, Params};
 use crate::io;
@@ -141,21 +145,27 @@ impl DemInput {
     }
 }
 
-/// Runs one point. Files: `series.parquet`, `summary.json` (deterministic:
-/// wall time zeroed) and, when asked, `snapshot.parquet`.
-/// Runs one point under `guards`.
+/// Runs one point under `guards`, from its bed or, when `start` is given,
+/// from its neighbour's end state (whose content hash is then in the key).
+/// Files: `series.parquet`, `summary.json` (deterministic: wall time
+/// zeroed), `snapshot.parquet` when asked and `end.parquet` when the run
+/// keeps its end state (`RunSpec::keep_end`).
 pub fn run_dem(
     input: &DemInput,
     guards: Guards,
     bed: &[[f64; 3]],
+    start: Option<&EndState>,
     label: &str,
     progress: impl FnMut(f64),
     cancel: &AtomicBool,
 ) -> Result<(Output, Summary), StageError> {
     let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
     let params = Params { guards, ..input.params.clone() };
-    let out = run_scene_cancellable(&params, positions, &input.run, progress, cancel)
-        .map_err(|e| StageError::Dem { stage: "dem", label: label.into(), error: e })?;
+    let from = match start {
+        Some(e) => Start::Continue(e),
+        None => Start::Bed(positions),
+    };
+    let out = run_from(&params, from, &input.run, progress, cancel).map_err(|e| StageError::Dem { stage: "dem", label: label.into(), error: e })?;
     let t = table("dem", label);
     let mut files = vec![("series.parquet", io::parquet_bytes(&mut io::timeseries_frame(&out.series).map_err(&t)?).map_err(&t)?)];
     let mut summary = out.summary.clone();
@@ -163,6 +173,9 @@ pub fn run_dem(
     files.push(("summary.json", serde_json::to_vec_pretty(&summary).expect("summary serialises")));
     if let Some(s) = &out.snapshot {
         files.push(("snapshot.parquet", io::parquet_bytes(&mut io::snapshot_frame(s).map_err(&t)?).map_err(&t)?));
+    }
+    if let Some(e) = &out.end {
+        files.push((END_FILE, io::parquet_bytes(&mut io::end_state_frame(e).map_err(&t)?).map_err(&t)?));
     }
     Ok((Output { files, work: out.summary.steps as f64 }, out.summary))
 }
@@ -183,6 +196,20 @@ pub fn passes_guards(input: &DemInput, guards: Guards, summary_json: &[u8], labe
         )));
     }
     Ok(())
+}
+
+/// The file of a DEM entry that holds its end state.
+pub const END_FILE: &str = "end.parquet";
+
+/// The hash of a DEM entry's end state (what a continued run's key reads).
+pub fn end_hash(meta: &super::cache::Meta) -> Option<Hash> {
+    meta.files.iter().find(|f| f.0 == END_FILE).map(|f| f.1.clone())
+}
+
+/// The end state in a DEM entry's files (in the order of its metadata).
+pub fn read_end(meta: &super::cache::Meta, files: &[Vec<u8>]) -> Option<Result<EndState, polars::error::PolarsError>> {
+    let i = meta.files.iter().position(|f| f.0 == END_FILE)?;
+    Some(io::frame_from_bytes(&files[i]).and_then(|df| io::read_end_state(&df)))
 }
 
 /// The hash of a DEM entry's time series: what the steady stage reads, so
@@ -206,13 +233,25 @@ pub struct SteadyInput {
     /// so other points keep their keys.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub stops_itself: bool,
+    /// The run continues from a neighbour's end state, so it starts at its
+    /// own time origin: it spans (last sample − duration, last sample). Not
+    /// serialised when false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub continued: bool,
 }
 
 pub fn run_steady(input: &SteadyInput, series_parquet: &[u8], label: &str) -> Result<(Output, SteadyPoint), StageError> {
     let t = table("steady", label);
     let series = io::read_timeseries(&io::frame_from_bytes(series_parquet).map_err(&t)?).map_err(&t)?;
-    let duration = if input.stops_itself { series.t.last().copied().unwrap_or(input.duration) } else { input.duration };
-    let p = steady_point(&series, duration, input.f, &input.options)
+    let last = series.t.last().copied().unwrap_or(input.duration);
+    let span = if input.stops_itself {
+        (0.0, last)
+    } else if input.continued {
+        (last - input.duration, last)
+    } else {
+        (0.0, input.duration)
+    };
+    let p = steady_point_in(&series, span, input.f, &input.options)
         .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::analysis::steady_frame(&[p]).map_err(&t)?).map_err(&t)?;
     Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0 }, p))

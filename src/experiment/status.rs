@@ -131,6 +131,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         }
         let dem_input = DemInput::of(&p.scene);
         let r = match &keys.dem[i] {
+            None if p.after.is_some() && store.has("deposit", dk) => Some("waits on the run before it in its chain".to_string()),
             None => Some("waits on its deposition".to_string()),
             Some(k) if !store.has("dem", k) => Some(why(store, "dem", k, &canon::value(&dem_input), old.and_then(|o| o.get(1)), v.dem)),
             Some(_) => None,

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 
 use polars::prelude::*;
 
+use crate::dem::handoff::EndState;
 use crate::dem::record::{Snapshot, TimeSeries};
 
 /// Errors of reading or writing a table, with the path.
@@ -87,6 +88,51 @@ pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
         }
     }
     DataFrame::new(cols)
+}
+
+/// A run's end state as a DataFrame: one row per particle (x..wz, box
+/// frame), with the run's t, f, box_z and box_v repeated on every row. Needs
+/// at least one particle (a continued run carries a bed).
+pub fn end_state_frame(e: &EndState) -> PolarsResult<DataFrame> {
+    let n = e.x.len();
+    let rep = |name: &str, v: f64| Column::new(name.into(), vec![v; n]);
+    DataFrame::new(vec![
+        rep("t", e.t),
+        rep("f", e.f),
+        rep("box_z", e.box_z),
+        rep("box_v", e.box_v),
+        col("x", &e.x),
+        col("y", &e.y),
+        col("z", &e.z),
+        col("vx", &e.vx),
+        col("vy", &e.vy),
+        col("vz", &e.vz),
+        col("wx", &e.wx),
+        col("wy", &e.wy),
+        col("wz", &e.wz),
+    ])
+}
+
+/// Reads an end state frame back.
+pub fn read_end_state(df: &DataFrame) -> PolarsResult<EndState> {
+    let first = |name: &str| -> PolarsResult<f64> {
+        f64_column(df, name)?.first().copied().ok_or_else(|| PolarsError::NoData(format!("end state without rows ({name})").into()))
+    };
+    Ok(EndState {
+        t: first("t")?,
+        f: first("f")?,
+        box_z: first("box_z")?,
+        box_v: first("box_v")?,
+        x: f64_column(df, "x")?,
+        y: f64_column(df, "y")?,
+        z: f64_column(df, "z")?,
+        vx: f64_column(df, "vx")?,
+        vy: f64_column(df, "vy")?,
+        vz: f64_column(df, "vz")?,
+        wx: f64_column(df, "wx")?,
+        wy: f64_column(df, "wy")?,
+        wz: f64_column(df, "wz")?,
+    })
 }
 
 /// Writes `df` to `path` atomically (temporary file, then rename).
