@@ -55,7 +55,9 @@ publish:
 figures: [speed-error]
 compare:
   reference: paper
-  scatter: [paper-seed2]
+  # the reference's own scatter: other beds (2 s runs) and, in the paper's
+  # 13.12 s runs, other windows of the paper's length (10% of the run)
+  scatter: [paper-seed2, paper-seed3, long-w10-s10, long-w10-s20, long-w10-s30, long-w10-s40]
   settings:
     paper:
       description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
@@ -65,6 +67,82 @@ compare:
         deposition: {seed: 2}
       sweep:
         box.lz: [0.1225]
+    paper-seed3:
+      description: as paper at Lz = 0.1225 m, from the bed of deposition seed 3
+      scene:
+        deposition: {seed: 3}
+      sweep:
+        box.lz: [0.1225]
+    # --- the paper's run length: 13.12 s, its final 10% analysed (Table 1).
+    # Only at Lz = 0.1225 and 0.372 m: the dense bed near the lid costs about
+    # 80 core-minutes per 13.12 s run here.
+    paper-long:
+      description: the paper's model, time step and run length (13.12 s, final 10% analysed); Lz = 0.1225 and 0.372 m
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2}}
+    long-w10-s10:
+      description: paper-long analysed over the 10% of the run before its final 10% (window-to-window scatter)
+      against: paper-long
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.1}}
+    long-w10-s20:
+      description: paper-long analysed over 10% of the run ending 20% before its end
+      against: paper-long
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.2}}
+    long-w10-s30:
+      description: paper-long analysed over 10% of the run ending 30% before its end
+      against: paper-long
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.3}}
+    long-w10-s40:
+      description: paper-long analysed over 10% of the run ending 39% before its end
+      against: paper-long
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.39}}
+    long-w25:
+      description: paper-long analysed over its final 25% (3.28 s)
+      against: paper-long
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.25, min_periods: 2}}
+    long-w25-s25:
+      description: paper-long over 24% of the run ending 25% before its end, against long-w25 (the scatter of 3.2 s windows)
+      against: long-w25
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.24, min_periods: 2, skip: 0.25}}
+    paper-vs-long:
+      description: the 2 s reference (paper) against the paper's 13.12 s runs
+      against: paper-long
+      sweep:
+        box.lz: [0.1225, 0.372]
     soft10:
       description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs; the gas (Lz = 0.372 m) only, for cost
       scene:
@@ -123,3 +201,63 @@ compare:
         material: {softening: 1000}
         time: {dt: 1.387e-6, steady_stop: {tolerance: 0.02, periods: 5, min_time: 0.3}}
         checks: {max_overlap: 0.4}
+    # --- neighbour start: each curve's runs in a chain, each from the end
+    # state of the one before; the first (12 Hz, or 18 Hz descending) 2 s
+    # from rest, the others shorter
+    soft1000-dt2-nb1s:
+      description: soft1000-dt2, each frequency from its lower neighbour's end state, 1 s runs (the first 2 s)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      shortcuts: {neighbour_start: {duration: 1.0}}
+    soft1000-dt2-nb1s-down:
+      description: as soft1000-dt2-nb1s in descending frequency (the first, 18 Hz, 2 s)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      shortcuts: {neighbour_start: {duration: 1.0, order: descending}}
+    soft1000-dt2-nb0.5s:
+      description: as soft1000-dt2-nb1s with 0.5 s runs after the first
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      shortcuts: {neighbour_start: {duration: 0.5}}
+    soft100-nb1s:
+      description: E/100 at its scaled step, each frequency from its lower neighbour, 1 s runs (the first 2 s)
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7}
+        checks: {max_overlap: 0.4}
+      shortcuts: {neighbour_start: {duration: 1.0}}
+    # --- the same shortcuts against the paper's 13.12 s runs (no new runs)
+    soft1000-dt2-vs-long:
+      description: soft1000-dt2 (the default fast) against the paper's 13.12 s runs
+      against: paper-long
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.1225, 0.372]
+    soft1000-dt2-nb1s-vs-long:
+      description: soft1000-dt2-nb1s against the paper's 13.12 s runs
+      against: paper-long
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      shortcuts: {neighbour_start: {duration: 1.0}}
+      sweep:
+        box.lz: [0.1225, 0.372]
+    soft100-vs-long:
+      description: soft100 against the paper's 13.12 s runs
+      against: paper-long
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.1225, 0.372]

@@ -23,6 +23,9 @@ pub struct BenchRow {
     pub candidates: usize,
     /// Steps per neighbour-list build over the timed segments.
     pub steps_per_build: f64,
+    /// Fraction of the timed steps with no active contact: an adaptive time
+    /// step could enlarge at most these.
+    pub contact_free: f64,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -43,6 +46,7 @@ pub fn time_case(case: &str, params: Params, bed: &Bed, warmup: f64, segments: u
     let mut us = Vec::new();
     let mut cps = Vec::new();
     let b0 = sim.list_builds();
+    let f0 = sim.acc.contact_free;
     for _ in 0..segments {
         let c0 = sim.acc.contact_evals;
         let t0 = Instant::now();
@@ -63,6 +67,7 @@ pub fn time_case(case: &str, params: Params, bed: &Bed, warmup: f64, segments: u
         ns_per_contact: median(ns),
         candidates: p + wl,
         steps_per_build: (segments as u64 * steps) as f64 / builds as f64,
+        contact_free: (sim.acc.contact_free - f0) as f64 / (segments as u64 * steps) as f64,
     })
 }
 
@@ -79,6 +84,14 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
         time_case(
             "coupled, 15 Hz, C = 7.6",
             Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }),
+            &bed,
+            warm,
+            seg,
+            steps,
+        )?,
+        time_case(
+            "coupled, 15 Hz, C = 7.6, Lz = 0.372 (gas)",
+            Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }),
             &bed,
             warm,
             seg,

@@ -401,6 +401,9 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     let text = comparison_text();
     let p = plan(&text);
     assert_eq!(p.points.len(), 8 + 4 + 8 + 8);
+    // fine-early shares fine's runs: status counts each run once
+    let st = status::status(&p, &Store::new(d.join("results/cache")), &Versions::default(), &d.join("results"));
+    assert_eq!((st.stages[1].to_run, st.stages[2].to_run), (8 + 4 + 8, 28), "{:?}", st.stages);
     let r = run_in(&d, &text, Versions::default(), 2);
     // the coarse setting shares the reference's bed: deposition ignores the run's δt
     assert_eq!(r.ran("deposit"), 2, "{:?}", r.executed);

@@ -29,12 +29,22 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
         "deposition of 250 spheres (settled at dt = 4e-7 s): {:.1} s wall, {} steps, at rest after {:.3} s, top {:.4} m",
         dep, bed.steps, bed.settle_time, bed.top
     );
-    println!("{:<30} {:>10} {:>12} {:>12} {:>11} {:>14}", "case", "us/step", "contacts", "ns/contact", "candidates", "steps/rebuild");
+    println!(
+        "{:<42} {:>10} {:>12} {:>12} {:>11} {:>14} {:>13}",
+        "case", "us/step", "contacts", "ns/contact", "candidates", "steps/rebuild", "contact-free"
+    );
     for r in rows {
         println!(
-            "{:<30} {:>10.3} {:>12.1} {:>12.2} {:>11} {:>14.0}",
-            r.case, r.us_per_step, r.contacts_per_step, r.ns_per_contact, r.candidates, r.steps_per_build
+            "{:<42} {:>10.3} {:>12.1} {:>12.2} {:>11} {:>14.0} {:>12.2}%",
+            r.case,
+            r.us_per_step,
+            r.contacts_per_step,
+            r.ns_per_contact,
+            r.candidates,
+            r.steps_per_build,
+            100.0 * r.contact_free
         );
     }
+    println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
     Ok(())
 }

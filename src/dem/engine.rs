@@ -53,6 +53,9 @@ pub struct Accumulators {
     pub max_impact_speed: f64,
     /// Contact evaluations (active contacts summed over steps).
     pub contact_evals: u64,
+    /// Force evaluations that found no active contact: the steps an adaptive
+    /// time step could enlarge, at most (issue 6).
+    pub contact_free: u64,
 }
 
 
@@ -501,6 +504,7 @@ impl Simulation {
         let dt = self.params.dt;
         self.acc.e_contacts += diss * dt;
         self.acc.contact_evals += nc as u64;
+        self.acc.contact_free += (nc == 0) as u64;
         self.acc.max_impact_speed = self.acc.max_impact_speed.max(vimp);
         self.acc.max_overlap = self.acc.max_overlap.max(amax);
         if amax > self.params.guards.max_overlap * r {

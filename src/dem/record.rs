@@ -162,6 +162,9 @@ pub struct Summary {
     pub energy_residual: f64,
     /// Contact evaluations per step, mean.
     pub contacts_per_step: f64,
+    /// Fraction of steps with no active contact (the most an adaptive step
+    /// could skip).
+    pub contact_free_fraction: f64,
     /// Neighbour-list builds.
     pub list_builds: u64,
 }
@@ -344,6 +347,7 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         delta_energy: e1 - e0,
         energy_residual: (e1 - e0) + a.e_contacts + a.e_dashpot - a.w_drive,
         contacts_per_step: a.contact_evals as f64 / sim.steps.max(1) as f64,
+        contact_free_fraction: a.contact_free as f64 / (sim.steps + 1) as f64,
         list_builds: sim.list_builds(),
     };
     let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };

@@ -116,6 +116,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let mk = |stage: &'static str| StageStatus { stage, cached: 0, to_run: 0, reasons: BTreeMap::new() };
     let (mut dep, mut dem, mut st, mut fit) = (mk("deposit"), mk("dem"), mk("steady"), mk("fit"));
     let mut seen_dep: BTreeMap<&Hash, ()> = BTreeMap::new();
+    let mut seen_dem: std::collections::BTreeSet<Hash> = std::collections::BTreeSet::new();
     let mut steps = 0u64;
     let mut rigid = 0;
     for (i, p) in plan.points.iter().enumerate() {
@@ -130,16 +131,27 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             tally(&mut dep, r);
         }
         let dem_input = DemInput::of(&p.scene);
+        // a run shared by several points (settings that differ only in their
+        // analysis) is counted once
+        // (before the bed exists, a run from rest is known by its input and its bed's key)
+        let id = match (&keys.dem[i], p.after) {
+            (Some(k), _) => Some(k.clone()),
+            (None, None) => Some(super::stages::key(v, "dem", &dem_input, &[dk])),
+            (None, Some(_)) => None,
+        };
+        let first = id.map_or(true, |k| seen_dem.insert(k));
         let r = match &keys.dem[i] {
             None if p.after.is_some() && store.has("deposit", dk) => Some("waits on the run before it in its chain".to_string()),
             None => Some("waits on its deposition".to_string()),
             Some(k) if !store.has("dem", k) => Some(why(store, "dem", k, &canon::value(&dem_input), old.and_then(|o| o.get(1)), v.dem)),
             Some(_) => None,
         };
-        if r.is_some() {
-            steps += dem_input.steps();
+        if first {
+            if r.is_some() {
+                steps += dem_input.steps();
+            }
+            tally(&mut dem, r);
         }
-        tally(&mut dem, r);
         let r = match &keys.steady[i] {
             None => Some("waits on its DEM run".to_string()),
             Some(k) if !store.has("steady", k) => Some(why(store, "steady", k, &canon::value(&steady_input(plan, i)), old.and_then(|o| o.get(2)), v.steady)),

@@ -43,6 +43,10 @@ pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
     };
     let f = |df: &polars::prelude::DataFrame, n: &str| crate::io::f64_column(df, n).map_err(e);
     let (names, roles) = (text(&a, "setting")?, text(&a, "role")?);
+    // settings measured against another than the reference (windows of a
+    // long run, the same shortcut against longer runs) are not on this figure
+    let reference = names.iter().zip(&roles).find(|(_, r)| *r == "reference").map(|(n, _)| n.clone()).unwrap_or_default();
+    let against = if a.get_column_names().iter().any(|c| c.as_str() == "against") { text(&a, "against")? } else { vec![reference.clone(); names.len()] };
     let (dm, dc, score) = (f(&a, "max_abs_dm_eff_mp")?, f(&a, "max_abs_dc_eff_rel")?, f(&a, "score")?);
     let (cost_names, cost) = (text(&b, "setting")?, f(&b, "core_s_per_run")?);
     let full: Vec<bool> = a
@@ -54,6 +58,7 @@ pub fn load(dir: &Path) -> Result<Option<Vec<SettingPoint>>, FigureError> {
         .collect();
     Ok(Some(
         (0..names.len())
+            .filter(|&i| against[i] == reference)
             .map(|i| SettingPoint {
                 setting: names[i].clone(),
                 role: roles[i].clone(),
@@ -141,7 +146,8 @@ impl Figure for Pareto<'_> {
 /// The speed-against-error figure (`speed-error`): black is the reference
 /// (zero error by definition, drawn for its cost), grey its own scatter
 /// (another seed), red the Pareto front of the shortcuts, blue the others;
-/// hollow marks ran only some of the checked curves and join no front.
+/// hollow marks ran only some of the checked curves and join no front. Only
+/// the settings measured against the reference are drawn.
 pub fn speed_error(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
     let Some(pts) = &d.comparison else {
         return Err(FigureError::MissingData {
