@@ -3,7 +3,8 @@
 //! stages are cached by content hash.
 //!
 //! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
-//! and curves, [`stages`] defines each stage as a pure function of its keyed
+//! and curves ([`chain`] the chains of runs that start from their
+//! neighbour), [`stages`] defines each stage as a pure function of its keyed
 //! input (keys from [`canon`]), [`runner`] executes the missing ones into the
 //! [`cache`] and [`publish`] writes `results/<name>/` ([`compare`] adds the
 //! speed-against-error tables of a comparison). [`status`] explains a
@@ -11,6 +12,7 @@
 
 pub mod archive;
 pub mod cache;
+pub mod chain;
 pub mod compare;
 pub mod canon;
 pub mod config;

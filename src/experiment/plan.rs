@@ -9,6 +9,8 @@ use serde_yaml::{Mapping, Value};
 
 use super::config::{locate, ConfigError, RawExperiment, RawSelect};
 use super::sweep::{axis_values, set_path};
+pub use super::chain::{ChainOrder, NeighbourStart};
+use super::chain::chain_points;
 pub use super::sweep::{Axis, AxisValue};
 use crate::analysis::rigid::{rigid_point, RigidSystem};
 use crate::analysis::{FrfModel, Numerator, SteadyOptions, SteadyPoint, WindowSpec};
@@ -39,25 +41,6 @@ pub struct Point {
     /// The point whose end state this run continues from
     /// (`shortcuts.neighbour_start`; None: from the bed at rest).
     pub after: Option<usize>,
-}
-
-/// The frequency order of a chain of runs (`shortcuts.neighbour_start.order`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ChainOrder {
-    #[default]
-    Ascending,
-    Descending,
-}
-
-/// A resolved `shortcuts.neighbour_start` of one curve, with the record
-/// window its continued runs need.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NeighbourStart {
-    /// Length of a continued run, s.
-    pub duration: f64,
-    pub order: ChainOrder,
-    pub record: WindowSpec,
 }
 
 /// The points that differ only in `drive.f`.
@@ -375,7 +358,7 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
 
 /// Sets `scene.run` to a run of `duration` s that records the tail `record`,
 /// which must hold the analysis window `analysis`.
-fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, analysis: &WindowSpec, duration: f64, label: &str) -> Result<(), ConfigError> {
+pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, analysis: &WindowSpec, duration: f64, label: &str) -> Result<(), ConfigError> {
     let w = crate::analysis::steady::window(duration, f, record)
         .map_err(|e| ctx.err(&["scene", "time"], "time.duration", duration, &format!("at {label}: {e}")))?;
     let a = crate::analysis::steady::window(duration, f, analysis)
@@ -395,38 +378,6 @@ fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, ana
     let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
     scene.run = RunSpec { duration, window: (t0, duration), snapshot: false, ..scene.run };
     Ok(())
-}
-
-/// The chains of runs: per curve with `neighbour_start`, its DEM points in
-/// frequency order, each after the first continuing from the one before it
-/// for the continued duration; every other point alone.
-fn chain_points(ctx: &Ctx, points: &mut [Point], curves: &[Curve]) -> Result<Vec<Vec<usize>>, ConfigError> {
-    let mut chained = vec![false; points.len()];
-    let mut chains = Vec::new();
-    for c in curves {
-        let Some(nb) = c.neighbour else { continue };
-        let mut dem: Vec<usize> = c.points.iter().copied().filter(|&i| points[i].rigid.is_none()).collect();
-        if nb.order == ChainOrder::Descending {
-            dem.reverse();
-        }
-        for (k, &i) in dem.iter().enumerate() {
-            points[i].scene.run.keep_end = true;
-            chained[i] = true;
-            if k > 0 {
-                let (f, label) = (points[i].f, points[i].label.clone());
-                let window = points[i].window;
-                set_run_length(ctx, &mut points[i].scene, f, &nb.record, &window, nb.duration, &label)?;
-                points[i].scene.run.keep_end = true;
-                points[i].after = Some(dem[k - 1]);
-            }
-        }
-        chains.push(dem);
-    }
-    chains.extend((0..points.len()).filter(|&i| !chained[i]).map(|i| vec![i]));
-    // the most expensive first would be better balanced, but cost is unknown here:
-    // chains go in index order
-    chains.sort_by_key(|c| c[0]);
-    Ok(chains)
 }
 
 /// The points and curves of one experiment (one comparison setting, tagged
