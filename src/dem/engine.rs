@@ -23,14 +23,13 @@
 //! Energy is accounted from the integrator's own numbers: the dissipated power
 //! of each contact (F_nd α̇ − F_t·v_t at ṽ) times δt, the dashpot's and the
 //! base's work from the forces the kicks apply. Output goes to
-//! [`super::record`] through [`Simulation::run`].
+//! [`super::record`] through [`Simulation::run`]. Runs start in
+//! [`super::start`].
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::checks;
 use super::contact::{self, ContactConsts};
 use super::error::DemError;
-use super::handoff::EndState;
 use super::neighbor::{NeighborLists, WALLS};
 use super::params::{Drive, Params};
 use super::state::{BoxState, Forces, Particles, Scratch};
@@ -88,141 +87,18 @@ pub struct Simulation {
     pub(super) scratch: Scratch,
     pub(super) k: Consts,
     /// Total force on the primary mass at the current step, N.
-    f_box: f64,
+    pub(super) f_box: f64,
     /// Spring force at the current step, N (for the base-work trapezoid).
-    f_spring: f64,
+    pub(super) f_spring: f64,
     /// Base velocity u̇ at the current step, m/s.
-    du_now: f64,
+    pub(super) du_now: f64,
     /// Active contacts at the current step.
     pub(super) contacts: usize,
     /// Indices of touching candidate pairs (scratch of the contact loop).
-    active: Vec<u32>,
+    pub(super) active: Vec<u32>,
 }
 
 impl Simulation {
-    /// A run starting from `pos` (box frame: floor at z = 0), particles at
-    /// rest; the box starts at its static equilibrium under the bed's weight
-    /// (coupled drive) or at z = 0. Checks parameters, positions and δt.
-    pub fn new(params: Params, pos: &[[f64; 3]]) -> Result<Self, DemError> {
-        Self::with_velocities(params, pos, None)
-    }
-
-    /// As [`Simulation::new`], with initial particle velocities, m/s.
-    pub fn with_velocities(params: Params, pos: &[[f64; 3]], vel: Option<&[[f64; 3]]>) -> Result<Self, DemError> {
-        Self::start(params, pos, vel, None, None)
-    }
-
-    /// A run that continues from `end`, the end state of another run (a
-    /// neighbouring frequency): positions, velocities, spins, the primary
-    /// mass and the time, which sets the drive's phase (see
-    /// [`super::handoff::resume_time`]). Orientations restart at identity.
-    pub fn resume(params: Params, end: &EndState, t: f64) -> Result<Self, DemError> {
-        let pos: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.x[i], end.y[i], end.z[i]]).collect();
-        let vel: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.vx[i], end.vy[i], end.vz[i]]).collect();
-        let spin: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.wx[i], end.wy[i], end.wz[i]]).collect();
-        Self::start(params, &pos, Some(&vel), Some(&spin), Some((end.box_z, end.box_v, t)))
-    }
-
-    /// The common start: positions (box frame), velocities and spins (else
-    /// at rest), and the primary mass's (z, ż, t) (else at rest at t = 0).
-    fn start(
-        params: Params,
-        pos: &[[f64; 3]],
-        vel: Option<&[[f64; 3]]>,
-        spin: Option<&[[f64; 3]]>,
-        primary: Option<(f64, f64, f64)>,
-    ) -> Result<Self, DemError> {
-        params.validate()?;
-        if pos.len() != params.n {
-            return Err(DemError::invalid(
-                "particles.n",
-                params.n,
-                &format!("must equal the number of initial positions ({})", pos.len()),
-            ));
-        }
-        // a continued state is a running bed: its overlaps are contacts, and
-        // rebuild() still checks that every sphere is inside the box
-        if primary.is_none() {
-            check_positions(&params, pos)?;
-        }
-        let (z0, v0, t0) = match (params.drive, primary) {
-            (Drive::Coupled { .. }, Some(b)) => b,
-            (_, Some((_, _, t))) => (0.0, 0.0, t),
-            (Drive::Coupled { .. }, None) => (-params.total_particle_mass() * params.gravity / params.sdof.k, 0.0, 0.0),
-            _ => (0.0, 0.0, 0.0),
-        };
-        if !(t0.is_finite() && t0 >= 0.0 && z0.is_finite() && v0.is_finite()) {
-            return Err(DemError::invalid("start state", format!("t = {t0}, z = {z0}, ż = {v0}"), "a continued run needs a finite end state of its neighbour"));
-        }
-        let mut particles = Particles::at_rest(pos, z0, params.orientations);
-        let mut vmax: f64 = 0.0;
-        if let Some(v) = vel {
-            for (i, vi) in v.iter().enumerate().take(params.n) {
-                particles.hvx[i] = vi[0];
-                particles.hvy[i] = vi[1];
-                particles.hvz[i] = vi[2];
-                vmax = vmax.max((vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]).sqrt());
-            }
-        }
-        if let Some(w) = spin {
-            for (i, wi) in w.iter().enumerate().take(params.n) {
-                particles.hwx[i] = wi[0];
-                particles.hwy[i] = wi[1];
-                particles.hwz[i] = wi[2];
-            }
-        }
-        checks::check_time_step(&params, vmax)?;
-        let m = params.particle_mass();
-        let i = 0.4 * m * params.radius * params.radius;
-        let mat = params.material;
-        let mk = |kn| ContactConsts {
-            kn,
-            gamma_n: mat.gamma_n,
-            gamma_s: mat.gamma_s,
-            mu: mat.friction,
-            clamp: params.law.clamp_normal,
-        };
-        let k = Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i };
-        let n = params.n;
-        let mut sim = Simulation {
-            params,
-            particles,
-            boxs: BoxState { z: z0, v: v0 },
-            t: t0,
-            t0,
-            steps: 0,
-            acc: Accumulators::default(),
-            f_part: 0.0,
-            lists: NeighborLists::default(),
-            scratch: Scratch::new(n),
-            k,
-            f_box: 0.0,
-            f_spring: 0.0,
-            du_now: 0.0,
-            contacts: 0,
-            active: Vec::new(),
-        };
-        sim.place_box(t0);
-        sim.rebuild()?;
-        // the first evaluation uses v(0) as the prediction of itself; then the
-        // stored half-step velocity v(−δt/2) = v(0) − ½δt a(0) makes the first
-        // merged kick the first half kick
-        let vb = sim.boxs.v;
-        sim.compute_forces(vb, 0.0)?;
-        let h = 0.5 * sim.params.dt;
-        let (hm, hi, hg) = (h * sim.k.inv_m, h * sim.k.inv_i, h * sim.params.gravity);
-        let (p, f) = (&mut sim.particles, &sim.scratch.now);
-        for i in 0..n {
-            p.hvx[i] -= hm * f.fx[i];
-            p.hvy[i] -= hm * f.fy[i];
-            p.hvz[i] -= hm * f.fz[i] - hg;
-            p.hwx[i] -= hi * f.tx[i];
-            p.hwy[i] -= hi * f.ty[i];
-            p.hwz[i] -= hi * f.tz[i];
-        }
-        Ok(sim)
-    }
-
     /// Base displacement u and velocity u̇ at time t (coupled drive), m and m/s.
     #[inline]
     pub fn base(&self, t: f64) -> (f64, f64) {
@@ -236,7 +112,7 @@ impl Simulation {
     }
 
     /// Sets a prescribed box position and velocity for time t.
-    fn place_box(&mut self, t: f64) {
+    pub(super) fn place_box(&mut self, t: f64) {
         match self.params.drive {
             Drive::Shaker { a, .. } => {
                 let w = self.params.drive.omega();
@@ -251,7 +127,7 @@ impl Simulation {
         }
     }
 
-    fn rebuild(&mut self) -> Result<(), DemError> {
+    pub(super) fn rebuild(&mut self) -> Result<(), DemError> {
         let p = &self.particles;
         let g = self.params.geom;
         for i in 0..p.len() {
@@ -393,7 +269,7 @@ impl Simulation {
     /// Evaluates every force at the current positions with predicted
     /// velocities ṽ = v(t − δt/2) + `hh` a(t − δt) (`hh` = δt/2; 0 at the
     /// start, where ṽ = v(0)); sets F_part and the force on the primary mass.
-    fn compute_forces(&mut self, vb_eval: f64, hh: f64) -> Result<(), DemError> {
+    pub(super) fn compute_forces(&mut self, vb_eval: f64, hh: f64) -> Result<(), DemError> {
         let s = &mut self.scratch;
         std::mem::swap(&mut s.now, &mut s.prev);
         s.now.clear(self.contacts);
@@ -561,41 +437,4 @@ fn predicted(p: &Particles, f: &Forces, kick: [f64; 3], i: usize) -> (Vector3<f6
         Vector3::new(p.hvx[i] + hm * f.fx[i], p.hvy[i] + hm * f.fy[i], p.hvz[i] + (hm * f.fz[i] - hg)),
         Vector3::new(p.hwx[i] + hi * f.tx[i], p.hwy[i] + hi * f.ty[i], p.hwz[i] + hi * f.tz[i]),
     )
-}
-
-/// Rejects positions outside the box and overlapping spheres (O(N²) once).
-/// Overlaps below 1e-2 R (those of a settled bed) are accepted.
-pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
-    let r = p.radius;
-    // 1% of R: the static overlaps of a settled bed of soft grains (about 0.1% of R
-    // at the bottom of the paper's bed with E/1000) are contacts, not errors
-    let tol = 1e-2 * r;
-    let g = p.geom;
-    let top = pos.iter().map(|q| q[2] + r).fold(f64::NEG_INFINITY, f64::max);
-    if top > g.lz + tol && pos.iter().all(|q| q[2] < g.lz) {
-        return Err(DemError::LidBelowBed { lz: g.lz, bed_top: top });
-    }
-    for (i, q) in pos.iter().enumerate() {
-        let lo = r - tol;
-        let ok = q.iter().all(|v| v.is_finite())
-            && q[0] >= lo
-            && q[0] <= g.lx - lo
-            && q[1] >= lo
-            && q[1] <= g.ly - lo
-            && q[2] >= lo
-            && q[2] <= g.lz - lo;
-        if !ok {
-            return Err(DemError::PositionOutsideBox { i, position: *q });
-        }
-    }
-    let d2 = 4.0 * r * r;
-    for i in 0..pos.len() {
-        for j in i + 1..pos.len() {
-            let dd = (pos[i][0] - pos[j][0]).powi(2) + (pos[i][1] - pos[j][1]).powi(2) + (pos[i][2] - pos[j][2]).powi(2);
-            if dd < d2 && 2.0 * r - dd.sqrt() > tol {
-                return Err(DemError::OverlappingPositions { i, j, overlap: 2.0 * r - dd.sqrt() });
-            }
-        }
-    }
-    Ok(())
 }

@@ -19,6 +19,7 @@ pub mod neighbor;
 pub mod params;
 pub mod record;
 pub mod scene;
+pub mod start;
 pub mod state;
 
 pub use diagnostics::{Energy, Velocities};

@@ -1,0 +1,176 @@
+//! How a [`Simulation`] starts: from a bed at rest (the primary mass at its
+//! static equilibrium), from given velocities, or from another run's
+//! [`EndState`] (a neighbouring frequency, [`super::handoff`]). Checks the
+//! parameters, the positions and δt, evaluates the forces once and sets the
+//! half-step velocities the integrator of [`super::engine`] steps from.
+
+use super::checks;
+use super::contact::ContactConsts;
+use super::engine::{Accumulators, Consts, Simulation};
+use super::error::DemError;
+use super::handoff::EndState;
+use super::neighbor::NeighborLists;
+use super::params::{Drive, Params};
+use super::state::{BoxState, Particles, Scratch};
+
+impl Simulation {
+    /// A run starting from `pos` (box frame: floor at z = 0), particles at
+    /// rest; the box starts at its static equilibrium under the bed's weight
+    /// (coupled drive) or at z = 0. Checks parameters, positions and δt.
+    pub fn new(params: Params, pos: &[[f64; 3]]) -> Result<Self, DemError> {
+        Self::with_velocities(params, pos, None)
+    }
+
+    /// As [`Simulation::new`], with initial particle velocities, m/s.
+    pub fn with_velocities(params: Params, pos: &[[f64; 3]], vel: Option<&[[f64; 3]]>) -> Result<Self, DemError> {
+        Self::start(params, pos, vel, None, None)
+    }
+
+    /// A run that continues from `end`, the end state of another run (a
+    /// neighbouring frequency): positions, velocities, spins, the primary
+    /// mass and the time, which sets the drive's phase (see
+    /// [`super::handoff::resume_time`]). Orientations restart at identity.
+    pub fn resume(params: Params, end: &EndState, t: f64) -> Result<Self, DemError> {
+        let pos: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.x[i], end.y[i], end.z[i]]).collect();
+        let vel: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.vx[i], end.vy[i], end.vz[i]]).collect();
+        let spin: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.wx[i], end.wy[i], end.wz[i]]).collect();
+        Self::start(params, &pos, Some(&vel), Some(&spin), Some((end.box_z, end.box_v, t)))
+    }
+
+    /// The common start: positions (box frame), velocities and spins (else
+    /// at rest), and the primary mass's (z, ż, t) (else at rest at t = 0).
+    fn start(
+        params: Params,
+        pos: &[[f64; 3]],
+        vel: Option<&[[f64; 3]]>,
+        spin: Option<&[[f64; 3]]>,
+        primary: Option<(f64, f64, f64)>,
+    ) -> Result<Self, DemError> {
+        params.validate()?;
+        if pos.len() != params.n {
+            return Err(DemError::invalid(
+                "particles.n",
+                params.n,
+                &format!("must equal the number of initial positions ({})", pos.len()),
+            ));
+        }
+        // a continued state is a running bed: its overlaps are contacts, and
+        // rebuild() still checks that every sphere is inside the box
+        if primary.is_none() {
+            check_positions(&params, pos)?;
+        }
+        let (z0, v0, t0) = match (params.drive, primary) {
+            (Drive::Coupled { .. }, Some(b)) => b,
+            (_, Some((_, _, t))) => (0.0, 0.0, t),
+            (Drive::Coupled { .. }, None) => (-params.total_particle_mass() * params.gravity / params.sdof.k, 0.0, 0.0),
+            _ => (0.0, 0.0, 0.0),
+        };
+        if !(t0.is_finite() && t0 >= 0.0 && z0.is_finite() && v0.is_finite()) {
+            return Err(DemError::invalid("start state", format!("t = {t0}, z = {z0}, ż = {v0}"), "a continued run needs a finite end state of its neighbour"));
+        }
+        let mut particles = Particles::at_rest(pos, z0, params.orientations);
+        let mut vmax: f64 = 0.0;
+        if let Some(v) = vel {
+            for (i, vi) in v.iter().enumerate().take(params.n) {
+                particles.hvx[i] = vi[0];
+                particles.hvy[i] = vi[1];
+                particles.hvz[i] = vi[2];
+                vmax = vmax.max((vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]).sqrt());
+            }
+        }
+        if let Some(w) = spin {
+            for (i, wi) in w.iter().enumerate().take(params.n) {
+                particles.hwx[i] = wi[0];
+                particles.hwy[i] = wi[1];
+                particles.hwz[i] = wi[2];
+            }
+        }
+        checks::check_time_step(&params, vmax)?;
+        let m = params.particle_mass();
+        let i = 0.4 * m * params.radius * params.radius;
+        let mat = params.material;
+        let mk = |kn| ContactConsts {
+            kn,
+            gamma_n: mat.gamma_n,
+            gamma_s: mat.gamma_s,
+            mu: mat.friction,
+            clamp: params.law.clamp_normal,
+        };
+        let k = Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i };
+        let n = params.n;
+        let mut sim = Simulation {
+            params,
+            particles,
+            boxs: BoxState { z: z0, v: v0 },
+            t: t0,
+            t0,
+            steps: 0,
+            acc: Accumulators::default(),
+            f_part: 0.0,
+            lists: NeighborLists::default(),
+            scratch: Scratch::new(n),
+            k,
+            f_box: 0.0,
+            f_spring: 0.0,
+            du_now: 0.0,
+            contacts: 0,
+            active: Vec::new(),
+        };
+        sim.place_box(t0);
+        sim.rebuild()?;
+        // the first evaluation uses v(0) as the prediction of itself; then the
+        // stored half-step velocity v(−δt/2) = v(0) − ½δt a(0) makes the first
+        // merged kick the first half kick
+        let vb = sim.boxs.v;
+        sim.compute_forces(vb, 0.0)?;
+        let h = 0.5 * sim.params.dt;
+        let (hm, hi, hg) = (h * sim.k.inv_m, h * sim.k.inv_i, h * sim.params.gravity);
+        let (p, f) = (&mut sim.particles, &sim.scratch.now);
+        for i in 0..n {
+            p.hvx[i] -= hm * f.fx[i];
+            p.hvy[i] -= hm * f.fy[i];
+            p.hvz[i] -= hm * f.fz[i] - hg;
+            p.hwx[i] -= hi * f.tx[i];
+            p.hwy[i] -= hi * f.ty[i];
+            p.hwz[i] -= hi * f.tz[i];
+        }
+        Ok(sim)
+    }
+}
+
+/// Rejects positions outside the box and overlapping spheres (O(N²) once).
+/// Overlaps below 1e-2 R (those of a settled bed) are accepted.
+pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
+    let r = p.radius;
+    // 1% of R: the static overlaps of a settled bed of soft grains (about 0.1% of R
+    // at the bottom of the paper's bed with E/1000) are contacts, not errors
+    let tol = 1e-2 * r;
+    let g = p.geom;
+    let top = pos.iter().map(|q| q[2] + r).fold(f64::NEG_INFINITY, f64::max);
+    if top > g.lz + tol && pos.iter().all(|q| q[2] < g.lz) {
+        return Err(DemError::LidBelowBed { lz: g.lz, bed_top: top });
+    }
+    for (i, q) in pos.iter().enumerate() {
+        let lo = r - tol;
+        let ok = q.iter().all(|v| v.is_finite())
+            && q[0] >= lo
+            && q[0] <= g.lx - lo
+            && q[1] >= lo
+            && q[1] <= g.ly - lo
+            && q[2] >= lo
+            && q[2] <= g.lz - lo;
+        if !ok {
+            return Err(DemError::PositionOutsideBox { i, position: *q });
+        }
+    }
+    let d2 = 4.0 * r * r;
+    for i in 0..pos.len() {
+        for j in i + 1..pos.len() {
+            let dd = (pos[i][0] - pos[j][0]).powi(2) + (pos[i][1] - pos[j][1]).powi(2) + (pos[i][2] - pos[j][2]).powi(2);
+            if dd < d2 && 2.0 * r - dd.sqrt() > tol {
+                return Err(DemError::OverlappingPositions { i, j, overlap: 2.0 * r - dd.sqrt() });
+            }
+        }
+    }
+    Ok(())
+}
