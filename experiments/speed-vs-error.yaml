@@ -6,9 +6,13 @@
 #
 # The reference is the paper's model (E, γ_n, γ_s of Table 1) and time step
 # (8.75e-8 s), run for 2 s and analysed over the last 1 s (15 periods at
-# 15 Hz): 13.12 s per run would cost ~10 core-hours for these 15 runs alone.
-# `paper-seed2` repeats it from another deposition: the reference's own
-# scatter, against which each shortcut's error is judged.
+# 15 Hz). `paper-long` runs the paper's 13.12 s (final 10% analysed) where it
+# is affordable (Lz = 0.1225 and 0.372 m; three off-resonance points of the
+# dense bed in `paper-long-dense`); `paper-vs-long` measures the 2 s
+# reference against it. The reference's own scatter, against which each
+# shortcut's error is judged: other beds (`paper-seed2`, `paper-seed3`) and
+# other windows of the 13.12 s runs (`long-w10-s*`). Settings named
+# `…-vs-long` repeat a shortcut against the 13.12 s runs (no new runs).
 name: speed-vs-error
 description: >
   Error against cost of pdlab's shortcuts (softer grains, larger time steps,
@@ -74,14 +78,24 @@ compare:
       sweep:
         box.lz: [0.1225]
     # --- the paper's run length: 13.12 s, its final 10% analysed (Table 1).
-    # Only at Lz = 0.1225 and 0.372 m: the dense bed near the lid costs about
-    # 80 core-minutes per 13.12 s run here.
+    # Whole curves only at Lz = 0.1225 and 0.372 m: the dense bed near the
+    # lid costs up to 80 core-minutes per 13.12 s run near resonance here, so
+    # it has three off-resonance points (paper-long-dense).
     paper-long:
       description: the paper's model, time step and run length (13.12 s, final 10% analysed); Lz = 0.1225 and 0.372 m
       scene:
         time: {duration: 13.12}
       sweep:
         box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2}}
+    paper-long-dense:
+      description: the paper's 13.12 s runs in the dense bed (Lz = 0.057 m) at 12, 16 and 18 Hz (X only; about 30 core-minutes each)
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.057]
+        drive.f: [12, 16, 18]
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
     long-w10-s10:

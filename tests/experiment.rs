@@ -388,6 +388,7 @@ const COMPARE: &str = "compare:
     fine-seed4: {scene: {deposition: {seed: 4}}, sweep: {box.lz: [0.03]}}
     coarse: {scene: {time: {dt: 1.0e-6}}}
     fine-early: {record: {fraction: 0.5, min_periods: 2}, analysis: {window: {fraction: 0.2, skip: 0.2, min_periods: 1}}, against: coarse}
+    fine-few: {sweep: {drive.f: [6.0, 10.0, 14.0]}}
 ";
 
 fn comparison_text() -> String {
@@ -400,27 +401,29 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     let d = tmp("compare");
     let text = comparison_text();
     let p = plan(&text);
-    assert_eq!(p.points.len(), 8 + 4 + 8 + 8);
+    assert_eq!(p.points.len(), 8 + 4 + 8 + 8 + 6);
     // fine-early shares fine's runs: status counts each run once
     let st = status::status(&p, &Store::new(d.join("results/cache")), &Versions::default(), &d.join("results"));
-    assert_eq!((st.stages[1].to_run, st.stages[2].to_run), (8 + 4 + 8, 28), "{:?}", st.stages);
+    assert_eq!((st.stages[1].to_run, st.stages[2].to_run), (8 + 4 + 8, 34), "{:?}", st.stages);
     let r = run_in(&d, &text, Versions::default(), 2);
     // the coarse setting shares the reference's bed: deposition ignores the run's δt
     assert_eq!(r.ran("deposit"), 2, "{:?}", r.executed);
-    // fine-early is another window of fine's runs: they run once
+    // fine-early is another window of fine's runs and fine-few some of them: they run once
     assert_eq!((r.ran("dem"), r.ran("steady")), (20, 28), "{:?}", r.executed);
     let dir = d.join("results/tiny-compare");
     let df = |n: &str| pdlab::io::read_parquet(&dir.join(n)).unwrap();
     let f64s = |d: &polars::prelude::DataFrame, c: &str| pdlab::io::f64_column(d, c).unwrap();
     let settings = df("comparison.parquet");
-    assert_eq!(settings.height(), 4);
+    assert_eq!(settings.height(), 5);
     let strs = |d: &polars::prelude::DataFrame, c: &str| -> Vec<String> { d.column(c).unwrap().str().unwrap().into_no_null_iter().map(str::to_string).collect() };
-    assert_eq!(strs(&settings, "setting"), ["coarse", "fine", "fine-early", "fine-seed4"]);
-    assert_eq!(strs(&settings, "against"), ["fine", "fine", "coarse", "fine"]);
+    assert_eq!(strs(&settings, "setting"), ["coarse", "fine", "fine-early", "fine-few", "fine-seed4"]);
+    assert_eq!(strs(&settings, "against"), ["fine", "fine", "coarse", "fine", "fine"]);
     let dm = f64s(&settings, "max_abs_dm_eff_mp");
     // the reference against itself: exactly zero; the others: a real, finite difference
     assert_eq!(dm[1], 0.0);
-    assert!(dm[0].is_finite() && dm[0] > 0.0 && dm[3].is_finite() && dm[3] > 0.0, "{dm:?}");
+    assert!(dm[0].is_finite() && dm[0] > 0.0 && dm[4].is_finite() && dm[4] > 0.0, "{dm:?}");
+    // a curve over other frequencies is not compared as a fit
+    assert!(dm[3].is_nan(), "{dm:?}");
     // fine-early is measured against coarse, curve by curve
     let cf = df("comparison_fits.parquet");
     let (cs, cl, cm) = (strs(&cf, "setting"), f64s(&cf, "lz"), f64s(&cf, "m_eff"));
@@ -430,7 +433,7 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     assert!((dm[2] - want).abs() <= 1e-12 * want.max(1e-12), "{} vs {want}", dm[2]);
     assert_ne!(m_of("fine-early", 0.03), m_of("fine", 0.03));
     let points = df("comparison_points.parquet");
-    assert_eq!(points.height(), 28);
+    assert_eq!(points.height(), 34);
     let xe = f64s(&points, "x_err_rel");
     assert!(xe.iter().all(|x| x.is_finite()));
     // the scatter setting widens the goal of the curve it covers, and only that one
@@ -438,7 +441,7 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     assert!(curve_errors(&p, &fits).is_empty());
     let cf = df("comparison_fits.parquet");
     let (lz, gm) = (f64s(&cf, "lz"), f64s(&cf, "goal_m_mp"));
-    let scatter = dm[3];
+    let scatter = dm[4];
     for (l, g) in lz.iter().zip(&gm) {
         let want = if *l == 0.03 { (2.0 * scatter).max(0.05) } else { 0.05 };
         assert!((g - want).abs() <= 1e-12 * want, "lz {l}: goal {g} vs {want}");

@@ -92,19 +92,26 @@ fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
 
 /// The fitted curves of each setting against the reference's, with the goal
 /// each is judged by: the scatter settings set it where they cover the curve.
+/// Curves are compared only over the same frequencies (else ΔM and ΔC are NaN).
 pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     let Some(cmp) = &plan.compare else { return Vec::new() };
     let num = plan.numerator.name();
     let m_p = plan.points[0].scene.params.total_particle_mass();
     let setting_of = |ci: usize| plan.points[plan.curves[ci].points[0]].setting.as_deref().unwrap_or_default();
-    let find = |s: &str, c: f64, lz: f64| -> Option<&FitResult> {
-        fits.iter().find(|(&(ci, n), _)| n == num && setting_of(ci) == s && plan.curves[ci].c == c && plan.curves[ci].lz == lz).map(|(_, r)| r)
+    let freqs = |ci: usize| -> Vec<f64> { plan.curves[ci].points.iter().map(|&i| plan.points[i].f).collect() };
+    // the curve of setting `s` at (c, lz) over the same frequencies as curve
+    // `like`: fits over other frequencies are not compared
+    let find_like = |s: &str, c: f64, lz: f64, like: usize| -> Option<&FitResult> {
+        fits.iter()
+            .find(|(&(ci, n), _)| n == num && setting_of(ci) == s && plan.curves[ci].c == c && plan.curves[ci].lz == lz && freqs(ci) == freqs(like))
+            .map(|(_, r)| r)
     };
     let delta = |r: &FitResult, refr: &FitResult| ((r.m_eff - refr.m_eff) / m_p, (r.c_eff - refr.c_eff) / refr.c_eff);
     let mut out = Vec::new();
     for (&(ci, _), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
         let s = setting_of(ci).to_string();
         let (c, lz) = (plan.curves[ci].c, plan.curves[ci].lz);
+        let find = |s: &str, c: f64, lz: f64| find_like(s, c, lz, ci);
         let refr = find(cmp.against_of(&s), c, lz);
         let (dm, dc) = refr.map_or((f64::NAN, f64::NAN), |rr| delta(r, rr));
         // the reference's scatter on this curve: the largest deviation of any
@@ -112,7 +119,11 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
         let mut sm: f64 = 0.0;
         let mut sc: f64 = 0.0;
         for rep in &cmp.scatter {
-            if let (Some(x), Some(rr)) = (find(rep, c, lz), find(cmp.against_of(rep), c, lz)) {
+            // each replica against what it repeats, over the replica's own frequencies
+            let Some(rc) = fits.keys().map(|&(ci, _)| ci).find(|&ci| setting_of(ci) == rep.as_str() && plan.curves[ci].c == c && plan.curves[ci].lz == lz) else {
+                continue;
+            };
+            if let (Some(x), Some(rr)) = (find_like(rep, c, lz, rc), find_like(cmp.against_of(rep), c, lz, rc)) {
                 let (a, b) = delta(x, rr);
                 sm = sm.max(a.abs());
                 sc = sc.max(b.abs());
