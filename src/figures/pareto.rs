@@ -104,7 +104,7 @@ where
         .draw()?;
     chart
         .draw_series(DashedLineSeries::new([(lo, goal), (hi, goal)], 6, 4, BLACK.stroke_width(1)))?
-        .label(format!("goal {goal}"))
+        .label(format!("goal {goal}, or twice a curve's scatter where larger"))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(1)));
     let items: Vec<(f64, f64)> = shown.iter().map(|p| if p.role == "shortcut" && p.full { (p.cost, p.score) } else { (f64::NAN, f64::NAN) }).collect();
     let front = pareto(&items);
