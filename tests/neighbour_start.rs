@@ -38,6 +38,7 @@ fn go(s: &Scene, start: Start, duration: f64) -> RunOutput {
 
 /// Largest distance between the particles of two end states, m.
 fn max_gap(a: &EndState, b: &EndState) -> f64 {
+    let (a, b) = (&a.particles, &b.particles);
     (0..a.x.len()).map(|i| ((a.x[i] - b.x[i]).powi(2) + (a.y[i] - b.y[i]).powi(2) + (a.z[i] - b.z[i]).powi(2)).sqrt()).fold(0.0, f64::max)
 }
 
@@ -62,7 +63,7 @@ fn continuing_at_the_same_frequency_reproduces_the_straight_run() {
     let second = go(&s, Start::Continue(e1), 0.01);
     let (a, b) = (straight.end.as_ref().unwrap(), second.end.as_ref().unwrap());
     // the same phase: 1.3 periods against 0.3
-    assert!((a.t - 0.26).abs() < 1e-9 && (b.t - (t0 + 0.01)).abs() < 1e-9, "{} {}", a.t, b.t);
+    assert!((a.particles.t - 0.26).abs() < 1e-9 && (b.particles.t - (t0 + 0.01)).abs() < 1e-9, "{} {}", a.particles.t, b.particles.t);
     let (dz, dx) = ((a.box_z - b.box_z).abs(), max_gap(a, b));
     assert!(dz < 1e-15 && dx < 1e-15, "box differs by {dz:e} m, particles by {dx:e} m");
     // and the box really moved
@@ -81,7 +82,7 @@ fn at_another_frequency_the_drive_phase_carries_over() {
     let s16 = scene(16.0);
     let second = go(&s16, Start::Continue(e), 0.1);
     let u = 0.0045;
-    let u_end = u * (2.0 * PI * 15.0 * e.t).cos();
+    let u_end = u * (2.0 * PI * 15.0 * e.particles.t).cos();
     let u_start = second.series.u[0];
     assert!((u_end - u_start).abs() < 1e-9 * u, "u jumps from {u_end} to {u_start}");
     assert_eq!(second.series.z[0], e.box_z);
@@ -97,7 +98,7 @@ fn a_state_of_another_scene_is_refused() {
     let s = scene(15.0);
     let bed = deposit(&s.params, &s.deposition).unwrap();
     let mut e = go(&s, Start::Bed(&bed.positions), 0.01).end.unwrap();
-    e.x.pop();
+    e.particles.x.pop();
     let err = run_from(&s.params, Start::Continue(&e), &spec(0.01), |_| {}, &AtomicBool::new(false)).unwrap_err().to_string();
     assert!(err.contains("start state") && err.contains("44 spheres"), "{err}");
 }

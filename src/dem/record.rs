@@ -279,8 +279,9 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         Start::Bed(positions) => Simulation::new(params.clone(), positions)?,
         Start::Continue(end) => {
             let f = params.drive.omega() / (2.0 * std::f64::consts::PI);
-            if end.x.len() != params.n || !(f > 0.0) {
-                return Err(DemError::invalid("start state", format!("{} spheres", end.x.len()), "a run continues only from a run of the same scene at another drive frequency"));
+            let n = end.particles.x.len();
+            if n != params.n || !(f > 0.0) {
+                return Err(DemError::invalid("start state", format!("{n} spheres"), "a run continues only from a run of the same scene at another drive frequency"));
             }
             Simulation::resume(params.clone(), end, resume_time(end, f))?
         }

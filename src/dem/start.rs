@@ -31,9 +31,10 @@ impl Simulation {
     /// mass and the time, which sets the drive's phase (see
     /// [`super::handoff::resume_time`]). Orientations restart at identity.
     pub fn resume(params: Params, end: &EndState, t: f64) -> Result<Self, DemError> {
-        let pos: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.x[i], end.y[i], end.z[i]]).collect();
-        let vel: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.vx[i], end.vy[i], end.vz[i]]).collect();
-        let spin: Vec<[f64; 3]> = (0..end.x.len()).map(|i| [end.wx[i], end.wy[i], end.wz[i]]).collect();
+        let e = &end.particles;
+        let pos: Vec<[f64; 3]> = (0..e.x.len()).map(|i| [e.x[i], e.y[i], e.z[i]]).collect();
+        let vel: Vec<[f64; 3]> = (0..e.x.len()).map(|i| [e.vx[i], e.vy[i], e.vz[i]]).collect();
+        let spin: Vec<[f64; 3]> = (0..e.x.len()).map(|i| [e.wx[i], e.wy[i], e.wz[i]]).collect();
         Self::start(params, &pos, Some(&vel), Some(&spin), Some((end.box_z, end.box_v, t)))
     }
 

@@ -258,15 +258,14 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
     }
     // fast path: the run's metadata and its steady entry (and the end state
     // it keeps) are cached
-    let end_ok = !keeps_end || stored_end(cx, &dem_key).is_some();
-    if let Some(series) = dem_meta.and_then(|m| stages::series_hash(&m)).filter(|_| end_ok) {
+    let stored = if keeps_end { stored_end(cx, &dem_key) } else { None };
+    if let Some(series) = dem_meta.and_then(|m| stages::series_hash(&m)).filter(|_| !keeps_end || stored.is_some()) {
         let sk = key(v, "steady", &sin, &[&series]);
         if let Got::Data(h, files) = cx.get("steady", &sk) {
             let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk.clone(), error: e })?;
             cx.reused("dem");
             cx.reused("steady");
-            let end = if keeps_end { stored_end(cx, &dem_key) } else { None };
-            return Ok(PointResult::Done(h, sp, end));
+            return Ok(PointResult::Done(h, sp, stored));
         }
     }
     let (_, dem_files) = match cx.get("dem", &dem_key) {
@@ -316,16 +315,10 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
         }
     };
     let sp = stages::read_steady(&files).map_err(|e| RunError::Entry { stage: "steady".into(), key: sk, error: e })?;
-    let end = if keeps_end {
-        let meta = cx.store.meta("dem", &dem_key);
-        let e = meta.as_ref().and_then(|m| stages::read_end(m, &dem_files).map(|r| (stages::end_hash(m), r)));
-        match e {
-            Some((Some(h), Ok(e))) => Some((h, e)),
-            Some((_, Err(error))) => return Err(RunError::Entry { stage: "dem".into(), key: dem_key, error }),
-            _ => return Err(RunError::NoEndState { key: dem_key }),
-        }
-    } else {
-        None
+    // the end state as stored (and verified) with the entry
+    let end = match keeps_end {
+        false => None,
+        true => Some(stored_end(cx, &dem_key).ok_or(RunError::NoEndState { key: dem_key })?),
     };
     Ok(PointResult::Done(h, sp, end))
 }

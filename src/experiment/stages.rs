@@ -206,12 +206,6 @@ pub fn end_hash(meta: &super::cache::Meta) -> Option<Hash> {
     meta.files.iter().find(|f| f.0 == END_FILE).map(|f| f.1.clone())
 }
 
-/// The end state in a DEM entry's files (in the order of its metadata).
-pub fn read_end(meta: &super::cache::Meta, files: &[Vec<u8>]) -> Option<Result<EndState, polars::error::PolarsError>> {
-    let i = meta.files.iter().position(|f| f.0 == END_FILE)?;
-    Some(io::frame_from_bytes(&files[i]).and_then(|df| io::read_end_state(&df)))
-}
-
 /// The hash of a DEM entry's time series: what the steady stage reads, so
 /// its key depends on this and not on the run's snapshot or summary.
 pub fn series_hash(meta: &super::cache::Meta) -> Option<Hash> {

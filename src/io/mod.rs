@@ -90,27 +90,18 @@ pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
     DataFrame::new(cols)
 }
 
-/// A run's end state as a DataFrame: one row per particle (x..wz, box
-/// frame), with the run's t, f, box_z and box_v repeated on every row. Needs
-/// at least one particle (a continued run carries a bed).
+/// A run's end state as a DataFrame: the [`snapshot_frame`] of its
+/// particles (without `id`), after the run's t, f, box_z and box_v repeated
+/// on every row.
+/// Needs at least one particle (a continued run carries a bed).
 pub fn end_state_frame(e: &EndState) -> PolarsResult<DataFrame> {
-    let n = e.x.len();
-    let rep = |name: &str, v: f64| Column::new(name.into(), vec![v; n]);
-    DataFrame::new(vec![
-        rep("t", e.t),
-        rep("f", e.f),
-        rep("box_z", e.box_z),
-        rep("box_v", e.box_v),
-        col("x", &e.x),
-        col("y", &e.y),
-        col("z", &e.z),
-        col("vx", &e.vx),
-        col("vy", &e.vy),
-        col("vz", &e.vz),
-        col("wx", &e.wx),
-        col("wy", &e.wy),
-        col("wz", &e.wz),
-    ])
+    // columns t, f, box_z, box_v, x..wz: the layout the cached end states have
+    let mut df = snapshot_frame(&e.particles)?.drop("id")?;
+    let n = df.height();
+    for (k, (name, v)) in [("t", e.particles.t), ("f", e.f), ("box_z", e.box_z), ("box_v", e.box_v)].into_iter().enumerate() {
+        df.insert_column(k, Column::new(name.into(), vec![v; n]))?;
+    }
+    Ok(df)
 }
 
 /// Reads an end state frame back.
@@ -118,21 +109,21 @@ pub fn read_end_state(df: &DataFrame) -> PolarsResult<EndState> {
     let first = |name: &str| -> PolarsResult<f64> {
         f64_column(df, name)?.first().copied().ok_or_else(|| PolarsError::NoData(format!("end state without rows ({name})").into()))
     };
-    Ok(EndState {
+    let c = |name: &str| f64_column(df, name);
+    let particles = Snapshot {
         t: first("t")?,
-        f: first("f")?,
-        box_z: first("box_z")?,
-        box_v: first("box_v")?,
-        x: f64_column(df, "x")?,
-        y: f64_column(df, "y")?,
-        z: f64_column(df, "z")?,
-        vx: f64_column(df, "vx")?,
-        vy: f64_column(df, "vy")?,
-        vz: f64_column(df, "vz")?,
-        wx: f64_column(df, "wx")?,
-        wy: f64_column(df, "wy")?,
-        wz: f64_column(df, "wz")?,
-    })
+        x: c("x")?,
+        y: c("y")?,
+        z: c("z")?,
+        vx: c("vx")?,
+        vy: c("vy")?,
+        vz: c("vz")?,
+        wx: c("wx")?,
+        wy: c("wy")?,
+        wz: c("wz")?,
+        q: None,
+    };
+    Ok(EndState { f: first("f")?, box_z: first("box_z")?, box_v: first("box_v")?, particles })
 }
 
 /// Writes `df` to `path` atomically (temporary file, then rename).
