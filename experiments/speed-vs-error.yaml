@@ -275,3 +275,34 @@ compare:
         checks: {max_overlap: 0.4}
       sweep:
         box.lz: [0.1225, 0.372]
+    # --- adaptive time steps (time.adaptive): steps of up to max_factor δt
+    # while no contact is active or can begin; they save only where the bed
+    # spends time without contacts (none in the dense bed, whose runs'
+    # contact_free_fraction is 0, so it is left out for cost)
+    paper-adaptive:
+      description: the paper's model and time step with time.adaptive (up to 64 dt while contact-free); 2 s runs; Lz = 0.1225 and 0.372 m
+      scene:
+        time: {adaptive: {max_factor: 64, margin: 0.5}}
+      sweep:
+        box.lz: [0.1225, 0.372]
+    paper-adaptive-256:
+      description: as paper-adaptive with steps of up to 256 dt; the gas (Lz = 0.372 m) only
+      scene:
+        time: {adaptive: {max_factor: 256, margin: 0.5}}
+      sweep:
+        box.lz: [0.372]
+    paper-long-adaptive:
+      description: the paper's 13.12 s runs with time.adaptive (up to 64 dt) in the gas (Lz = 0.372 m), against paper-long
+      against: paper-long
+      scene:
+        time: {duration: 13.12, adaptive: {max_factor: 64, margin: 0.5}}
+      sweep:
+        box.lz: [0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2}}
+    soft1000-dt2-adaptive:
+      description: soft1000-dt2 (the default fast) with time.adaptive (up to 64 dt)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, adaptive: {max_factor: 64, margin: 0.5}}
+        checks: {max_overlap: 0.4}

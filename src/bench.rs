@@ -2,18 +2,21 @@
 //! 250 deposited spheres, Lz = 0.1225 m, δt = 8.75e-8 s, one core — coupled
 //! at 15 Hz and shaken with A = 0.02 m at 15 Hz, F_part gathered every step.
 //! Reports the median over segments of µs per step and ns per contact
-//! evaluation, measured in the same run.
+//! evaluation, measured in the same run; the gas case runs with and without
+//! adaptive time steps (µs per δt of simulated time), so their ratio is
+//! measured in one run.
 
 use std::time::Instant;
 
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
+use crate::dem::params::Adaptive;
 use crate::dem::{Drive, Params, Simulation};
 
 /// One benchmark case.
 #[derive(Debug, Clone)]
 pub struct BenchRow {
     pub case: String,
-    /// Median wall time per step, µs.
+    /// Median wall time per step of δt (simulated time / δt), µs.
     pub us_per_step: f64,
     /// Median active contacts per step.
     pub contacts_per_step: f64,
@@ -50,9 +53,9 @@ pub fn time_case(case: &str, params: Params, bed: &Bed, warmup: f64, segments: u
     for _ in 0..segments {
         let c0 = sim.acc.contact_evals;
         let t0 = Instant::now();
-        for _ in 0..steps {
-            sim.step()?;
-        }
+        // `run` takes the long steps of time.adaptive where allowed; a
+        // "step" below is one δt of simulated time
+        sim.run(steps, u64::MAX, |_| {})?;
         let el = t0.elapsed().as_secs_f64();
         us.push(el / steps as f64 * 1e6);
         cps.push((sim.acc.contact_evals - c0) as f64 / steps as f64);
@@ -92,6 +95,14 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
         time_case(
             "coupled, 15 Hz, C = 7.6, Lz = 0.372 (gas)",
             Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }),
+            &bed,
+            warm,
+            seg,
+            steps,
+        )?,
+        time_case(
+            "gas as above, time.adaptive {max_factor: 64, margin: 0.5}",
+            Params { adaptive: Some(Adaptive::default()), ..Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }) },
             &bed,
             warm,
             seg,

@@ -122,6 +122,7 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     q.geom.lz = height;
     q.drive = Drive::Fixed;
     q.orientations = false;
+    q.adaptive = None;
     q.dt = match dp.dt {
         Some(dt) => dt,
         None => auto_step(&q, height),

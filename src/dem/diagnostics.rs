@@ -30,7 +30,7 @@ impl Energy {
         self.kinetic + self.rotational + self.gravity + self.elastic + self.box_kinetic + self.spring
     }
 }
-/// Whole-step velocities v(t) = v(t − δt/2) + ½δt a(t), m/s, and angular
+/// Whole-step velocities v(t) = v(t − δt/2) + ½δt a(t) (δt the last step), m/s, and angular
 /// velocities ω(t), rad/s, struct-of-arrays.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Velocities {
@@ -49,7 +49,7 @@ impl Simulation {
     pub fn velocity(&self, i: usize) -> ([f64; 3], [f64; 3]) {
         let p = &self.particles;
         let f = &self.scratch.now;
-        let h = 0.5 * self.params.dt;
+        let h = 0.5 * self.dt_last;
         let (hm, hi, hg) = (h * self.k.inv_m, h * self.k.inv_i, h * self.params.gravity);
         (
             [p.hvx[i] + hm * f.fx[i], p.hvy[i] + hm * f.fy[i], p.hvz[i] + (hm * f.fz[i] - hg)],

@@ -55,6 +55,13 @@ pub struct Accumulators {
     /// Force evaluations that found no active contact: the steps an adaptive
     /// time step could enlarge, at most (issue 6).
     pub contact_free: u64,
+    /// Steps longer than δt (`time.adaptive`).
+    pub long_steps: u64,
+    /// Time steps δt covered by those long steps.
+    pub long_ticks: u64,
+    /// Long steps after which a contact was active: the displacement bound of
+    /// [`super::adaptive`] failed to hold (0 when it works; tested).
+    pub long_step_contacts: u64,
 }
 
 
@@ -78,7 +85,7 @@ pub struct Simulation {
     pub t: f64,
     /// Time at the start of the run, s (0 unless continued).
     pub t0: f64,
-    /// Steps taken.
+    /// Time steps δt elapsed: t = t0 + steps δt (a long step counts as many).
     pub steps: u64,
     pub acc: Accumulators,
     /// F_part at the current step, N.
@@ -96,6 +103,11 @@ pub struct Simulation {
     pub(super) contacts: usize,
     /// Indices of touching candidate pairs (scratch of the contact loop).
     pub(super) active: Vec<u32>,
+    /// Length of the last step, s (δt unless it was long): the stored
+    /// half-step velocities are v(t − dt_last/2).
+    pub(super) dt_last: f64,
+    /// Largest particle speed relative to the box over the last step, m/s.
+    pub(super) vmax_rel: f64,
 }
 
 impl Simulation {
@@ -145,11 +157,21 @@ impl Simulation {
         Ok(())
     }
 
-    /// Advances one step.
+    /// Advances one step of δt.
     #[inline]
     pub fn step(&mut self) -> Result<(), DemError> {
-        let dt = self.params.dt;
+        self.advance(1)
+    }
+
+    /// Advances one step of `m` δt (m > 1 only where [`Self::long_factor`]
+    /// allows it: no contact active or able to begin). The kick that joins
+    /// two steps spans half of each, (dt_last + dt)/2, which for equal steps
+    /// is dt to the bit.
+    #[inline]
+    pub fn advance(&mut self, m: u64) -> Result<(), DemError> {
+        let dt = if m == 1 { self.params.dt } else { self.params.dt * m as f64 };
         let h = 0.5 * dt;
+        let kdt = 0.5 * (self.dt_last + dt);
         let g = self.params.gravity;
         let Consts { inv_m, inv_i, .. } = self.k;
 
@@ -177,7 +199,7 @@ impl Simulation {
         let p = &mut self.particles;
         let f = &mut self.scratch.now;
         let n = p.len();
-        let (dt_m, dt_i) = (dt * inv_m, dt * inv_i);
+        let (dt_m, dt_i) = (kdt * inv_m, kdt * inv_i);
         if f.dedup_touched() {
             // an untouched particle's force is exactly zero: v + 0 = v, so
             // both branches give the same bits
@@ -205,7 +227,7 @@ impl Simulation {
             }
         }
         // largest speed relative to the box, four lanes to break the chain
-        let dtg = dt * g;
+        let dtg = kdt * g;
         let mut m4 = [0.0f64; 4];
         let mut s4 = [0.0f64; 4]; // NaN or inf anywhere poisons the sums
         {
@@ -234,17 +256,24 @@ impl Simulation {
                 p.q[i] = q;
             }
         }
-        self.t = self.t0 + (self.steps + 1) as f64 * dt;
-        self.steps += 1;
+        self.steps += m;
+        self.t = self.t0 + self.steps as f64 * self.params.dt;
         if !(vsum.is_finite() && self.boxs.z.is_finite()) {
             return Err(DemError::NonFinite { t: self.t, what: "a velocity".into() });
         }
-        self.lists.drift += vmax2.sqrt() * dt;
+        self.vmax_rel = vmax2.sqrt();
+        self.lists.drift += self.vmax_rel * dt;
         if self.lists.drift > self.lists.half_skin {
             self.rebuild()?;
         }
 
+        self.dt_last = dt;
         self.compute_forces(vb_eval, h)?;
+        if m > 1 {
+            self.acc.long_steps += 1;
+            self.acc.long_ticks += m;
+            self.acc.long_step_contacts += (self.contacts > 0) as u64;
+        }
 
         // the primary mass's second half kick; the particles' is merged into
         // the next step's kick
@@ -377,7 +406,7 @@ impl Simulation {
         }
         self.f_part = -fz_walls;
         self.contacts = nc;
-        let dt = self.params.dt;
+        let dt = self.dt_last;
         self.acc.e_contacts += diss * dt;
         self.acc.contact_evals += nc as u64;
         self.acc.contact_free += (nc == 0) as u64;
@@ -410,15 +439,18 @@ impl Simulation {
         Ok(())
     }
 
-    /// Runs `n_steps` steps, calling `on_sample` every `every` steps (and at
-    /// the start when `self.steps == 0`).
+    /// Runs `n_steps` time steps δt, calling `on_sample` every `every` of
+    /// them (and at the start when `self.steps == 0`). With `time.adaptive`
+    /// long steps never cross a sample.
     pub fn run(&mut self, n_steps: u64, every: u64, mut on_sample: impl FnMut(&Simulation)) -> Result<(), DemError> {
         let every = every.max(1);
         if self.steps == 0 {
             on_sample(self);
         }
-        for _ in 0..n_steps {
-            self.step()?;
+        let end = self.steps + n_steps;
+        while self.steps < end {
+            let m = self.long_factor((every - self.steps % every).min(end - self.steps));
+            self.advance(m)?;
             if self.steps % every == 0 {
                 on_sample(self);
             }

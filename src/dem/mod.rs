@@ -9,6 +9,7 @@
 //! [`crate::io`] writes as Parquet.
 
 pub mod checks;
+pub mod adaptive;
 pub mod contact;
 pub mod deposit;
 pub mod diagnostics;

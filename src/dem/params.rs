@@ -122,6 +122,25 @@ impl Default for Guards {
     }
 }
 
+/// Adaptive time stepping (`time.adaptive`, issue 6): while no contact is
+/// active, a step may be a whole multiple of δt as long as no contact can
+/// begin during it (see [`super::adaptive`]). Time stays on the δt grid, so
+/// samples fall where they would without it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Adaptive {
+    /// Longest step, as a multiple of δt (≥ 1; 1 turns it off).
+    pub max_factor: u32,
+    /// Fraction of the guaranteed contact-free displacement one long step may
+    /// use, in (0, 1]: the rest absorbs the change of speeds during the step.
+    pub margin: f64,
+}
+
+impl Default for Adaptive {
+    fn default() -> Self {
+        Adaptive { max_factor: 64, margin: 0.5 }
+    }
+}
+
 /// Everything a run needs, validated.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
@@ -145,6 +164,10 @@ pub struct Params {
     /// Track orientations (unit quaternions); forces never depend on them.
     pub orientations: bool,
     pub guards: Guards,
+    /// Adaptive time steps (None: every step is δt). Left out of the
+    /// serialisation when unset, so runs without it keep their cache keys.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<Adaptive>,
 }
 
 impl Params {
@@ -165,6 +188,7 @@ impl Params {
             skin: 0.1,
             orientations: false,
             guards: Guards::default(),
+            adaptive: None,
         }
     }
 
@@ -237,6 +261,14 @@ impl Params {
         pos("checks.min_steps_per_contact", self.guards.min_steps_per_contact)?;
         if let Some(v) = self.guards.max_impact_speed {
             pos("time.max_impact_speed", v)?;
+        }
+        if let Some(a) = self.adaptive {
+            if a.max_factor == 0 {
+                return Err(DemError::invalid("time.adaptive.max_factor", 0, "use a whole number of time steps >= 1, e.g. 64 (1 turns adaptive steps off)"));
+            }
+            if !(a.margin > 0.0 && a.margin <= 1.0) {
+                return Err(DemError::invalid("time.adaptive.margin", a.margin, "use a fraction in (0, 1], e.g. 0.5"));
+            }
         }
         match self.drive {
             Drive::Coupled { f, u } => {

@@ -167,6 +167,23 @@ pub struct Summary {
     pub contact_free_fraction: f64,
     /// Neighbour-list builds.
     pub list_builds: u64,
+    /// What the adaptive time step did (`time.adaptive`; absent without it,
+    /// so summaries of other runs keep their bytes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<AdaptiveStats>,
+}
+
+/// The long steps of a run with `time.adaptive`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct AdaptiveStats {
+    /// Integrator steps taken (a long step counts once).
+    pub integrator_steps: u64,
+    /// Steps longer than δt.
+    pub long_steps: u64,
+    /// Fraction of the run's time covered by long steps.
+    pub long_time_fraction: f64,
+    /// Long steps after which a contact was active (the bound failed; 0).
+    pub long_step_contacts: u64,
 }
 
 /// Everything a run produces.
@@ -306,8 +323,12 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
     let mut done = 0;
     while done < n_steps {
         let k = chunk.min(n_steps - done);
-        for _ in 0..k {
-            sim.step()?;
+        // sim.steps counts δt; a long step (time.adaptive) stops at the next
+        // sample and at the chunk's end
+        let end = done + k;
+        while sim.steps < end {
+            let m = sim.long_factor((every - sim.steps % every).min(end - sim.steps));
+            sim.advance(m)?;
             if sim.steps % every == 0 {
                 rec.sample(&sim);
                 if let Some(w) = watch.as_mut() {
@@ -350,6 +371,12 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         contacts_per_step: a.contact_evals as f64 / sim.steps.max(1) as f64,
         contact_free_fraction: a.contact_free as f64 / (sim.steps + 1) as f64,
         list_builds: sim.list_builds(),
+        adaptive: params.adaptive.map(|_| AdaptiveStats {
+            integrator_steps: sim.steps - a.long_ticks + a.long_steps,
+            long_steps: a.long_steps,
+            long_time_fraction: a.long_ticks as f64 / sim.steps.max(1) as f64,
+            long_step_contacts: a.long_step_contacts,
+        }),
     };
     let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
     let end = if spec.keep_end { Some(end_state(&sim)) } else { None };

@@ -35,6 +35,10 @@
 //!     — stop once the box's per-period amplitude is steady (the mean of the
 //!     last `periods` within `tolerance` of the `periods` before); `duration`
 //!     is then the upper limit (see `record::SteadyStop`).
+//!   - `time.adaptive` (unset) `{max_factor: 64, margin: 0.5}` — while no
+//!     contact is active, steps of up to `max_factor` δt, as long as no
+//!     contact can begin within `margin` of the guaranteed contact-free
+//!     displacement (see `adaptive`); time stays on the δt grid.
 //! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
 //!   whole run); `output.snapshot` false; `output.orientations` false.
 //! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
@@ -44,7 +48,7 @@ use serde::Deserialize;
 
 use super::deposit::DepositionParams;
 use super::error::DemError;
-use super::params::{BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
+use super::params::{Adaptive, BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
 use super::record::{RunSpec, SteadyStop};
 
 #[derive(Debug, Default, Deserialize)]
@@ -136,6 +140,21 @@ pub struct RawTime {
     pub min_steps_per_contact: Option<f64>,
     pub steps_per_contact: Option<f64>,
     pub steady_stop: Option<RawSteadyStop>,
+    pub adaptive: Option<RawAdaptive>,
+}
+
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAdaptive {
+    pub max_factor: Option<u32>,
+    pub margin: Option<f64>,
+}
+
+impl RawAdaptive {
+    fn resolve(self) -> Adaptive {
+        let d = Adaptive::default();
+        Adaptive { max_factor: self.max_factor.unwrap_or(d.max_factor), margin: self.margin.unwrap_or(d.margin) }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
@@ -294,6 +313,7 @@ impl RawScene {
                 min_steps_per_contact: self.time.min_steps_per_contact.unwrap_or(30.0),
                 max_impact_speed: self.time.max_impact_speed,
             },
+            adaptive: self.time.adaptive.map(RawAdaptive::resolve),
         };
         if let Some(steps) = self.time.steps_per_contact {
             if self.time.dt.is_some() {

@@ -99,6 +99,7 @@ impl Simulation {
         };
         let k = Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i };
         let n = params.n;
+        let dt = params.dt;
         let mut sim = Simulation {
             params,
             particles,
@@ -116,8 +117,11 @@ impl Simulation {
             du_now: 0.0,
             contacts: 0,
             active: Vec::new(),
+            dt_last: dt,
+            vmax_rel: vmax,
         };
         sim.place_box(t0);
+        sim.vmax_rel = vmax + sim.boxs.v.abs();
         sim.rebuild()?;
         // the first evaluation uses v(0) as the prediction of itself; then the
         // stored half-step velocity v(−δt/2) = v(0) − ½δt a(0) makes the first

@@ -103,6 +103,7 @@ impl DepositInput {
         p.sdof = Sdof::paper(0.0);
         p.drive = Drive::Fixed;
         p.orientations = false;
+        p.adaptive = None; // the deposition never takes long steps
         // the settling step is deposition.dt, or derived from the material
         // alone: the run's δt plays no part
         p.dt = scene.deposition.dt.unwrap_or(1.0);
