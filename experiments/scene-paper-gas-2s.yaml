@@ -1,5 +1,6 @@
 # The paper's model and time step, 2 s at Lz = 0.372 m (the gas), C = 7.6, 15 Hz:
-# its summary's contact_free_fraction (0.41) bounds what an adaptive time step could save.
+# its summary's contact_free_fraction (0.41) bounds what an adaptive time step could save;
+# scene-paper-gas-2s-adaptive.yaml is the same run with one (README, Speed against error).
 box: {lz: 0.372}
 sdof: {c: 7.6}
 drive: {mode: coupled, f: 15.0, u: 0.0045}

@@ -12,7 +12,8 @@
 # reference against it. The reference's own scatter, against which each
 # shortcut's error is judged: other beds (`paper-seed2`, `paper-seed3`) and
 # other windows of the 13.12 s runs (`long-w10-s*`). Settings named
-# `…-vs-long` repeat a shortcut against the 13.12 s runs (no new runs).
+# `…-vs-long` repeat a shortcut against the 13.12 s runs (no new runs);
+# `…-adaptive` add adaptive time steps (time.adaptive) to a setting.
 name: speed-vs-error
 description: >
   Error against cost of pdlab's shortcuts (softer grains, larger time steps,
@@ -66,17 +67,17 @@ compare:
     paper:
       description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
     paper-seed2:
-      description: as paper at Lz = 0.1225 m (the chaotic regime), from the bed of deposition seed 2
+      description: as paper at Lz = 0.1225 m (the chaotic regime) and 0.372 m (the gas), from the bed of deposition seed 2
       scene:
         deposition: {seed: 2}
       sweep:
-        box.lz: [0.1225]
+        box.lz: [0.1225, 0.372]
     paper-seed3:
-      description: as paper at Lz = 0.1225 m, from the bed of deposition seed 3
+      description: as paper at Lz = 0.1225 m (the chaotic regime) and 0.372 m (the gas), from the bed of deposition seed 3
       scene:
         deposition: {seed: 3}
       sweep:
-        box.lz: [0.1225]
+        box.lz: [0.1225, 0.372]
     # --- the paper's run length: 13.12 s, its final 10% analysed (Table 1).
     # Whole curves only at Lz = 0.1225 and 0.372 m: the dense bed near the
     # lid costs up to 80 core-minutes per 13.12 s run near resonance here, so

@@ -101,7 +101,7 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
             steps,
         )?,
         time_case(
-            "gas as above, time.adaptive {max_factor: 64, margin: 0.5}",
+            "the gas, time.adaptive 64 δt (per δt)",
             Params { adaptive: Some(Adaptive::default()), ..Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }) },
             &bed,
             warm,

@@ -20,6 +20,11 @@
 //! drift and the displacement bound are one fused pass. The primary mass, a
 //! single number, keeps the whole-step form.
 //!
+//! With `time.adaptive` a step may span m δt where [`super::adaptive`] finds
+//! that no contact can begin in it; the merged kick then spans half of each
+//! adjoining step, (dt_last + dt)/2, and `steps` counts δt, so t = t0 + steps δt
+//! stays on the grid.
+//!
 //! Energy is accounted from the integrator's own numbers: the dissipated power
 //! of each contact (F_nd α̇ − F_t·v_t at ṽ) times δt, the dashpot's and the
 //! base's work from the forces the kicks apply. Output goes to

@@ -163,7 +163,8 @@ pub struct Summary {
     /// Contact evaluations per step, mean.
     pub contacts_per_step: f64,
     /// Fraction of steps with no active contact (the most an adaptive step
-    /// could skip).
+    /// could skip). With `time.adaptive`: contact-free force evaluations per
+    /// δt, a long step counting once (see [`AdaptiveStats`]).
     pub contact_free_fraction: f64,
     /// Neighbour-list builds.
     pub list_builds: u64,
