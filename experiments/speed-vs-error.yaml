@@ -79,9 +79,8 @@ compare:
       sweep:
         box.lz: [0.1225, 0.372]
     # --- the paper's run length: 13.12 s, its final 10% analysed (Table 1).
-    # Whole curves only at Lz = 0.1225 and 0.372 m: the dense bed near the
-    # lid costs up to 80 core-minutes per 13.12 s run near resonance here, so
-    # it has three off-resonance points (paper-long-dense).
+    # The dense bed near the lid is a setting of its own (paper-long-dense):
+    # its 13.12 s runs near resonance cost up to an hour of one core here.
     paper-long:
       description: the paper's model, time step and run length (13.12 s, final 10% analysed); Lz = 0.1225 and 0.372 m
       scene:
@@ -91,12 +90,11 @@ compare:
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
     paper-long-dense:
-      description: the paper's 13.12 s runs in the dense bed (Lz = 0.057 m) at 12, 16 and 18 Hz (X only; about 30 core-minutes each)
+      description: the paper's 13.12 s runs in the dense bed (Lz = 0.057 m), 10 to 55 core-minutes each
       scene:
         time: {duration: 13.12}
       sweep:
         box.lz: [0.057]
-        drive.f: [12, 16, 18]
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
     long-w10-s10:

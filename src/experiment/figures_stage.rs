@@ -14,8 +14,9 @@ use super::publish::Published;
 use crate::figures::data::Constants;
 use crate::figures::{draw, FigureData, FigureError};
 
-/// Bump when the drawing code changes what a figure shows.
-pub const FIGURES_VERSION: u32 = 1;
+/// Bump when the drawing code changes what a figure shows (2: labels of the
+/// speed-against-error figure placed clear of each other).
+pub const FIGURES_VERSION: u32 = 2;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {

@@ -15,6 +15,7 @@
 
 pub mod data;
 pub mod frf;
+pub mod labels;
 pub mod lz;
 pub mod pareto;
 pub mod snapshot;

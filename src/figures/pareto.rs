@@ -11,6 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::data::FigureData;
+use super::labels;
 use super::style::{self, render, DrawResult, Figure, BLUE_, GREY, RED_};
 use super::FigureError;
 use crate::experiment::compare::{pareto, GOAL_C_REL, GOAL_M_MP};
@@ -114,18 +115,37 @@ where
         .draw_series(LineSeries::new(line, RED_.stroke_width(style::LINE)))?
         .label("Pareto front (cost, score)")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], RED_.stroke_width(style::LINE)));
-    for (p, &f) in shown.iter().zip(&front) {
+    // labels placed so that they do not cover each other: the reference and
+    // the front first, then by cost
+    let mut order: Vec<usize> = (0..shown.len()).collect();
+    order.sort_by_key(|&i| (!(shown[i].role == "reference" || front[i]), (shown[i].cost * 1e3) as i64));
+    let names: Vec<String> =
+        shown.iter().map(|p| if p.full { p.setting.clone() } else { format!("{} (partial)", p.setting) }).collect();
+    let plot = chart.plotting_area();
+    let (xr, yr) = plot.get_pixel_range();
+    let bounds = labels::Rect { x: xr.start, y: yr.start, w: xr.end - xr.start, h: yr.end - yr.start };
+    let font = TextStyle::from((style::FAMILY, style::TICK).into_font());
+    let mut anchors = Vec::new();
+    let mut sizes = Vec::new();
+    for &i in &order {
+        anchors.push(chart.backend_coord(&(shown[i].cost, err(shown[i]))));
+        let (w, h) = plot.estimate_text_size(&names[i], &font).unwrap_or((8 * names[i].len() as u32, style::TICK));
+        sizes.push((w as i32, h as i32));
+    }
+    let offsets = labels::place(&anchors, &sizes, bounds, style::MARK as i32);
+    for (k, &i) in order.iter().enumerate() {
+        let p = shown[i];
         let col = match p.role.as_str() {
             "reference" => BLACK,
             "scatter" => GREY,
-            _ if f => RED_,
+            _ if front[i] => RED_,
             _ => BLUE_,
         };
         let at = (p.cost, err(p));
-        let font = TextStyle::from((style::FAMILY, style::TICK).into_font()).color(&col);
+        let font = font.clone().color(&col);
         // a setting that ran only some curves: hollow, and named so
-        let (name, fill) = if p.full { (p.setting.clone(), col.filled()) } else { (format!("{} (partial)", p.setting), col.stroke_width(2)) };
-        chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, fill) + Text::new(name, (7, -16), font)])?;
+        let fill = if p.full { col.filled() } else { col.stroke_width(2) };
+        chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, fill) + Text::new(names[i].clone(), offsets[k], font)])?;
     }
     style::legend(&mut chart)?;
     Ok(())
