@@ -255,6 +255,15 @@ compare:
         checks: {max_overlap: 0.4}
       sweep:
         box.lz: [0.1225, 0.372]
+    soft1000-dt2-vs-long-dense:
+      description: soft1000-dt2 (the default fast) against the paper's 13.12 s runs in the dense bed (Lz = 0.057 m)
+      against: paper-long-dense
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.057]
     soft1000-dt2-nb1s-vs-long:
       description: soft1000-dt2-nb1s against the paper's 13.12 s runs
       against: paper-long
