@@ -6,12 +6,11 @@
 #
 # The reference is the paper's model (E, γ_n, γ_s of Table 1) and time step
 # (8.75e-8 s), run for 2 s and analysed over the last 1 s (15 periods at
-# 15 Hz). `paper-long` runs the paper's 13.12 s (final 10% analysed) where it
-# is affordable (Lz = 0.1225 and 0.372 m; three off-resonance points of the
-# dense bed in `paper-long-dense`); `paper-vs-long` measures the 2 s
-# reference against it. The reference's own scatter, against which each
+# 15 Hz). `paper-long` (Lz = 0.1225 and 0.372 m) and `paper-long-dense`
+# (0.057 m) run the paper's 13.12 s, final 10% analysed; `paper-vs-long` and
+# `paper-long-dense` measure the 2 s reference against them. The reference's own scatter, against which each
 # shortcut's error is judged: other beds (`paper-seed2`, `paper-seed3`) and
-# other windows of the 13.12 s runs (`long-w10-s*`). Settings named
+# other windows of the 13.12 s runs (`long-w10-s*`, `long-dense-w10-s*`). Settings named
 # `…-vs-long` repeat a shortcut against the 13.12 s runs (no new runs);
 # `…-adaptive` add adaptive time steps (time.adaptive) to a setting.
 name: speed-vs-error
@@ -39,8 +38,10 @@ analysis:
   amplitude: first-harmonic
   numerator: effective
 publish:
-  # the reference runs' recorded tails (the last 1 s of each): a dataset at the
-  # paper's model and time step; (c, lz, f) selects the first setting, `paper`
+  # recorded tails of paper-fidelity runs: a dataset at the paper's model and
+  # time step. A (c, lz, f) selects the first setting in name order that has
+  # the point: the 13.12 s runs (`long-…`), whose recorded tails are their
+  # last 6.56 s, trimmed to whole periods
   timeseries:
     - {c: 7.6, lz: 0.057, f: 12}
     - {c: 7.6, lz: 0.057, f: 14}
@@ -62,7 +63,8 @@ compare:
   reference: paper
   # the reference's own scatter: other beds (2 s runs) and, in the paper's
   # 13.12 s runs, other windows of the paper's length (10% of the run)
-  scatter: [paper-seed2, paper-seed3, long-w10-s10, long-w10-s20, long-w10-s30, long-w10-s40]
+  scatter: [paper-seed2, paper-seed3, long-w10-s10, long-w10-s20, long-w10-s30, long-w10-s40,
+            long-dense-w10-s10, long-dense-w10-s20, long-dense-w10-s30, long-dense-w10-s40]
   settings:
     paper:
       description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
@@ -131,6 +133,42 @@ compare:
         time: {duration: 13.12}
       sweep:
         box.lz: [0.1225, 0.372]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.39}}
+    long-dense-w10-s10:
+      description: paper-long-dense analysed over 10% of the run ending 10% before its end (window-to-window scatter of the dense bed)
+      against: paper-long-dense
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.057]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.1}}
+    long-dense-w10-s20:
+      description: paper-long-dense analysed over 10% of the run ending 20% before its end (window-to-window scatter of the dense bed)
+      against: paper-long-dense
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.057]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.2}}
+    long-dense-w10-s30:
+      description: paper-long-dense analysed over 10% of the run ending 30% before its end (window-to-window scatter of the dense bed)
+      against: paper-long-dense
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.057]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.3}}
+    long-dense-w10-s40:
+      description: paper-long-dense analysed over 10% of the run ending 39% before its end (window-to-window scatter of the dense bed)
+      against: paper-long-dense
+      scene:
+        time: {duration: 13.12}
+      sweep:
+        box.lz: [0.057]
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2, skip: 0.39}}
     long-w25:
@@ -261,6 +299,26 @@ compare:
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.057]
+    soft1000-dt2-long-dense:
+      description: soft1000-dt2 run for the paper's 13.12 s (final 10% analysed) in the dense bed, against paper-long-dense
+      against: paper-long-dense
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 13.12}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.057]
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2}}
+    soft1000-dt2-4s-dense:
+      description: soft1000-dt2 with 4 s runs (last 2 s analysed) in the dense bed, against paper-long-dense
+      against: paper-long-dense
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 4.0}
         checks: {max_overlap: 0.4}
       sweep:
         box.lz: [0.057]
