@@ -3,7 +3,8 @@
 //! long step would tunnel through is resolved as at δt; a bouncing sphere
 //! and a driven gas match the fixed-step run, conserve the energy balance
 //! and never end a long step in contact; `max_factor: 1` changes no bit;
-//! bad values are named.
+//! misspelt keys are named (out-of-range values are tested with the other
+//! scene fields in `src/dem/scene.rs`).
 
 use pdlab::dem::deposit::dilute_arrangement;
 use pdlab::dem::params::Adaptive;
@@ -52,7 +53,7 @@ fn free_flight_matches_fixed_steps_to_rounding() {
     assert!((va.vz[0] - vb.vz[0]).abs() < 1e-12 && (va.vx[0] - vb.vx[0]).abs() < 1e-14);
     assert!((a.particles.x[0] - b.particles.x[0]).abs() < 1e-14);
     assert_eq!(b.acc.long_step_contacts, 0);
-    let integrator_steps = b.steps - b.acc.long_ticks + b.acc.long_steps;
+    let integrator_steps = b.integrator_steps();
     assert!(integrator_steps * 60 < b.steps, "{integrator_steps} integrator steps for {} δt", b.steps);
 }
 
@@ -133,7 +134,7 @@ fn gas(adapt: Option<u32>) -> GasRun {
         residual: (sim.energy().total() - e0) + a.e_contacts + a.e_dashpot - a.w_drive,
         box_z: sim.boxs.z,
         long_step_contacts: a.long_step_contacts,
-        integrator_steps: sim.steps - a.long_ticks + a.long_steps,
+        integrator_steps: sim.integrator_steps(),
         steps: sim.steps,
     }
 }
@@ -165,15 +166,9 @@ fn max_factor_one_changes_no_bit() {
 }
 
 #[test]
-fn bad_adaptive_values_are_named() {
-    for (yaml, field) in [
-        ("time: {adaptive: {max_factor: 0}}", "time.adaptive.max_factor"),
-        ("time: {adaptive: {margin: 1.5}}", "time.adaptive.margin"),
-        ("time: {adaptive: {margin: 0}}", "time.adaptive.margin"),
-    ] {
-        let e = parse_scene(yaml).unwrap_err().to_string();
-        assert!(e.contains(field), "{yaml}: {e}");
-    }
+fn adaptive_keys_are_checked() {
+    // out-of-range values: with the other fields in src/dem/scene.rs's
+    // `bad_values_name_the_field`
     let e = parse_scene("time: {adaptive: {max_factr: 8}}").unwrap_err().to_string();
     assert!(e.contains("max_factor"), "{e}");
     let s = parse_scene("time: {adaptive: {}}").unwrap();

@@ -73,6 +73,12 @@ impl Simulation {
         out
     }
 
+    /// Integrator steps taken: `steps` counts δt, a long step
+    /// (`time.adaptive`) counts once here.
+    pub fn integrator_steps(&self) -> u64 {
+        self.steps - self.acc.long_ticks + self.acc.long_steps
+    }
+
     /// Largest whole-step particle speed, m/s.
     pub fn max_speed(&self) -> f64 {
         (0..self.particles.len())

@@ -174,7 +174,7 @@ impl Simulation {
     /// is dt to the bit.
     #[inline]
     pub fn advance(&mut self, m: u64) -> Result<(), DemError> {
-        let dt = if m == 1 { self.params.dt } else { self.params.dt * m as f64 };
+        let dt = self.params.dt * m as f64; // × 1.0 is exact: δt to the bit
         let h = 0.5 * dt;
         let kdt = 0.5 * (self.dt_last + dt);
         let g = self.params.gravity;
@@ -454,13 +454,21 @@ impl Simulation {
         }
         let end = self.steps + n_steps;
         while self.steps < end {
-            let m = self.long_factor((every - self.steps % every).min(end - self.steps));
-            self.advance(m)?;
-            if self.steps % every == 0 {
+            if self.advance_until(every, end)? {
                 on_sample(self);
             }
         }
         Ok(())
+    }
+
+    /// One step, as long as [`Self::long_factor`] allows but never past the
+    /// next multiple of `every` δt or past `end` (both in `steps`); true when
+    /// it lands on a sample (`steps` a multiple of `every`).
+    #[inline]
+    pub fn advance_until(&mut self, every: u64, end: u64) -> Result<bool, DemError> {
+        let m = self.long_factor((every - self.steps % every).min(end - self.steps));
+        self.advance(m)?;
+        Ok(self.steps % every == 0)
     }
 
 }

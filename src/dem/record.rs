@@ -328,9 +328,7 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         // sample and at the chunk's end
         let end = done + k;
         while sim.steps < end {
-            let m = sim.long_factor((every - sim.steps % every).min(end - sim.steps));
-            sim.advance(m)?;
-            if sim.steps % every == 0 {
+            if sim.advance_until(every, end)? {
                 rec.sample(&sim);
                 if let Some(w) = watch.as_mut() {
                     if w.feed(sim.t - t_start, sim.boxs.z) {
@@ -373,7 +371,7 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         contact_free_fraction: a.contact_free as f64 / (sim.steps + 1) as f64,
         list_builds: sim.list_builds(),
         adaptive: params.adaptive.map(|_| AdaptiveStats {
-            integrator_steps: sim.steps - a.long_ticks + a.long_steps,
+            integrator_steps: sim.integrator_steps(),
             long_steps: a.long_steps,
             long_time_fraction: a.long_ticks as f64 / sim.steps.max(1) as f64,
             long_step_contacts: a.long_step_contacts,

@@ -385,6 +385,9 @@ mod tests {
             ("time: {dt: 0}", "time.dt"),
             ("sdof: {m: 0}", "sdof.m"),
             ("contact: {stiffness: soft}", "contact.stiffness"),
+            ("time: {adaptive: {max_factor: 0}}", "time.adaptive.max_factor"),
+            ("time: {adaptive: {margin: 1.5}}", "time.adaptive.margin"),
+            ("time: {adaptive: {margin: 0}}", "time.adaptive.margin"),
         ] {
             let e = parse_scene(y).unwrap_err().to_string();
             assert!(e.contains(field), "{y}: {e}");
