@@ -98,4 +98,29 @@ mod tests {
         assert_eq!(text(&c), "0.30000000000000004");
         assert_ne!(stage_key("dem", &[("dem", 1)], &a, &[]), stage_key("dem", &[("dem", 2)], &a, &[]));
     }
+
+    /// Metadata and manifests are read back to explain a rerun (`pdlab
+    /// status`) and to check archives: a float must come back as the same
+    /// bits. serde_json's default parser can be one ulp off (it printed
+    /// "changed gamma_n: 58.00709084407677 → 58.007090844076764" for an
+    /// unchanged value); the `float_roundtrip` feature makes it exact.
+    #[test]
+    fn floats_read_back_bit_exact() {
+        let x = 3660.0 * 1000f64.powf(-0.6);
+        let back: f64 = serde_json::from_str(&serde_json::to_string(&x).unwrap()).unwrap();
+        assert_eq!(back.to_bits(), x.to_bits(), "{x:?} read back as {back:?}");
+        let mut u = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..20_000 {
+            u ^= u << 13;
+            u ^= u >> 7;
+            u ^= u << 17;
+            let x = f64::from_bits(u);
+            if !x.is_finite() {
+                continue;
+            }
+            let t = text(&value(&x));
+            let back: Value = serde_json::from_str(&t).unwrap();
+            assert_eq!(back.as_f64().unwrap().to_bits(), x.to_bits(), "{t}");
+        }
+    }
 }
