@@ -51,27 +51,54 @@ fidelity:
     fast:
       description: >
         The default, chosen by the speed-against-error study
-        (experiments/speed-vs-error.yaml, results/speed-vs-error/): grains
+        (experiments/speed-vs-error.yaml, results/speed-vs-error/): 10 box
+        heights and 24 frequencies over 0.5-30 Hz; below 6 Hz the box stays
+        under 0.8 g, the bed rests on the floor, and those 12 points are the
+        rigid added mass (shortcuts.rigid_below_g) with no DEM run. The box
+        heights run at the fidelity their regime needs (regimes below): grains
         1000 times softer (material.softening: 1000: E/1000, damping x
         1000^(-3/5), the same binary restitution) at twice the time step that
-        softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s,
-        10 box heights, and 24 frequencies over 0.5-30 Hz: below 6 Hz the box
-        stays under 0.8 g, the bed rests on the floor, and those 12 points are
-        the rigid added mass (shortcuts.rigid_below_g) with no DEM run.
-        Near resonance these grains overlap by up to ~0.4 R, so the overlap
-        guard is raised to 0.45 R.
+        softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
+        except dense beds (4 s runs) and the chaotic beds near the optimal
+        height (grains 100 times softer).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
-        # these grains overlap by up to 0.37 R in the checked runs and 0.40 R
+        # E/1000 grains overlap by up to 0.37 R in the checked runs and 0.40 R
         # at Lz = 0.222 m, 15.5 Hz; Hertz is stretched there (see README)
         checks: {max_overlap: 0.45}
         deposition: {dt: null, fill_fraction: 0.3}
         output: {sample_rate: 4000}
       sweep:
-        box.lz: [0.042, 0.057, 0.072, 0.087, 0.1095, 0.1225, 0.147, 0.185, 0.222, 0.372]
         drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 18, 22, 30]
       record: {fraction: 0.5, min_periods: 2}
       analysis:
         window: {fraction: 0.5, min_periods: 2}
       shortcuts: {rigid_below_g: 0.8}
+      regimes:
+        dense:
+          description: >
+            Beds that fill the box to near its lid (the M_eff overshoot): near
+            resonance they relax over more than 2 s, so 4 s runs, last 2 s
+            analysed. Against the paper's 13.12 s runs at Lz = 0.057 m, 2 s
+            runs miss C_eff by 6.8%, 4 s runs come within 0.009 m_p and 0.5%
+            (settings soft1000-dt2-vs-long-dense, soft1000-dt2-4s-dense).
+          scene: {time: {duration: 4.0}}
+          sweep: {box.lz: [0.042, 0.057, 0.072, 0.087]}
+        chaotic:
+          description: >
+            Near the optimal height the bed is chaotic and E/1000 grains bias
+            M_eff low by 0.09-0.19 m_p at Lz = 0.1225 m (soft1000-dt2,
+            soft1000-dt2-4s); E/100 at its scaled step (5.521e-7 s) is within
+            0.048 m_p and 2.6% (soft100, soft100-vs-long). 2 s runs suffice
+            here: the paper's 2 s and 13.12 s runs agree within 0.001 m_p.
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {box.lz: [0.1095, 0.1225, 0.147]}
+        gas:
+          description: >
+            Tall boxes where the bed flies as a gas: E/1000 2 s runs are within
+            0.002 m_p and 0.9% of the 2 s reference at Lz = 0.372 m, and 0.028
+            m_p and 1.5% of the 13.12 s runs (soft1000-dt2, soft1000-dt2-vs-long).
+          sweep: {box.lz: [0.185, 0.222, 0.372]}

@@ -322,6 +322,21 @@ compare:
         checks: {max_overlap: 0.4}
       sweep:
         box.lz: [0.057]
+    soft1000-dt2-4s:
+      description: soft1000-dt2 with 4 s runs (last 2 s analysed), the default fast since it was chosen over 2 s runs; Lz = 0.057 m shares soft1000-dt2-4s-dense's runs
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 4.0}
+        checks: {max_overlap: 0.45}
+    soft1000-dt2-4s-vs-long:
+      description: soft1000-dt2-4s (the default fast) against the paper's 13.12 s runs
+      against: paper-long
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 4.0}
+        checks: {max_overlap: 0.45}
+      sweep:
+        box.lz: [0.1225, 0.372]
     soft1000-dt2-nb1s-vs-long:
       description: soft1000-dt2-nb1s against the paper's 13.12 s runs
       against: paper-long

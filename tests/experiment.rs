@@ -332,6 +332,13 @@ fn the_paper_experiment_declares_the_whole_study() {
     let rigid: Vec<f64> = d.curves[0].points.iter().filter(|&&i| d.points[i].rigid.is_some()).map(|&i| d.points[i].f).collect();
     assert_eq!(rigid.len(), 12);
     assert!(rigid.iter().all(|&f| f <= 6.0));
+    // three regimes: dense beds run 4 s, the chaotic middle E/100, gases 2 s at E/1000
+    let at = |lz: f64| d.points.iter().find(|p| p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
+    for (lz, regime, young, duration) in [(0.057, "dense", 2.03e8, 4.0), (0.1225, "chaotic", 2.03e9, 2.0), (0.372, "gas", 2.03e8, 2.0)] {
+        let p = at(lz);
+        assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "Lz = {lz}");
+    }
+    assert_eq!(d.curves.len(), 20);
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
     assert_eq!(p.name, "paper-as-written");

@@ -39,6 +39,15 @@
 //!   `fidelity.default` — the preset used unless `--fidelity NAME` is given
 //!   (`as-written` is the file without overlay). A preset other than the
 //!   default publishes to `results/<name>-<preset>/`.
+//! - `regimes.<name>` — the sweep split into parts that run at different
+//!   fidelity, each an overlay like a preset (`description`, `scene`,
+//!   `sweep`, `record`, `analysis.window`, `shortcuts`) applied to the
+//!   experiment on its own; the plan is the union of their sweeps. A point
+//!   must fall in exactly one regime (say, `box.lz` split into dense beds,
+//!   the chaotic middle and gases). The regime's name is published in the
+//!   `regime` column of `frf.parquet` and `fits.parquet`; it plays no part
+//!   in any key, so moving a point to a regime of the same scene reruns
+//!   nothing. A preset's `regimes` replace the experiment's.
 //! - `shortcuts.rigid_below_g` (unset) — skip the DEM at points where the
 //!   rigid system's (M + m_p) peak box acceleration ω²X is below this
 //!   fraction of g: the bed cannot leave the floor, and the point is the rigid
@@ -102,6 +111,9 @@ pub struct RawExperiment {
     pub compare: Option<RawCompare>,
     #[serde(default)]
     pub shortcuts: RawShortcuts,
+    /// The sweep split into parts at different fidelity (see the module doc).
+    #[serde(default)]
+    pub regimes: BTreeMap<String, RawPreset>,
 }
 
 /// Shortcuts of the experiment runner (the scene's own are in the scene).
@@ -163,6 +175,8 @@ pub struct RawPreset {
     /// Comparison settings only: the setting this one is measured against
     /// (default: `compare.reference`).
     pub against: Option<String>,
+    /// Presets and settings only: the regimes that replace the experiment's.
+    pub regimes: Option<BTreeMap<String, RawPreset>>,
 }
 
 /// The analysis window of a preset (the only analysis key a preset sets).

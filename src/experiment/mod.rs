@@ -3,8 +3,8 @@
 //! stages are cached by content hash.
 //!
 //! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
-//! and curves ([`chain`] the chains of runs that start from their
-//! neighbour), [`stages`] defines each stage as a pure function of its keyed
+//! and curves ([`regimes`] splits a sweep into parts at different fidelity,
+//! [`chain`] the chains of runs that start from their neighbour), [`stages`] defines each stage as a pure function of its keyed
 //! input (keys from [`canon`]), [`runner`] executes the missing ones into the
 //! [`cache`] and [`publish`] writes `results/<name>/` ([`compare`] adds the
 //! speed-against-error tables of a comparison). [`status`] explains a
@@ -21,6 +21,7 @@ pub mod keys;
 pub mod maintenance;
 pub mod plan;
 pub mod publish;
+pub mod regimes;
 pub mod runner;
 pub mod stages;
 pub mod status;

@@ -33,6 +33,8 @@ pub struct Point {
     pub f: f64,
     /// The `compare` setting the point belongs to (None outside a comparison).
     pub setting: Option<String>,
+    /// The regime whose fidelity the point runs at (None without `regimes`).
+    pub regime: Option<String>,
     /// The analysis window of this point's setting.
     pub window: WindowSpec,
     /// The steady point of a rigid bed where `shortcuts.rigid_below_g`
@@ -59,6 +61,8 @@ pub struct Curve {
     pub model: Option<FrfModel>,
     /// The curve's runs form a chain (`shortcuts.neighbour_start`).
     pub neighbour: Option<NeighbourStart>,
+    /// The regime of its points (`a+b` if it spans several; None without).
+    pub regime: Option<String>,
 }
 
 /// A validated experiment.
@@ -235,10 +239,14 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
     Ok(name)
 }
 
-/// Applies a preset or a comparison setting: scene keys merged in, sweep
-/// axes, the record window and the analysis window replaced.
-fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
+/// Applies a preset, a comparison setting or a regime: scene keys merged in;
+/// sweep axes, the record and analysis windows, the shortcuts and the
+/// regimes replaced.
+pub(super) fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
     merge(&mut raw.scene, &p.scene);
+    if let Some(r) = p.regimes {
+        raw.regimes = r;
+    }
     for (k, v) in p.sweep {
         raw.sweep.insert(k, v);
     }
@@ -310,17 +318,49 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
             (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings, against }))
         }
     };
+    // each variant split into its regimes
+    let mut parts = Vec::new();
+    for (setting, r) in variants {
+        let prefix = match &setting {
+            Some(n) => format!("compare.settings.{n}."),
+            None if fidelity != "as-written" => format!("fidelity.presets.{fidelity}."),
+            None => String::new(),
+        };
+        for (regime, e) in super::regimes::expand(&ctx, r, &prefix)? {
+            parts.push((setting.clone(), regime, e));
+        }
+    }
+    let has_regimes = parts.iter().any(|p| p.1.is_some());
     let mut points = Vec::new();
     let mut curves: Vec<Curve> = Vec::new();
-    let mut first: Option<(Vec<Axis>, WindowSpec, WindowSpec)> = None;
-    for (setting, r) in &variants {
-        let (axes, record, window) = points_of(&ctx, r, setting.as_deref(), &mut points, &mut curves)?;
-        first.get_or_insert((axes, record, window));
+    let mut first: Option<(WindowSpec, WindowSpec)> = None;
+    let mut all_axes = Vec::new();
+    for (setting, regime, r) in &parts {
+        let (axes, record, window) = points_of(&ctx, r, setting.as_deref(), regime.as_deref(), &mut points, &mut curves)?;
+        if let Some(prev) = all_axes.first().map(|a: &Vec<Axis>| a.iter().map(|x| x.path.clone()).collect::<Vec<_>>()) {
+            let paths: Vec<String> = axes.iter().map(|x| x.path.clone()).collect();
+            if has_regimes && paths != prev {
+                return Err(ctx.err(
+                    &["regimes"],
+                    &format!("regimes.{}.sweep", regime.as_deref().unwrap_or("")),
+                    paths.join(", "),
+                    &format!("every regime must sweep the same parameters ({}); give each the same axes", prev.join(", ")),
+                ));
+            }
+        }
+        all_axes.push(axes);
+        first.get_or_insert((record, window));
     }
-    let (axes, record, window) = first.expect("at least one variant");
+    let (record, window) = first.expect("at least one variant");
+    let axes = if has_regimes { super::regimes::union_axes(all_axes) } else { all_axes.swap_remove(0) };
     let steady = SteadyOptions { window, ..steady_base };
+    if has_regimes {
+        super::regimes::check_disjoint(&ctx, &points)?;
+        super::regimes::reorder(&mut points, &mut curves, cmp_coords);
+    }
     for c in &mut curves {
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
+        c.regime = super::regimes::of_curve(&points, &c.points);
     }
     let chains = chain_points(&ctx, &mut points, &curves)?;
     let timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
@@ -381,12 +421,13 @@ pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &Wind
 }
 
 /// The points and curves of one experiment (one comparison setting, tagged
-/// `setting`), appended to `points` and `curves`; returns its axes and its
+/// `setting`; one regime, tagged `regime`), appended to `points` and `curves`; returns its axes and its
 /// record and analysis windows.
 fn points_of(
     ctx: &Ctx,
     raw: &RawExperiment,
     setting: Option<&str>,
+    regime: Option<&str>,
     points: &mut Vec<Point>,
     curves: &mut Vec<Curve>,
 ) -> Result<(Vec<Axis>, WindowSpec, WindowSpec), ConfigError> {
@@ -495,12 +536,13 @@ fn points_of(
                     seed: scene.deposition.seed,
                     model,
                     neighbour: neighbour.filter(|_| p.n > 0),
+                    regime: None,
                 });
                 curves.len() - 1
             }
         };
         curves[ci].points.push(points.len());
-        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), window, rigid, after: None });
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), regime: regime.map(str::to_string), window, rigid, after: None });
     }
     Ok((axes, record, window))
 }

@@ -1,7 +1,8 @@
 //! The published results of an experiment, `results/<name>/`:
 //! - `frf.parquet`: one row per point (the `frf` table plus `curve`, the
-//!   curve's sweep coordinates, and `seed`);
-//! - `fits.parquet`: one row per curve and numerator (plus `curve`);
+//!   curve's sweep coordinates, `seed`, `rigid` and `regime`);
+//! - `fits.parquet`: one row per curve and numerator (plus `curve` and
+//!   `regime`);
 //! - `timeseries.parquet`: the recorded tails of `publish.timeseries`
 //!   (the time-series columns plus `c`, `lz`, `f`);
 //! - `snapshot.parquet`: the final particles of `publish.snapshot`;
@@ -154,6 +155,21 @@ fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
     ])
 }
 
+/// Per regime (name order), its first point's resolved parameters, run and
+/// deposition, and how many points it holds.
+fn regime_points(plan: &Plan) -> serde_json::Value {
+    let mut out = serde_json::Map::new();
+    let mut names: Vec<&str> = plan.points.iter().filter_map(|p| p.regime.as_deref()).collect();
+    names.sort_unstable();
+    names.dedup();
+    for n in names {
+        let pts: Vec<&super::plan::Point> = plan.points.iter().filter(|p| p.regime.as_deref() == Some(n)).collect();
+        let p = pts[0];
+        out.insert(n.into(), serde_json::json!({"points": pts.len(), "params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition}));
+    }
+    serde_json::Value::Object(out)
+}
+
 pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> Result<Published, PublishError> {
     let dir = root.join(&plan.name);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -169,6 +185,8 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     frf.with_column(Column::new("seed".into(), plan.points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;
     // true where the point is the rigid added mass (shortcuts.rigid_below_g), not a DEM run
     frf.with_column(Column::new("rigid".into(), plan.points.iter().map(|p| p.rigid.is_some()).collect::<Vec<bool>>()))?;
+    // the fidelity regime the point ran at ("" without `regimes`)
+    frf = with_str(frf, "regime", plan.points.iter().map(|p| p.regime.clone().unwrap_or_default()).collect())?;
     files.push(("frf.parquet".into(), io::parquet_bytes(&mut frf)?));
     // fits
     let fit_rows: Vec<FitRow> = fits
@@ -176,6 +194,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         .map(|(&(ci, num), r)| FitRow { c: plan.curves[ci].c, lz: plan.curves[ci].lz, numerator: num.into(), fit: r.clone() })
         .collect();
     let mut ft = with_str(fits_frame(&fit_rows)?, "curve", fits.keys().map(|&(ci, _)| plan.curves[ci].label.clone()).collect())?;
+    ft = with_str(ft, "regime", fits.keys().map(|&(ci, _)| plan.curves[ci].regime.clone().unwrap_or_default()).collect())?;
     files.push(("fits.parquet".into(), io::parquet_bytes(&mut ft)?));
     let keys = plan_keys(plan, store, versions);
     if plan.compare.is_some() {
@@ -235,6 +254,8 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         "analysis": {"steady": plan.steady, "numerator": plan.numerator, "max_iters": plan.max_iters},
         "figures": plan.figures,
         "base_point": {"params": plan.points.first().map(|p| &p.scene.params), "run": plan.points.first().map(|p| p.scene.run), "deposition": plan.points.first().map(|p| p.scene.deposition)},
+        // with `regimes`: the first point of each regime, as base_point is for the plan
+        "regimes": regime_points(plan),
     });
     let manifest = Manifest {
         name: &plan.name,

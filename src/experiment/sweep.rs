@@ -28,6 +28,10 @@ impl AxisValue {
     }
     pub(crate) fn to_yaml(&self) -> Value {
         match self {
+            // whole numbers as integers, so that integer parameters
+            // (deposition.seed, particles.n) can be swept; float fields read
+            // them exactly
+            AxisValue::Num(x) if x.fract() == 0.0 && x.abs() < 9.0e15 => Value::Number((*x as i64).into()),
             AxisValue::Num(x) => Value::Number((*x).into()),
             AxisValue::Bool(b) => Value::Bool(*b),
             AxisValue::Text(s) => Value::String(s.clone()),
