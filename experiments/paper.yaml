@@ -76,6 +76,9 @@ fidelity:
         window: {fraction: 0.5, min_periods: 2}
       shortcuts: {rigid_below_g: 0.8}
       regimes:
+        # The regime moves with the dashpot: the bed turns chaotic where M_eff
+        # falls from the overshoot through M, near 0.09 m for C = 26.3 and
+        # near 0.12 m for C = 7.6 (Fig. 5), so the regimes split by (C, Lz).
         dense:
           description: >
             Beds that fill the box to near its lid (the M_eff overshoot): near
@@ -84,21 +87,40 @@ fidelity:
             runs miss C_eff by 6.8%, 4 s runs come within 0.009 m_p and 0.5%
             (settings soft1000-dt2-vs-long-dense, soft1000-dt2-4s-dense).
           scene: {time: {duration: 4.0}}
-          sweep: {box.lz: [0.042, 0.057, 0.072, 0.087]}
+          sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072, 0.087]}
+        dense-c26:
+          description: the dense regime at C = 26.3 N s/m, whose overshoot ends below 0.087 m
+          scene: {time: {duration: 4.0}}
+          sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057, 0.072]}
         chaotic:
           description: >
             Near the optimal height the bed is chaotic and E/1000 grains bias
-            M_eff low by 0.09-0.19 m_p at Lz = 0.1225 m (soft1000-dt2,
-            soft1000-dt2-4s); E/100 at its scaled step (5.521e-7 s) is within
-            0.048 m_p and 2.6% (soft100, soft100-vs-long). 2 s runs suffice
-            here: the paper's 2 s and 13.12 s runs agree within 0.001 m_p.
+            M_eff by 0.09-0.19 m_p (at C = 7.6, Lz = 0.1225 m: soft1000-dt2,
+            soft1000-dt2-4s; at C = 26.3, Lz = 0.087 m: soft1000-dt2-c26,
+            soft1000-dt2-4s-c26); at C = 7.6 E/100 at its scaled step
+            (5.521e-7 s) is within 0.048 m_p and 2.6% (soft100,
+            soft100-vs-long). 2 s runs suffice here: the paper's 2 s and
+            13.12 s runs agree within 0.001 m_p (C = 7.6, 0.1225 m) and
+            0.015 m_p (C = 26.3, 0.087 m).
           scene:
             material: {softening: 100}
             time: {dt: 5.521e-7}
-          sweep: {box.lz: [0.1095, 0.1225, 0.147]}
+          sweep: {sdof.c: [7.6], box.lz: [0.1095, 0.1225, 0.147]}
+        chaotic-c26:
+          description: >
+            The chaotic regime at C = 26.3 N s/m, from its optimal height up.
+            At Lz = 0.087 m E/100 still reads M_eff 0.060 m_p high (0.076
+            against the 13.12 s runs; soft100-c26, soft100-c26-vs-long), E/10
+            at its scaled step (2.198e-7 s) is within 0.020 m_p and 0.4%
+            (0.005 m_p and 0.2% against the 13.12 s runs; soft10-c26,
+            soft10-c26-vs-long), at 36 core-seconds a run.
+          scene:
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
+          sweep: {sdof.c: [26.3], box.lz: [0.087, 0.1095, 0.1225, 0.147]}
         gas:
           description: >
             Tall boxes where the bed flies as a gas: E/1000 2 s runs are within
             0.002 m_p and 0.9% of the 2 s reference at Lz = 0.372 m, and 0.028
             m_p and 1.5% of the 13.12 s runs (soft1000-dt2, soft1000-dt2-vs-long).
-          sweep: {box.lz: [0.185, 0.222, 0.372]}
+          sweep: {sdof.c: [7.6, 26.3], box.lz: [0.185, 0.222, 0.372]}

@@ -64,7 +64,8 @@ compare:
   # the reference's own scatter: other beds (2 s runs) and, in the paper's
   # 13.12 s runs, other windows of the paper's length (10% of the run)
   scatter: [paper-seed2, paper-seed3, long-w10-s10, long-w10-s20, long-w10-s30, long-w10-s40,
-            long-dense-w10-s10, long-dense-w10-s20, long-dense-w10-s30, long-dense-w10-s40]
+            long-dense-w10-s10, long-dense-w10-s20, long-dense-w10-s30, long-dense-w10-s40,
+            paper-c26-seed2, paper-c26-seed3]
   settings:
     paper:
       description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
@@ -337,6 +338,79 @@ compare:
         checks: {max_overlap: 0.45}
       sweep:
         box.lz: [0.1225, 0.372]
+    # --- C = 26.3 N s/m at its optimal height (0.087 m), which the default
+    # runs in its dense regime: the reference and each regime's setting there
+    paper-c26:
+      description: the reference at C = 26.3 N s/m, Lz = 0.087 m (its optimum, in the default's dense regime)
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    paper-c26-seed2:
+      description: paper-c26 from the bed of deposition seed 2 (seed-to-seed scatter at C = 26.3)
+      against: paper-c26
+      scene:
+        deposition: {seed: 2}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    paper-c26-seed3:
+      description: paper-c26 from the bed of deposition seed 3
+      against: paper-c26
+      scene:
+        deposition: {seed: 3}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    paper-long-c26:
+      description: the paper's 13.12 s runs (final 10% analysed) at C = 26.3, Lz = 0.087 m, against the 2 s paper-c26
+      against: paper-c26
+      scene:
+        time: {duration: 13.12}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+      record: {fraction: 0.5, min_periods: 2}
+      analysis: {window: {fraction: 0.1, min_periods: 2}}
+    soft1000-dt2-4s-c26:
+      description: the default's dense regime (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m
+      against: paper-c26
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 4.0}
+        checks: {max_overlap: 0.45}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    soft1000-dt2-c26:
+      description: soft1000-dt2 (E/1000, 2 s) at C = 26.3, Lz = 0.087 m
+      against: paper-c26
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.45}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    soft100-c26:
+      description: the default's chaotic-regime setting (E/100, 2 s) at C = 26.3, Lz = 0.087 m
+      against: paper-c26
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7}
+        checks: {max_overlap: 0.4}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    soft10-c26:
+      description: E/10 at its scaled step (2.198e-7 s), 2 s, at C = 26.3, Lz = 0.087 m (the default's chaotic-c26 regime)
+      against: paper-c26
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        checks: {max_overlap: 0.4}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    soft10-c26-vs-long:
+      description: soft10-c26 against the paper's 13.12 s runs
+      against: paper-long-c26
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        checks: {max_overlap: 0.4}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
+    soft100-c26-vs-long:
+      description: soft100-c26 against the paper's 13.12 s runs
+      against: paper-long-c26
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7}
+        checks: {max_overlap: 0.4}
+      sweep: {sdof.c: [26.3], box.lz: [0.087]}
     soft1000-dt2-nb1s-vs-long:
       description: soft1000-dt2-nb1s against the paper's 13.12 s runs
       against: paper-long

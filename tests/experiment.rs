@@ -332,11 +332,17 @@ fn the_paper_experiment_declares_the_whole_study() {
     let rigid: Vec<f64> = d.curves[0].points.iter().filter(|&&i| d.points[i].rigid.is_some()).map(|&i| d.points[i].f).collect();
     assert_eq!(rigid.len(), 12);
     assert!(rigid.iter().all(|&f| f <= 6.0));
-    // three regimes: dense beds run 4 s, the chaotic middle E/100, gases 2 s at E/1000
-    let at = |lz: f64| d.points.iter().find(|p| p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
-    for (lz, regime, young, duration) in [(0.057, "dense", 2.03e8, 4.0), (0.1225, "chaotic", 2.03e9, 2.0), (0.372, "gas", 2.03e8, 2.0)] {
-        let p = at(lz);
-        assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "Lz = {lz}");
+    // regimes by (C, Lz): dense beds run 4 s, the chaotic middle E/100 (E/10 at C = 26.3), gases 2 s at E/1000
+    let at = |c: f64, lz: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
+    for (c, lz, regime, young, duration) in [
+        (7.6, 0.057, "dense", 2.03e8, 4.0),
+        (7.6, 0.087, "dense", 2.03e8, 4.0),
+        (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
+        (7.6, 0.1225, "chaotic", 2.03e9, 2.0),
+        (26.3, 0.372, "gas", 2.03e8, 2.0),
+    ] {
+        let p = at(c, lz);
+        assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
     assert_eq!(d.curves.len(), 20);
     // the study as written
