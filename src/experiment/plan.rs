@@ -199,7 +199,7 @@ fn select(ctx: &Ctx, points: &[Point], s: &RawSelect, key: &str) -> Result<usize
     Ok(i)
 }
 
-fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
+pub(super) fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
     for ((_, x), (_, y)) in a.iter().zip(b) {
         let o = x.cmp(y);
         if o.is_ne() {
@@ -337,26 +337,15 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     let mut all_axes = Vec::new();
     for (setting, regime, r) in &parts {
         let (axes, record, window) = points_of(&ctx, r, setting.as_deref(), regime.as_deref(), &mut points, &mut curves)?;
-        if let Some(prev) = all_axes.first().map(|a: &Vec<Axis>| a.iter().map(|x| x.path.clone()).collect::<Vec<_>>()) {
-            let paths: Vec<String> = axes.iter().map(|x| x.path.clone()).collect();
-            if has_regimes && paths != prev {
-                return Err(ctx.err(
-                    &["regimes"],
-                    &format!("regimes.{}.sweep", regime.as_deref().unwrap_or("")),
-                    paths.join(", "),
-                    &format!("every regime must sweep the same parameters ({}); give each the same axes", prev.join(", ")),
-                ));
-            }
-        }
-        all_axes.push(axes);
+        all_axes.push((regime.clone(), axes));
         first.get_or_insert((record, window));
     }
     let (record, window) = first.expect("at least one variant");
-    let axes = if has_regimes { super::regimes::union_axes(all_axes) } else { all_axes.swap_remove(0) };
+    let axes = if has_regimes { super::regimes::union_axes(&ctx, all_axes)? } else { all_axes.swap_remove(0).1 };
     let steady = SteadyOptions { window, ..steady_base };
     if has_regimes {
         super::regimes::check_disjoint(&ctx, &points)?;
-        super::regimes::reorder(&mut points, &mut curves, cmp_coords);
+        super::regimes::reorder(&mut points, &mut curves);
     }
     for c in &mut curves {
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
@@ -421,8 +410,8 @@ pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &Wind
 }
 
 /// The points and curves of one experiment (one comparison setting, tagged
-/// `setting`; one regime, tagged `regime`), appended to `points` and `curves`; returns its axes and its
-/// record and analysis windows.
+/// `setting`; one regime, tagged `regime`), appended to `points` and
+/// `curves`; returns its axes and its record and analysis windows.
 fn points_of(
     ctx: &Ctx,
     raw: &RawExperiment,

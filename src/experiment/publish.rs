@@ -158,16 +158,15 @@ fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
 /// Per regime (name order), its first point's resolved parameters, run and
 /// deposition, and how many points it holds.
 fn regime_points(plan: &Plan) -> serde_json::Value {
-    let mut out = serde_json::Map::new();
-    let mut names: Vec<&str> = plan.points.iter().filter_map(|p| p.regime.as_deref()).collect();
-    names.sort_unstable();
-    names.dedup();
-    for n in names {
-        let pts: Vec<&super::plan::Point> = plan.points.iter().filter(|p| p.regime.as_deref() == Some(n)).collect();
-        let p = pts[0];
-        out.insert(n.into(), serde_json::json!({"points": pts.len(), "params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition}));
+    let mut by: std::collections::BTreeMap<&str, (usize, &super::plan::Point)> = std::collections::BTreeMap::new();
+    for p in &plan.points {
+        if let Some(n) = p.regime.as_deref() {
+            by.entry(n).or_insert((0, p)).0 += 1;
+        }
     }
-    serde_json::Value::Object(out)
+    by.into_iter()
+        .map(|(n, (count, p))| (n.to_string(), serde_json::json!({"points": count, "params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition})))
+        .collect()
 }
 
 pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> Result<Published, PublishError> {

@@ -16,15 +16,15 @@
 use std::collections::BTreeMap;
 
 use super::config::{ConfigError, RawExperiment, RawPreset};
-use super::plan::{Axis, AxisValue, Coords, Ctx, Curve, Point};
+use super::plan::{cmp_coords, Axis, AxisValue, Ctx, Curve, Point};
 
 /// `raw` expanded into its regimes: (regime, the experiment with that regime
 /// applied), in name order; `[(None, raw)]` if it has none.
-pub(crate) fn expand(ctx: &Ctx, raw: RawExperiment, prefix: &str) -> Result<Vec<(Option<String>, RawExperiment)>, ConfigError> {
-    if raw.regimes.is_empty() {
+pub(crate) fn expand(ctx: &Ctx, mut raw: RawExperiment, prefix: &str) -> Result<Vec<(Option<String>, RawExperiment)>, ConfigError> {
+    let regimes: BTreeMap<String, RawPreset> = std::mem::take(&mut raw.regimes);
+    if regimes.is_empty() {
         return Ok(vec![(None, raw)]);
     }
-    let regimes: BTreeMap<String, RawPreset> = raw.regimes.clone();
     let mut out = Vec::with_capacity(regimes.len());
     for (name, r) in regimes {
         let key = format!("{prefix}regimes.{name}");
@@ -43,7 +43,6 @@ pub(crate) fn expand(ctx: &Ctx, raw: RawExperiment, prefix: &str) -> Result<Vec<
             ));
         }
         let mut e = raw.clone();
-        e.regimes.clear();
         super::plan::overlay(&mut e, r);
         out.push((Some(name), e));
     }
@@ -68,11 +67,22 @@ pub(crate) fn check_disjoint(ctx: &Ctx, points: &[Point]) -> Result<(), ConfigEr
     Ok(())
 }
 
-/// The axes of the whole plan: per path, the union of every regime's values
-/// in ascending order.
-pub(crate) fn union_axes(all: Vec<Vec<Axis>>) -> Vec<Axis> {
+/// The axes of the whole plan from each regime's (regime, axes): every
+/// regime must sweep the same parameters; per path, the union of their
+/// values in ascending order.
+pub(crate) fn union_axes(ctx: &Ctx, all: Vec<(Option<String>, Vec<Axis>)>) -> Result<Vec<Axis>, ConfigError> {
+    let paths = |axes: &[Axis]| axes.iter().map(|x| x.path.clone()).collect::<Vec<_>>();
+    let first = all.first().map(|(_, a)| paths(a)).unwrap_or_default();
+    if let Some((regime, axes)) = all.iter().find(|(_, a)| paths(a) != first) {
+        return Err(ctx.err(
+            &["regimes"],
+            &format!("regimes.{}.sweep", regime.as_deref().unwrap_or("")),
+            paths(axes).join(", "),
+            &format!("every regime must sweep the same parameters ({}); give each the same axes", first.join(", ")),
+        ));
+    }
     let mut by_path: BTreeMap<String, Vec<AxisValue>> = BTreeMap::new();
-    for axes in all {
+    for (_, axes) in all {
         for a in axes {
             let v = by_path.entry(a.path).or_default();
             for x in a.values {
@@ -82,13 +92,13 @@ pub(crate) fn union_axes(all: Vec<Vec<Axis>>) -> Vec<Axis> {
             }
         }
     }
-    by_path
+    Ok(by_path
         .into_iter()
         .map(|(path, mut values)| {
             values.sort_by(|a, b| a.cmp(b));
             Axis { path, values }
         })
-        .collect()
+        .collect())
 }
 
 /// The regime of a curve: that of its points, or their names joined by `+`
@@ -109,9 +119,9 @@ pub(crate) fn of_curve(points: &[Point], members: &[usize]) -> Option<String> {
 /// without them (setting, then coordinates), and the curves in the order of
 /// their first point, so that published tables do not depend on how the
 /// sweep is split.
-pub(crate) fn reorder(points: &mut Vec<Point>, curves: &mut Vec<Curve>, cmp: fn(&Coords, &Coords) -> std::cmp::Ordering) {
+pub(crate) fn reorder(points: &mut Vec<Point>, curves: &mut Vec<Curve>) {
     let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by(|&a, &b| points[a].setting.cmp(&points[b].setting).then_with(|| cmp(&points[a].coords, &points[b].coords)));
+    order.sort_by(|&a, &b| points[a].setting.cmp(&points[b].setting).then_with(|| cmp_coords(&points[a].coords, &points[b].coords)));
     let mut new_of = vec![0; points.len()];
     for (new, &old) in order.iter().enumerate() {
         new_of[old] = new;
