@@ -4,12 +4,16 @@
 //! Reports the median over segments of µs per step and ns per contact
 //! evaluation, measured in the same run; the gas case runs with and without
 //! adaptive time steps (µs per δt of simulated time), so their ratio is
-//! measured in one run.
+//! measured in one run. A last set of cases tiles the deposited bed over
+//! boxes k × k times the paper's cross-section (N = 250, 1000, 4000) and times
+//! the steps and the neighbour-list build alone, so the contact search's
+//! growth with N is measured, not assumed.
 
 use std::time::Instant;
 
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
-use crate::dem::params::Adaptive;
+use crate::dem::neighbor::NeighborLists;
+use crate::dem::params::{Adaptive, BoxGeom};
 use crate::dem::{Drive, Params, Simulation};
 
 /// One benchmark case.
@@ -42,8 +46,8 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Times `segments` × `steps` steps after `warmup` s of simulated time.
-pub fn time_case(case: &str, params: Params, bed: &Bed, warmup: f64, segments: usize, steps: u64) -> anyhow::Result<BenchRow> {
-    let mut sim = Simulation::new(params.clone(), &bed.positions)?;
+pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segments: usize, steps: u64) -> anyhow::Result<BenchRow> {
+    let mut sim = Simulation::new(params.clone(), bed)?;
     let w = (warmup / params.dt) as u64;
     sim.run(w, u64::MAX, |_| {})?;
     let mut us = Vec::new();
@@ -83,11 +87,11 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
     let dep = t0.elapsed().as_secs_f64();
     let (warm, seg, steps) = if quick { (0.01, 3, 20_000) } else { (0.2, 7, 100_000) };
     let rows = vec![
-        time_case("bed at rest (fixed box)", base.clone(), &bed, 0.0, seg, steps)?,
+        time_case("bed at rest (fixed box)", base.clone(), &bed.positions, 0.0, seg, steps)?,
         time_case(
             "coupled, 15 Hz, C = 7.6",
             Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }),
-            &bed,
+            &bed.positions,
             warm,
             seg,
             steps,
@@ -95,7 +99,7 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
         time_case(
             "coupled, 15 Hz, C = 7.6, Lz = 0.372 (gas)",
             Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }),
-            &bed,
+            &bed.positions,
             warm,
             seg,
             steps,
@@ -103,7 +107,7 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
         time_case(
             "the gas, time.adaptive 64 δt (per δt)",
             Params { adaptive: Some(Adaptive::default()), ..Params::paper(0.372, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 }) },
-            &bed,
+            &bed.positions,
             warm,
             seg,
             steps,
@@ -111,11 +115,73 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
         time_case(
             "shaker, A = 0.02 m, 15 Hz",
             Params::paper(0.1225, 7.6, Drive::Shaker { f: 15.0, a: 0.02 }),
-            &bed,
+            &bed.positions,
             warm,
             seg,
             steps,
         )?,
     ];
     Ok((bed, dep, rows))
+}
+
+/// One row of the growth-with-N benchmark: the bed at rest tiled k × k.
+#[derive(Debug, Clone)]
+pub struct ScaleRow {
+    /// Spheres, 250 k².
+    pub n: usize,
+    /// The steps, as in [`BenchRow`].
+    pub step: BenchRow,
+    /// Median wall time per step per sphere, ns.
+    pub ns_per_sphere_step: f64,
+    /// Median wall time of one neighbour-list build, µs.
+    pub build_us: f64,
+    /// The same per sphere, ns.
+    pub build_ns_per_sphere: f64,
+    /// Distance tests of one build (all pairs would be N(N−1)/2).
+    pub pair_tests: u64,
+}
+
+/// The bed tiled over a k × k wider box: the same local structure at k² times N.
+fn tiled(bed: &Bed, geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> {
+    let mut pos = Vec::with_capacity(bed.positions.len() * k * k);
+    for a in 0..k {
+        for b in 0..k {
+            pos.extend(bed.positions.iter().map(|p| [p[0] + a as f64 * geom.lx, p[1] + b as f64 * geom.ly, p[2]]));
+        }
+    }
+    pos
+}
+
+/// Times the bed at rest and the list build at N = 250, 1000 and 4000.
+pub fn scaling(bed: &Bed, quick: bool) -> anyhow::Result<Vec<ScaleRow>> {
+    let base = Params::paper(0.1225, 7.6, Drive::Fixed);
+    // segments of equal work: 250 × steps sphere-steps each
+    let (segments, steps, builds) = if quick { (3, 2_000, 5) } else { (5, 20_000, 21) };
+    let mut rows = Vec::new();
+    for k in [1usize, 2, 4] {
+        let pos = tiled(bed, &base.geom, k);
+        let n = pos.len();
+        let geom = BoxGeom { lx: base.geom.lx * k as f64, ly: base.geom.ly * k as f64, lz: base.geom.lz };
+        let params = Params { n, geom, ..base.clone() };
+        let step = time_case(&format!("bed at rest, N = {n}"), params.clone(), &pos, 0.0, segments, (steps / (k * k)) as u64)?;
+        let (x, y, z): (Vec<f64>, Vec<f64>, Vec<f64>) =
+            (pos.iter().map(|p| p[0]).collect(), pos.iter().map(|p| p[1]).collect(), pos.iter().map(|p| p[2]).collect());
+        let mut nl = NeighborLists::default();
+        let mut t = Vec::new();
+        for _ in 0..builds {
+            let t0 = Instant::now();
+            nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, &geom);
+            t.push(t0.elapsed().as_secs_f64() * 1e6);
+        }
+        let build_us = median(t);
+        rows.push(ScaleRow {
+            n,
+            ns_per_sphere_step: step.us_per_step * 1e3 / n as f64,
+            step,
+            build_us,
+            build_ns_per_sphere: build_us * 1e3 / n as f64,
+            pair_tests: nl.pair_tests,
+        });
+    }
+    Ok(rows)
 }

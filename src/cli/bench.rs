@@ -46,5 +46,24 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
         );
     }
     println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
+    println!();
+    println!("growth with N: the bed at rest tiled over k x k times the cross-section (the same local structure)");
+    println!(
+        "{:>6} {:>10} {:>14} {:>12} {:>12} {:>12} {:>14} {:>12}",
+        "N", "us/step", "ns/sphere-step", "contacts", "ns/contact", "build us", "build ns/sph", "pair tests"
+    );
+    for r in pdlab::bench::scaling(&bed, a.quick)? {
+        println!(
+            "{:>6} {:>10.2} {:>14.1} {:>12.1} {:>12.2} {:>12.1} {:>14.1} {:>12}",
+            r.n,
+            r.step.us_per_step,
+            r.ns_per_sphere_step,
+            r.step.contacts_per_step,
+            r.step.ns_per_contact,
+            r.build_us,
+            r.build_ns_per_sphere,
+            r.pair_tests
+        );
+    }
     Ok(())
 }

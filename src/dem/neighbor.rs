@@ -49,6 +49,10 @@ pub struct NeighborLists {
     pub half_skin: f64,
     /// Number of builds so far.
     pub builds: u64,
+    /// Sphere pairs whose distance the last build computed: about 27 × the
+    /// spheres per cell × N, so linear in N at a given density (all pairs
+    /// would be N(N−1)/2).
+    pub pair_tests: u64,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
     cell_of: Vec<u32>,
@@ -89,7 +93,9 @@ impl NeighborLists {
         let mut cand: Vec<(f64, u32, u32)> = Vec::new();
         let cut2 = cut * cut;
         let d = 2.0 * radius;
+        let mut tests = 0u64;
         for i in 0..n {
+            let first = cand.len();
             let c = self.cell_of[i] as usize;
             let (cx, cy, cz) = (c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1]));
             let zi = z[i] - z_box;
@@ -114,6 +120,7 @@ impl NeighborLists {
                             if j <= i {
                                 continue;
                             }
+                            tests += 1;
                             let (ddx, ddy, ddz) = (x[i] - x[j], y[i] - y[j], zi - (z[j] - z_box));
                             let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
                             if r2 < cut2 {
@@ -123,10 +130,13 @@ impl NeighborLists {
                     }
                 }
             }
+            // (i, j) order: the contact loop then sums forces in an order that
+            // does not depend on the skin or on when the lists were built. i
+            // ascends with the outer loop, so only each i's few partners are
+            // sorted: the build stays linear in N
+            cand[first..].sort_unstable_by_key(|e| e.2);
         }
-        // (i, j) order: the contact loop then sums forces in an order that
-        // does not depend on the skin or on when the lists were built
-        cand.sort_unstable_by(|a, b| a.1.cmp(&b.1).then(a.2.cmp(&b.2)));
+        self.pair_tests = tests;
         self.pi.clear();
         self.pj.clear();
         self.precheck.clear();
@@ -197,5 +207,41 @@ mod tests {
             let floor: Vec<u32> = (0..n as u32).filter(|&i| z[i as usize] - 0.2 < 0.0033).collect();
             assert_eq!(nl.walls[4], floor);
         }
+    }
+
+    /// The build's work grows linearly with N: at the density of a settled
+    /// bed, in boxes k × k times the paper's cross-section (N = 250 k²), the
+    /// distance tests per sphere stay bounded (all pairs would grow 64-fold
+    /// from k = 1 to 8), and so in a tall box with the spheres in flight.
+    #[test]
+    fn build_work_is_linear_in_n() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut per_sphere = Vec::new();
+        for k in [1usize, 2, 4, 8] {
+            let geom = BoxGeom { lx: 0.03675 * k as f64, ly: 0.03675 * k as f64, lz: 0.0612 };
+            let n = 250 * k * k;
+            // the bed's density: 250 spheres in 0.03675² × 0.04 m
+            let x: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..geom.lx - 0.003)).collect();
+            let y: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..geom.ly - 0.003)).collect();
+            let z: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..0.037)).collect();
+            let mut nl = NeighborLists::default();
+            nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
+            assert!(nl.pi.windows(2).zip(nl.pj.windows(2)).all(|(a, b)| (a[0], b[0]) < (a[1], b[1])), "sorted (i, j)");
+            per_sphere.push(nl.pair_tests as f64 / n as f64);
+        }
+        // boundary cells hold fewer neighbours, so the small boxes test less per
+        // sphere; the per-sphere work levels off instead of growing with N
+        eprintln!("distance tests per sphere, k = 1, 2, 4, 8: {per_sphere:?}");
+        let (first, last) = (per_sphere[0], per_sphere[3]);
+        assert!(last / first < 1.6, "tests per sphere {per_sphere:?}");
+        assert!((per_sphere[3] / per_sphere[2] - 1.0).abs() < 0.1, "tests per sphere {per_sphere:?}");
+        // 300 spheres spread through the paper's tallest box
+        let geom = BoxGeom { lx: 0.03675, ly: 0.03675, lz: 0.372 };
+        let x: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.lx)).collect();
+        let y: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.ly)).collect();
+        let z: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.lz)).collect();
+        let mut nl = NeighborLists::default();
+        nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
+        assert!(nl.pair_tests < 300 * 299 / 2 / 20, "{} of {} pairs tested", nl.pair_tests, 300 * 299 / 2);
     }
 }
