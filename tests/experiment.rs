@@ -402,6 +402,7 @@ const COMPARE: &str = "compare:
     coarse: {scene: {time: {dt: 1.0e-6}}}
     fine-early: {record: {fraction: 0.5, min_periods: 2}, analysis: {window: {fraction: 0.2, skip: 0.2, min_periods: 1}}, against: coarse}
     fine-few: {sweep: {drive.f: [6.0, 10.0, 14.0]}}
+    fine-few-grid: {sweep: {drive.f: [6.0, 10.0, 14.0]}, own_grid: true}
 ";
 
 fn comparison_text() -> String {
@@ -414,29 +415,32 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     let d = tmp("compare");
     let text = comparison_text();
     let p = plan(&text);
-    assert_eq!(p.points.len(), 8 + 4 + 8 + 8 + 6);
+    assert_eq!(p.points.len(), 8 + 4 + 8 + 8 + 6 + 6);
     // fine-early shares fine's runs: status counts each run once
     let st = status::status(&p, &Store::new(d.join("results/cache")), &Versions::default(), &d.join("results"));
-    assert_eq!((st.stages[1].to_run, st.stages[2].to_run), (8 + 4 + 8, 34), "{:?}", st.stages);
+    assert_eq!((st.stages[1].to_run, st.stages[2].to_run), (8 + 4 + 8, 40), "{:?}", st.stages);
     let r = run_in(&d, &text, Versions::default(), 2);
     // the coarse setting shares the reference's bed: deposition ignores the run's δt
     assert_eq!(r.ran("deposit"), 2, "{:?}", r.executed);
-    // fine-early is another window of fine's runs and fine-few some of them: they run once
+    // fine-early is another window of fine's runs and fine-few(-grid) some of them: they run once
     assert_eq!((r.ran("dem"), r.ran("steady")), (20, 28), "{:?}", r.executed);
     let dir = d.join("results/tiny-compare");
     let df = |n: &str| pdlab::io::read_parquet(&dir.join(n)).unwrap();
     let f64s = |d: &polars::prelude::DataFrame, c: &str| pdlab::io::f64_column(d, c).unwrap();
     let settings = df("comparison.parquet");
-    assert_eq!(settings.height(), 5);
+    assert_eq!(settings.height(), 6);
     let strs = |d: &polars::prelude::DataFrame, c: &str| -> Vec<String> { d.column(c).unwrap().str().unwrap().into_no_null_iter().map(str::to_string).collect() };
-    assert_eq!(strs(&settings, "setting"), ["coarse", "fine", "fine-early", "fine-few", "fine-seed4"]);
-    assert_eq!(strs(&settings, "against"), ["fine", "fine", "coarse", "fine", "fine"]);
+    assert_eq!(strs(&settings, "setting"), ["coarse", "fine", "fine-early", "fine-few", "fine-few-grid", "fine-seed4"]);
+    assert_eq!(strs(&settings, "against"), ["fine", "fine", "coarse", "fine", "fine", "fine"]);
     let dm = f64s(&settings, "max_abs_dm_eff_mp");
     // the reference against itself: exactly zero; the others: a real, finite difference
     assert_eq!(dm[1], 0.0);
-    assert!(dm[0].is_finite() && dm[0] > 0.0 && dm[4].is_finite() && dm[4] > 0.0, "{dm:?}");
-    // a curve over other frequencies is not compared as a fit
+    assert!(dm[0].is_finite() && dm[0] > 0.0 && dm[5].is_finite() && dm[5] > 0.0, "{dm:?}");
+    // a curve over other frequencies is not compared as a fit, unless the
+    // setting's grid is the shortcut under test (own_grid): the same runs,
+    // fitted over 3 of the reference's 4 frequencies
     assert!(dm[3].is_nan(), "{dm:?}");
+    assert!(dm[4].is_finite() && dm[4] > 0.0, "{dm:?}");
     // fine-early is measured against coarse, curve by curve
     let cf = df("comparison_fits.parquet");
     let (cs, cl, cm) = (strs(&cf, "setting"), f64s(&cf, "lz"), f64s(&cf, "m_eff"));
@@ -445,8 +449,10 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     let want = [0.03, 0.04].iter().map(|&l| ((m_of("fine-early", l) - m_of("coarse", l)) / m_p).abs()).fold(0.0, f64::max);
     assert!((dm[2] - want).abs() <= 1e-12 * want.max(1e-12), "{} vs {want}", dm[2]);
     assert_ne!(m_of("fine-early", 0.03), m_of("fine", 0.03));
+    let want = [0.03, 0.04].iter().map(|&l| ((m_of("fine-few-grid", l) - m_of("fine", l)) / m_p).abs()).fold(0.0, f64::max);
+    assert!((dm[4] - want).abs() <= 1e-12 * want, "{} vs {want}", dm[4]);
     let points = df("comparison_points.parquet");
-    assert_eq!(points.height(), 34);
+    assert_eq!(points.height(), 40);
     let xe = f64s(&points, "x_err_rel");
     assert!(xe.iter().all(|x| x.is_finite()));
     // the scatter setting widens the goal of the curve it covers, and only that one
@@ -454,7 +460,7 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     assert!(curve_errors(&p, &fits).is_empty());
     let cf = df("comparison_fits.parquet");
     let (lz, gm) = (f64s(&cf, "lz"), f64s(&cf, "goal_m_mp"));
-    let scatter = dm[4];
+    let scatter = dm[5];
     for (l, g) in lz.iter().zip(&gm) {
         let want = if *l == 0.03 { (2.0 * scatter).max(0.05) } else { 0.05 };
         assert!((g - want).abs() <= 1e-12 * want, "lz {l}: goal {g} vs {want}");
@@ -465,6 +471,14 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     let data = pdlab::figures::FigureData::load(&dir, k, p.numerator).unwrap();
     let files = pdlab::figures::pareto::speed_error(&data, &d.join("fig")).unwrap();
     assert_eq!(files.len(), 2);
+}
+
+#[test]
+fn own_grid_belongs_to_comparison_settings_only() {
+    let text = TINY.to_string() + "fidelity:\n  presets:\n    few: {sweep: {drive.f: [6.0, 10.0]}, own_grid: true}\n";
+    let raw = pdlab::experiment::config::RawExperiment::parse(&text, "p.yaml").unwrap();
+    let e = pdlab::experiment::plan::resolve_at(raw, "p.yaml", &text, Some("few")).unwrap_err().to_string();
+    assert!(e.contains("fidelity.presets.few.own_grid") && e.contains("only comparison settings"), "{e}");
 }
 
 #[test]

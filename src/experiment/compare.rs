@@ -92,7 +92,8 @@ fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
 
 /// The fitted curves of each setting against the reference's, with the goal
 /// each is judged by: the scatter settings set it where they cover the curve.
-/// Curves are compared only over the same frequencies (else ΔM and ΔC are NaN).
+/// Curves are compared only over the same frequencies (else ΔM and ΔC are
+/// NaN), except for a setting with `own_grid`, whose grid is the shortcut.
 pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     let Some(cmp) = &plan.compare else { return Vec::new() };
     let num = plan.numerator.name();
@@ -101,9 +102,13 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
     let freqs = |ci: usize| -> Vec<f64> { plan.curves[ci].points.iter().map(|&i| plan.points[i].f).collect() };
     // the curve of setting `s` at (c, lz) over the same frequencies as curve
     // `like`: fits over other frequencies are not compared
+    // (a setting with `own_grid` is compared over whatever frequencies each has)
     let find_like = |s: &str, c: f64, lz: f64, like: usize| -> Option<&FitResult> {
+        let any_grid = cmp.own_grid(setting_of(like));
         fits.iter()
-            .find(|(&(ci, n), _)| n == num && setting_of(ci) == s && plan.curves[ci].c == c && plan.curves[ci].lz == lz && freqs(ci) == freqs(like))
+            .find(|(&(ci, n), _)| {
+                n == num && setting_of(ci) == s && plan.curves[ci].c == c && plan.curves[ci].lz == lz && (any_grid || freqs(ci) == freqs(like))
+            })
             .map(|(_, r)| r)
     };
     let delta = |r: &FitResult, refr: &FitResult| ((r.m_eff - refr.m_eff) / m_p, (r.c_eff - refr.c_eff) / refr.c_eff);

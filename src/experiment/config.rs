@@ -69,7 +69,11 @@
 //!   `scatter` lists settings that repeat the reference with another seed or
 //!   window, whose deviation from it is the reference's own scatter. A
 //!   setting's `against` measures it against another setting instead (a
-//!   window of a long run against that run's paper window, say).
+//!   window of a long run against that run's paper window, say). Fits are
+//!   compared only between curves over the same frequencies, unless the
+//!   setting says `own_grid: true`: its frequency grid is then the shortcut
+//!   under test (`experiments/grid.yaml`), and X is compared where the two
+//!   grids share a frequency.
 //!   Publishes `comparison.parquet`, `comparison_points.parquet`,
 //!   `comparison_fits.parquet` and `cost.parquet` (see
 //!   `src/experiment/compare.rs`).
@@ -175,6 +179,11 @@ pub struct RawPreset {
     /// Comparison settings only: the setting this one is measured against
     /// (default: `compare.reference`).
     pub against: Option<String>,
+    /// Comparison settings only (default false): this setting's frequency
+    /// grid is the shortcut under test, so its fits are compared with those of
+    /// the setting it is measured against over whatever frequencies each has
+    /// (else fits are compared only over the same frequencies).
+    pub own_grid: Option<bool>,
     /// Presets and settings only: the regimes that replace the experiment's.
     pub regimes: Option<BTreeMap<String, RawPreset>>,
 }

@@ -105,12 +105,20 @@ pub struct Compare {
     pub settings: Vec<(String, String)>,
     /// Settings measured against another than the reference: name → that one.
     pub against: std::collections::BTreeMap<String, String>,
+    /// Settings whose fits are compared over their own frequency grid
+    /// (`own_grid: true`), in name order.
+    pub own_grid: Vec<String>,
 }
 
 impl Compare {
     /// The setting `s` is measured against.
     pub fn against_of<'a>(&'a self, s: &str) -> &'a str {
         self.against.get(s).map_or(self.reference.as_str(), String::as_str)
+    }
+
+    /// Whether the fits of setting `s` are compared over its own grid.
+    pub fn own_grid(&self, s: &str) -> bool {
+        self.own_grid.iter().any(|x| x == s)
     }
 }
 
@@ -152,7 +160,7 @@ fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigE
         });
         match swept {
             Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
-            None => ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label.clone() }, &msg),
+            None => ctx.err(&["scene"], "scene", where_(&label), &msg),
         }
     })?;
     if raw.output.window.is_some() || raw.output.snapshot.is_some() {
@@ -173,11 +181,20 @@ fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigE
             (None, Some(f)) => {
                 let mut path = vec!["scene"];
                 path.extend(f.split('.'));
-                ctx.err(&path, &format!("scene.{f}"), if label.is_empty() { "(base)".into() } else { label }, &e.to_string())
+                ctx.err(&path, &format!("scene.{f}"), where_(&label), &e.to_string())
             }
-            (None, None) => ctx.err(&["scene"], "scene", if label.is_empty() { "(base)".into() } else { label }, &e.to_string()),
+            (None, None) => ctx.err(&["scene"], "scene", where_(&label), &e.to_string()),
         }
     })
+}
+
+/// The "value" slot of an error about the scene as a whole: which point it is.
+fn where_(label: &str) -> String {
+    if label.is_empty() {
+        "(the base scene)".into()
+    } else {
+        format!("(at the sweep point {label})")
+    }
 }
 
 fn drive_f(d: &Drive) -> Option<f64> {
@@ -234,6 +251,9 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
     };
     if let Some(a) = &p.against {
         return Err(ctx.err(&["fidelity", "presets", &name, "against"], &format!("fidelity.presets.{name}.against"), a, "only comparison settings are measured against another; remove it"));
+    }
+    if let Some(g) = p.own_grid {
+        return Err(ctx.err(&["fidelity", "presets", &name, "own_grid"], &format!("fidelity.presets.{name}.own_grid"), g, "only comparison settings compare fits across grids; remove it"));
     }
     overlay(raw, p);
     Ok(name)
@@ -315,7 +335,8 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
                 .collect::<Vec<_>>();
             let settings = c.settings.iter().map(|(n, s)| (n.clone(), s.description.clone().unwrap_or_default())).collect();
             let against = c.settings.iter().filter_map(|(n, s)| s.against.clone().map(|a| (n.clone(), a))).collect();
-            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings, against }))
+            let own_grid = c.settings.iter().filter(|(_, s)| s.own_grid == Some(true)).map(|(n, _)| n.clone()).collect();
+            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings, against, own_grid }))
         }
     };
     // each variant split into its regimes

@@ -34,6 +34,9 @@ pub(crate) fn expand(ctx: &Ctx, mut raw: RawExperiment, prefix: &str) -> Result<
         if let Some(a) = &r.against {
             return Err(ctx.err(&["regimes", &name, "against"], &format!("{key}.against"), a, "only comparison settings are measured against another; remove it"));
         }
+        if let Some(g) = r.own_grid {
+            return Err(ctx.err(&["regimes", &name, "own_grid"], &format!("{key}.own_grid"), g, "only comparison settings compare fits across grids; set it on the setting"));
+        }
         if r.sweep.is_empty() {
             return Err(ctx.err(
                 &["regimes", &name],
