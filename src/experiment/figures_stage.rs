@@ -15,8 +15,9 @@ use crate::figures::data::Constants;
 use crate::figures::{draw, FigureData, FigureError};
 
 /// Bump when the drawing code changes what a figure shows (2: labels of the
-/// speed-against-error figure placed clear of each other).
-pub const FIGURES_VERSION: u32 = 2;
+/// speed-against-error figure placed clear of each other; 3: leader lines to
+/// far labels there, and Fig. 6's tick labels without "-0.000").
+pub const FIGURES_VERSION: u32 = 3;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {

@@ -6,6 +6,9 @@
 //! free it takes the one of least overlap. Labels are placed in the order
 //! given, so the caller puts the important ones first.
 
+/// Rings of candidate positions around a point.
+const RINGS: i32 = 9;
+
 /// A rectangle in pixels: left, top, width, height.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rect {
@@ -62,10 +65,11 @@ pub fn place(anchors: &[(i32, i32)], sizes: &[(i32, i32)], bounds: Rect, mark: i
 }
 
 /// Positions around a point, nearest first: right, left, above, below, then
-/// the same further out.
+/// the same further out (a label two rings out or more gets a leader line:
+/// [`leader`]).
 fn candidates(w: i32, h: i32, gap: i32) -> Vec<(i32, i32)> {
     let mut v = Vec::new();
-    for ring in 0..4 {
+    for ring in 0..RINGS {
         let s = ring * (h + 2);
         v.extend_from_slice(&[
             (gap, -h - s),         // right, above
@@ -77,6 +81,24 @@ fn candidates(w: i32, h: i32, gap: i32) -> Vec<(i32, i32)> {
         ]);
     }
     v
+}
+
+/// The leader line from a point to its label, when the label sits away from
+/// its point (two rings out or more): (from, to) in pixels, to the nearest
+/// point of the label's box; None where the label is next to its point.
+pub fn leader(anchor: (i32, i32), offset: (i32, i32), size: (i32, i32), mark: i32) -> Option<((i32, i32), (i32, i32))> {
+    let r = Rect { x: anchor.0 + offset.0, y: anchor.1 + offset.1, w: size.0, h: size.1 };
+    let to = (anchor.0.clamp(r.x, r.x + r.w), anchor.1.clamp(r.y, r.y + r.h));
+    let (dx, dy) = (to.0 - anchor.0, to.1 - anchor.1);
+    let d2 = dx as i64 * dx as i64 + dy as i64 * dy as i64;
+    let near = (mark + 2 + size.1 + 2) as i64;
+    if d2 <= near * near {
+        return None;
+    }
+    // start at the mark's edge
+    let d = (d2 as f64).sqrt();
+    let from = (anchor.0 + (dx as f64 * mark as f64 / d).round() as i32, anchor.1 + (dy as f64 * mark as f64 / d).round() as i32);
+    Some((from, to))
 }
 
 #[cfg(test)]
@@ -104,5 +126,28 @@ mod tests {
         let bounds = Rect { x: 0, y: 0, w: 400, h: 300 };
         let off = place(&[(390, 150)], &[(100, 14)], bounds, 5);
         assert!(off[0].0 < 0, "{off:?}");
+    }
+
+    #[test]
+    fn a_far_label_gets_a_leader_and_a_near_one_none() {
+        assert_eq!(leader((100, 100), (7, -14), (80, 14), 5), None);
+        let (from, to) = leader((100, 100), (7, -60), (80, 14), 5).unwrap();
+        assert_eq!(to, (107, 100 - 60 + 14));
+        assert!((from.0 - 100).abs() <= 5 && (from.1 - 100).abs() <= 5, "{from:?}");
+    }
+
+    #[test]
+    fn a_crowded_row_of_points_finds_room_further_out() {
+        // twelve points along a line a few pixels apart, as at the foot of panel (b)
+        let anchors: Vec<(i32, i32)> = (0..12).map(|k| (200 + 6 * k, 300)).collect();
+        let sizes = vec![(90, 14); 12];
+        let bounds = Rect { x: 0, y: 0, w: 700, h: 420 };
+        let off = place(&anchors, &sizes, bounds, 5);
+        let rects: Vec<Rect> = anchors.iter().zip(&off).map(|(a, o)| Rect { x: a.0 + o.0, y: a.1 + o.1, w: 90, h: 14 }).collect();
+        for i in 0..rects.len() {
+            for j in 0..i {
+                assert_eq!(rects[i].overlap(&rects[j]), 0, "labels {i} and {j}");
+            }
+        }
     }
 }

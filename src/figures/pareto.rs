@@ -145,6 +145,10 @@ where
         let font = font.clone().color(&col);
         // a setting that ran only some curves: hollow, and named so
         let fill = if p.full { col.filled() } else { col.stroke_width(2) };
+        if let Some((from, to)) = labels::leader(anchors[k], offsets[k], sizes[k], style::MARK as i32) {
+            let rel = |q: (i32, i32)| (q.0 - anchors[k].0, q.1 - anchors[k].1);
+            chart.draw_series([EmptyElement::at(at) + PathElement::new(vec![rel(from), rel(to)], col.mix(0.5).stroke_width(1))])?;
+        }
         chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, fill) + Text::new(names[i].clone(), offsets[k], font)])?;
     }
     style::legend(&mut chart)?;

@@ -93,6 +93,25 @@ where
     Ok(())
 }
 
+/// A tick label with `decimals` decimals, never "-0.000": a tick that rounds
+/// to zero is written as zero.
+pub fn tick(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// Decimals that tell apart ticks about `step` apart (at most 6).
+pub fn decimals_for(step: f64) -> usize {
+    if !(step.is_finite() && step > 0.0) {
+        return 3;
+    }
+    (-(step.log10().floor())).clamp(0.0, 6.0) as usize
+}
+
 /// A padded range over values (ignoring non-finite ones).
 pub fn range(values: impl IntoIterator<Item = f64>, pad: f64) -> std::ops::Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -107,3 +126,17 @@ pub fn range(values: impl IntoIterator<Item = f64>, pad: f64) -> std::ops::Range
     (lo - pad * span)..(hi + pad * span)
 }
 
+#[cfg(test)]
+mod tick_tests {
+    use super::*;
+
+    #[test]
+    fn ticks_have_no_negative_zero_and_enough_decimals() {
+        assert_eq!(tick(-0.0001, 3), "0.000");
+        assert_eq!(tick(-0.02, 3), "-0.020");
+        assert_eq!(tick(250.0, 0), "250");
+        assert_eq!(decimals_for(200.0), 0);
+        assert_eq!(decimals_for(0.02), 2);
+        assert_eq!(decimals_for(0.005), 3);
+    }
+}

@@ -46,7 +46,7 @@ where
         .x_labels(0)
         .label_style((style::FAMILY, style::TICK))
         .axis_desc_style((style::FAMILY, style::TICK))
-        .y_label_formatter(&|v| format!("{v:.3}"))
+        .y_label_formatter(&|v| style::tick(*v, 3))
         .draw()?;
     let band: Vec<(f64, f64)> = idx
         .iter()
@@ -57,10 +57,14 @@ where
     c.draw_series(LineSeries::new(idx.iter().map(|&i| (s.t[i] - t0, s.z[i])), BLACK.stroke_width(style::LINE)))?;
     c.draw_series(LineSeries::new(idx.iter().map(|&i| (s.t[i] - t0, s.z[i] + s.lz)), BLACK.stroke_width(style::LINE)))?;
     let fr = style::range(idx.iter().map(|&i| s.f_part[i]), 0.06);
+    // about six force ticks, with no more decimals than tell them apart
+    let fdec = style::decimals_for((fr.end - fr.start) / 6.0);
     let mut c = ChartBuilder::on(&bottom).margin(8).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(tr, fr)?;
     c.configure_mesh()
         .x_desc("t − t₀ (s)")
         .y_desc("F_part (N)")
+        .y_labels(6)
+        .y_label_formatter(&|v| style::tick(*v, fdec))
         .label_style((style::FAMILY, style::TICK))
         .axis_desc_style((style::FAMILY, style::TICK))
         .draw()?;
