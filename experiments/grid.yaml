@@ -34,6 +34,7 @@ analysis:
   window: {fraction: 0.5, min_periods: 2}
   amplitude: first-harmonic
   numerator: effective
+  weights: spacing          # as in experiments/paper.yaml (on the uniform grid, the same fit as uniform)
 shortcuts: {rigid_below_g: 0.8}
 # as in experiments/paper.yaml, so that its run (which keeps the final
 # particles) is the published one
@@ -65,4 +66,4 @@ compare:
       description: the default's grid, 24 points, 1 or 0.5 Hz apart from 12 to 16 Hz (the published results/paper/ runs)
       own_grid: true
       sweep:
-        drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 18, 22, 30]
+        drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]

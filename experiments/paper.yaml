@@ -32,6 +32,11 @@ analysis:
   window: {fraction: 0.1, min_periods: 2}
   amplitude: first-harmonic
   numerator: effective
+  # each point weighted by the frequency interval it stands for: the same fit
+  # as the paper's on its uniform grid, and on the fast preset's grid (dense
+  # only near the resonance) within 0.036 m_p of the uniform grid's
+  # (experiments/grid.yaml; unweighted, 0.29 m_p)
+  weights: spacing
 figures: [fig1b, fig2, fig3, fig4, fig5, fig6, added-mass]
 publish:
   # Fig. 6 (a)–(g)
@@ -52,7 +57,8 @@ fidelity:
       description: >
         The default, chosen by the speed-against-error study
         (experiments/speed-vs-error.yaml, results/speed-vs-error/): 10 box
-        heights and 24 frequencies over 0.5-30 Hz; below 6 Hz the box stays
+        heights and 25 frequencies over 0.5-30 Hz (fitted with spacing
+        weights, so they fit as the paper's uniform grid would); below 6 Hz the box stays
         under 0.8 g, the bed rests on the floor, and those 12 points are the
         rigid added mass (shortcuts.rigid_below_g) with no DEM run. The box
         heights run at the fidelity their regime needs (regimes below): grains
@@ -70,7 +76,7 @@ fidelity:
         deposition: {dt: null, fill_fraction: 0.3}
         output: {sample_rate: 4000}
       sweep:
-        drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 18, 22, 30]
+        drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
       record: {fraction: 0.5, min_periods: 2}
       analysis:
         window: {fraction: 0.5, min_periods: 2}

@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use pdlab::analysis::fit::{fit_frf, FitOptions, FrfData};
+use pdlab::analysis::fit::{fit_frf, FitOptions, FrfData, Weights};
 use pdlab::analysis::model::{FrfModel, Numerator};
 use pdlab::analysis::steady::{steady_point, window, Amplitude, SteadyOptions, WindowSpec};
 use pdlab::analysis::AnalysisError;
@@ -86,7 +86,13 @@ fn very_light_damping_with_few_points_near_the_peak() {
 
 /// |X/U| of the primary mass with a tuned absorber (m2, k2, c2) attached.
 fn two_peaked(f: &[f64]) -> FrfData {
-    let (m1, c1, m2, k2, c2) = (2.37, 7.6, 0.4, 0.4 * (2.0 * PI * 15.0f64).powi(2), 1.5);
+    absorber(f, 0.4, 15.0, 1.5)
+}
+
+/// X of the primary mass with an absorber of mass m2 (kg) tuned to f2 (Hz)
+/// with damping c2 (N s/m): two peaks, or a shoulder when m2 is small.
+fn absorber(f: &[f64], m2: f64, f2: f64, c2: f64) -> FrfData {
+    let (m1, c1, k2) = (2.37, 7.6, m2 * (2.0 * PI * f2).powi(2));
     let x = f
         .iter()
         .map(|&f| {
@@ -105,6 +111,54 @@ fn two_peaked(f: &[f64]) -> FrfData {
         })
         .collect();
     FrfData { f: f.to_vec(), x }
+}
+
+/// The default's grid (experiments/paper.yaml, preset `fast`): 0.5-6 Hz in
+/// steps of 0.5, then dense only near the resonance.
+fn sparse_grid() -> Vec<f64> {
+    let mut f: Vec<f64> = (1..=12).map(|i| 0.5 * i as f64).collect();
+    f.extend([8.0, 10.0, 12.0, 13.0, 14.0, 14.5, 15.0, 15.5, 16.0, 17.0, 18.0, 22.0, 30.0]);
+    f
+}
+
+#[test]
+fn spacing_weights_are_the_intervals_and_change_nothing_on_a_uniform_grid() {
+    let w = Weights::Spacing.of(&[4.0, 1.0, 2.0]);
+    // intervals 1, 1.5, 2 (in f order 1, 2, 4), mean 1.5
+    let want = [2.0 / 1.5, 1.0 / 1.5, 1.5 / 1.5];
+    assert!(w.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-15), "{w:?}");
+    assert!(Weights::Spacing.of(&grid()).iter().all(|&x| (x - 1.0).abs() < 1e-12));
+    // on the uniform grid the weighted fit is the paper's fit (to rounding)
+    let m = model(Numerator::Effective);
+    let d = two_peaked(&grid());
+    let u = fit_frf(&d, &FitOptions::new(m)).unwrap();
+    let s = fit_frf(&d, &FitOptions { weights: Weights::Spacing, ..FitOptions::new(m) }).unwrap();
+    assert!(rel(s.m_eff, u.m_eff) < 1e-9 && rel(s.c_eff, u.c_eff) < 1e-9, "{s:?} vs {u:?}");
+    assert!(rel(s.m_eff_se, u.m_eff_se) < 1e-6 && rel(s.rms_residual, u.rms_residual) < 1e-6);
+    // exact data on the sparse grid: weights do not bias it
+    let e = fit_frf(&synthetic(&m, 2.5, 20.0, &sparse_grid()), &FitOptions { weights: Weights::Spacing, ..FitOptions::new(m) }).unwrap();
+    assert!(rel(e.m_eff, 2.5) < 1e-8 && rel(e.c_eff, 20.0) < 1e-8, "{e:?}");
+}
+
+/// On an FRF that Eq. 5 cannot follow exactly (a shoulder above the peak, as
+/// the chaotic beds near the optimum give), the fit depends on the grid: the
+/// spacing weights bring the sparse grid's fit close to the uniform grid's.
+#[test]
+fn spacing_weights_make_a_sparse_grid_fit_like_the_uniform_one() {
+    let m = model(Numerator::Effective);
+    for &(m2, f2, c2) in &[(0.06, 17.0, 1.0), (0.1, 16.5, 2.0), (0.08, 13.0, 1.5)] {
+        let full = fit_frf(&absorber(&grid(), m2, f2, c2), &FitOptions::new(m)).unwrap();
+        let d = absorber(&sparse_grid(), m2, f2, c2);
+        let u = fit_frf(&d, &FitOptions::new(m)).unwrap();
+        let s = fit_frf(&d, &FitOptions { weights: Weights::Spacing, ..FitOptions::new(m) }).unwrap();
+        let (du, ds) = ((u.m_eff - full.m_eff).abs(), (s.m_eff - full.m_eff).abs());
+        let (cu, cs) = (rel(u.c_eff, full.c_eff), rel(s.c_eff, full.c_eff));
+        eprintln!("absorber ({m2}, {f2}, {c2}): ΔM unweighted {du:.5} kg, weighted {ds:.5} kg; ΔC {cu:.5}, {cs:.5}");
+        // measured: the weighted ΔM is 0.50, 0.27 and 0.09 of the unweighted
+        // (≤ 0.006 kg), and ΔC stays within 2.3%
+        assert!(ds < 0.55 * du && ds < 0.01, "ΔM weighted {ds} vs unweighted {du}");
+        assert!(cs < 0.025, "ΔC weighted {cs}");
+    }
 }
 
 #[test]

@@ -3,11 +3,17 @@
 //! line search. This is the one module that uses argmin.
 //!
 //! - Parameters are solved for as θ = (ln M_eff/M_s, ln C_eff/C_s), which keeps
-//!   both positive; residuals are (X_model − X)/U, unweighted as in the paper.
+//!   both positive; residuals are (X_model − X)/U, unweighted as in the paper
+//!   (`Weights::Uniform`), or each weighted by the frequency interval its point
+//!   stands for (`Weights::Spacing`): on a grid dense only near the resonance,
+//!   the fit then approximates the unweighted fit on a uniform grid (the sum
+//!   of squares becomes a quadrature of ∫ r² df). On a uniform grid the two
+//!   are the same fit.
 //! - The start, unless given: M_eff from the peak frequency (parabola through
 //!   the largest point and its neighbours), C_eff from the peak height
 //!   (Eq. 5 at resonance), then the best of a coarse log grid around it.
-//! - Standard errors: s²(JᵀJ)⁻¹ in (M_eff, C_eff) at the optimum, s² = SSR/(n−2).
+//! - Standard errors: s²(JᵀWJ)⁻¹ in (M_eff, C_eff) at the optimum,
+//!   s² = Σ w r²/(n−2), the weights w of mean 1 (all 1 when uniform).
 //!
 //! Input: an [`FrfData`] curve (the `frf` table of one (C, Lz)); output: a
 //! [`FitResult`], one row of the `fits` table.
@@ -34,10 +40,58 @@ pub struct FrfData {
     pub x: Vec<f64>,
 }
 
+/// How the residuals of the fit are weighted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Weights {
+    /// Every point counts the same, as in the paper. Default.
+    #[default]
+    Uniform,
+    /// Each point by the frequency interval it stands for: half the distance
+    /// between its neighbours (the whole distance to its one neighbour at the
+    /// ends of the grid), normalised to mean 1. The same as `Uniform` on a
+    /// uniform grid.
+    Spacing,
+}
+
+impl Weights {
+    pub fn name(self) -> &'static str {
+        match self {
+            Weights::Uniform => "uniform",
+            Weights::Spacing => "spacing",
+        }
+    }
+
+    /// The weight of each point of `f` (Hz, any order, distinct, ≥ 2), mean 1.
+    pub fn of(self, f: &[f64]) -> Vec<f64> {
+        let n = f.len();
+        if self == Weights::Uniform || n < 2 {
+            return vec![1.0; n];
+        }
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| f[a].total_cmp(&f[b]));
+        let mut w = vec![0.0; n];
+        for k in 0..n {
+            let width = if k == 0 {
+                f[order[1]] - f[order[0]]
+            } else if k + 1 == n {
+                f[order[n - 1]] - f[order[n - 2]]
+            } else {
+                0.5 * (f[order[k + 1]] - f[order[k - 1]])
+            };
+            w[order[k]] = width;
+        }
+        let mean = w.iter().sum::<f64>() / n as f64;
+        w.iter().map(|x| x / mean).collect()
+    }
+}
+
 /// Options of the fit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FitOptions {
     pub model: FrfModel,
+    /// How the residuals are weighted. Default uniform (the paper).
+    pub weights: Weights,
     /// A start (M_eff kg, C_eff N s/m) instead of the automatic one.
     pub start: Option<(f64, f64)>,
     /// Iteration limit of the Gauss–Newton solver. Default 200.
@@ -46,7 +100,7 @@ pub struct FitOptions {
 
 impl FitOptions {
     pub fn new(model: FrfModel) -> Self {
-        FitOptions { model, start: None, max_iters: 200 }
+        FitOptions { model, weights: Weights::Uniform, start: None, max_iters: 200 }
     }
 }
 
@@ -59,7 +113,7 @@ pub struct FitResult {
     /// Effective damping, N s/m, and its asymptotic standard error.
     pub c_eff: f64,
     pub c_eff_se: f64,
-    /// √(SSR/n), m.
+    /// √(Σ w r²/n), m, with the weights of mean 1 (√(SSR/n) when uniform).
     pub rms_residual: f64,
     pub n_points: usize,
     pub iterations: u64,
@@ -112,6 +166,8 @@ pub fn check_data(d: &FrfData) -> Result<(), AnalysisError> {
 struct Problem<'a> {
     omega: Vec<f64>,
     x: &'a [f64],
+    /// √ of each point's weight.
+    sw: Vec<f64>,
     model: FrfModel,
     scale: (f64, f64),
 }
@@ -121,7 +177,7 @@ impl Problem<'_> {
         (self.scale.0 * th[0].exp(), self.scale.1 * th[1].exp())
     }
     fn ssr(&self, m: f64, c: f64) -> f64 {
-        self.omega.iter().zip(self.x).map(|(&w, &x)| (self.model.amplitude(w, m, c) - x).powi(2)).sum()
+        self.omega.iter().zip(self.x).zip(&self.sw).map(|((&w, &x), &s)| ((self.model.amplitude(w, m, c) - x) * s).powi(2)).sum()
     }
 }
 
@@ -130,7 +186,10 @@ impl Operator for Problem<'_> {
     type Output = DVector<f64>;
     fn apply(&self, th: &DVector<f64>) -> Result<DVector<f64>, ArgminError> {
         let (m, c) = self.params(th);
-        Ok(DVector::from_iterator(self.x.len(), self.omega.iter().zip(self.x).map(|(&w, &x)| (self.model.amplitude(w, m, c) - x) / self.model.u)))
+        Ok(DVector::from_iterator(
+            self.x.len(),
+            self.omega.iter().zip(self.x).zip(&self.sw).map(|((&w, &x), &s)| (self.model.amplitude(w, m, c) - x) * s / self.model.u),
+        ))
     }
 }
 
@@ -142,8 +201,8 @@ impl Jacobian for Problem<'_> {
         let mut j = DMatrix::zeros(self.x.len(), 2);
         for (i, &w) in self.omega.iter().enumerate() {
             let (_, dm, dc) = self.model.amplitude_and_gradient(w, m, c);
-            j[(i, 0)] = dm * m / self.model.u;
-            j[(i, 1)] = dc * c / self.model.u;
+            j[(i, 0)] = dm * m * self.sw[i] / self.model.u;
+            j[(i, 1)] = dc * c * self.sw[i] / self.model.u;
         }
         Ok(j)
     }
@@ -231,7 +290,7 @@ pub fn robust_start(d: &FrfData, model: &FrfModel) -> (f64, f64) {
     };
     // coarse grid: M × 2^(−1..1), C × 10^(−1..1)
     let omega: Vec<f64> = d.f.iter().map(|f| 2.0 * PI * f).collect();
-    let p = Problem { omega, x: &d.x, model: *model, scale: (1.0, 1.0) };
+    let p = Problem { sw: vec![1.0; omega.len()], omega, x: &d.x, model: *model, scale: (1.0, 1.0) };
     let mut best = (p.ssr(m0, c0), m0, c0);
     for i in -4..=4 {
         for j in -4..=4 {
@@ -263,7 +322,9 @@ pub fn fit_frf(d: &FrfData, opts: &FitOptions) -> Result<FitResult, AnalysisErro
         None => robust_start(d, &model),
     };
     let omega: Vec<f64> = d.f.iter().map(|f| 2.0 * PI * f).collect();
-    let problem = Problem { omega: omega.clone(), x: &d.x, model, scale: start };
+    let weights = opts.weights.of(&d.f);
+    let sw: Vec<f64> = weights.iter().map(|w| w.sqrt()).collect();
+    let problem = Problem { omega: omega.clone(), x: &d.x, sw, model, scale: start };
     let ls = CappedStep { inner: BacktrackingLineSearch::new(ArmijoCondition::new(1e-4).expect("valid Armijo constant")), max_step: 1.0 };
     let solver = GaussNewtonLS::new(ls).with_tolerance(1e-13).expect("valid tolerance");
     let res = Executor::new(problem, solver)
@@ -282,11 +343,11 @@ pub fn fit_frf(d: &FrfData, opts: &FitOptions) -> Result<FitResult, AnalysisErro
     let n = d.x.len();
     let mut jtj = Matrix2::zeros();
     let mut ssr = 0.0;
-    for (&w, &x) in omega.iter().zip(&d.x) {
+    for ((&w, &x), &wt) in omega.iter().zip(&d.x).zip(&weights) {
         let (xm, dm, dc) = model.amplitude_and_gradient(w, m, c);
         let g = Vector2::new(dm, dc);
-        jtj += g * g.transpose();
-        ssr += (xm - x).powi(2);
+        jtj += wt * (g * g.transpose());
+        ssr += wt * (xm - x).powi(2);
     }
     let s2 = if n > 2 { ssr / (n - 2) as f64 } else { f64::NAN };
     let (m_se, c_se) = match jtj.try_inverse() {

@@ -16,6 +16,6 @@ pub mod rigid;
 pub mod steady;
 
 pub use error::AnalysisError;
-pub use fit::{fit_frf, FitOptions, FitResult, FrfData};
+pub use fit::{fit_frf, FitOptions, FitResult, FrfData, Weights};
 pub use model::{FrfModel, Numerator};
 pub use steady::{steady_point, Amplitude, SteadyOptions, SteadyPoint, WindowSpec};

@@ -25,7 +25,11 @@
 //!   `analysis.steady_tol` 0.02, `analysis.min_samples_per_period` 20 — see
 //!   `src/analysis/steady.rs`; `analysis.numerator` `effective` | `primary`
 //!   (default `effective`, the paper's Eq. 5; both are fitted and published,
-//!   this one is drawn); `analysis.max_iters` 200.
+//!   this one is drawn); `analysis.max_iters` 200; `analysis.weights`
+//!   `uniform` (default: every point counts the same, as in the paper) |
+//!   `spacing` (each point by the frequency interval it stands for, so that a
+//!   grid dense only near the resonance fits as the paper's uniform grid
+//!   would; the same fit on a uniform grid; see `experiments/grid.yaml`).
 //! - `publish.timeseries` — a list of `{c, lz, f}` (N s/m, m, Hz) whose
 //!   recorded time series are published (the paper's Fig. 6);
 //!   `publish.snapshot` — one `{c, lz, f}` whose final particle state is
@@ -220,6 +224,7 @@ pub struct RawAnalysis {
     pub min_samples_per_period: Option<f64>,
     pub numerator: Option<crate::analysis::Numerator>,
     pub max_iters: Option<u64>,
+    pub weights: Option<crate::analysis::Weights>,
 }
 
 /// A sweep point chosen by its (C, Lz, f).

@@ -71,7 +71,7 @@ pub fn steady_input(plan: &Plan, i: usize) -> SteadyInput {
 }
 
 pub fn fit_input(plan: &Plan, curve: usize, numerator: Numerator) -> Option<FitInput> {
-    plan.curves[curve].model.map(|m| FitInput::new(m, numerator, plan.max_iters))
+    plan.curves[curve].model.map(|m| FitInput::new(m, numerator, plan.max_iters, plan.weights))
 }
 
 /// The keys knowable from the store's metadata (files are not verified).

@@ -81,6 +81,8 @@ pub struct Plan {
     /// The numerator the figures draw (both are fitted).
     pub numerator: Numerator,
     pub max_iters: u64,
+    /// How the fit weights its points.
+    pub weights: crate::analysis::Weights,
     /// Points whose time series are published.
     pub timeseries: Vec<usize>,
     /// The point whose snapshot is published.
@@ -397,6 +399,7 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         steady,
         numerator: a.numerator.unwrap_or(Numerator::Effective),
         max_iters: a.max_iters.unwrap_or(200),
+        weights: a.weights.unwrap_or_default(),
         timeseries,
         snapshot,
         figures,

@@ -250,7 +250,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     let resolved = serde_json::json!({
         "axes": plan.axes,
         "record": plan.record,
-        "analysis": {"steady": plan.steady, "numerator": plan.numerator, "max_iters": plan.max_iters},
+        "analysis": {"steady": plan.steady, "numerator": plan.numerator, "max_iters": plan.max_iters, "weights": plan.weights},
         "figures": plan.figures,
         "base_point": {"params": plan.points.first().map(|p| &p.scene.params), "run": plan.points.first().map(|p| p.scene.run), "deposition": plan.points.first().map(|p| p.scene.deposition)},
         // with `regimes`: the first point of each regime, as base_point is for the plan

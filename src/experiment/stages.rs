@@ -17,7 +17,7 @@ use std::sync::atomic::AtomicBool;
 use serde::Serialize;
 
 use super::canon::{self, Hash};
-use crate::analysis::fit::{fit_frf, FitOptions, FitResult, FrfData};
+use crate::analysis::fit::{fit_frf, FitOptions, FitResult, FrfData, Weights};
 use crate::analysis::steady::steady_point_in;
 use crate::analysis::{FrfModel, Numerator, SteadyOptions, SteadyPoint};
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
@@ -264,17 +264,24 @@ pub fn read_steady(files: &[Vec<u8>]) -> Result<SteadyPoint, polars::error::Pola
 pub struct FitInput {
     pub model: FrfModel,
     pub max_iters: u64,
+    /// Left out of the key when uniform, so unweighted fits keep their keys.
+    #[serde(skip_serializing_if = "is_uniform")]
+    pub weights: Weights,
+}
+
+fn is_uniform(w: &Weights) -> bool {
+    *w == Weights::Uniform
 }
 
 impl FitInput {
-    pub fn new(model: FrfModel, numerator: Numerator, max_iters: u64) -> Self {
-        FitInput { model: FrfModel { numerator, ..model }, max_iters }
+    pub fn new(model: FrfModel, numerator: Numerator, max_iters: u64, weights: Weights) -> Self {
+        FitInput { model: FrfModel { numerator, ..model }, max_iters, weights }
     }
 }
 
 pub fn run_fit(input: &FitInput, points: &[SteadyPoint], label: &str) -> Result<(Output, FitResult), StageError> {
     let d = FrfData { f: points.iter().map(|p| p.f).collect(), x: points.iter().map(|p| p.x).collect() };
-    let opts = FitOptions { max_iters: input.max_iters, ..FitOptions::new(input.model) };
+    let opts = FitOptions { max_iters: input.max_iters, weights: input.weights, ..FitOptions::new(input.model) };
     let r = fit_frf(&d, &opts).map_err(|e| StageError::Analysis { stage: "fit", label: label.into(), error: e })?;
     let t = table("fit", label);
     let bytes = io::parquet_bytes(&mut io::analysis::fit_frame(std::slice::from_ref(&r)).map_err(&t)?).map_err(&t)?;
