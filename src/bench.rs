@@ -141,7 +141,8 @@ pub struct ScaleRow {
     pub pair_tests: u64,
 }
 
-/// The bed tiled over a k × k wider box: the same local structure at k² times N.
+/// The bed tiled over a k × k wider box: k² times N in the same packing
+/// (which relaxes where the side walls were, README "Growth with N").
 fn tiled(bed: &Bed, geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> {
     let mut pos = Vec::with_capacity(bed.positions.len() * k * k);
     for a in 0..k {

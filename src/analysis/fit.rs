@@ -55,13 +55,6 @@ pub enum Weights {
 }
 
 impl Weights {
-    pub fn name(self) -> &'static str {
-        match self {
-            Weights::Uniform => "uniform",
-            Weights::Spacing => "spacing",
-        }
-    }
-
     /// The weight of each point of `f` (Hz, any order, distinct, ≥ 2), mean 1.
     pub fn of(self, f: &[f64]) -> Vec<f64> {
         let n = f.len();

@@ -47,7 +47,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
     }
     println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
     println!();
-    println!("growth with N: the bed at rest tiled over k x k times the cross-section (the same local structure)");
+    println!("growth with N: the bed tiled over k x k times the cross-section (it relaxes where the side walls were)");
     println!(
         "{:>6} {:>10} {:>14} {:>12} {:>12} {:>12} {:>14} {:>12}",
         "N", "us/step", "ns/sphere-step", "contacts", "ns/contact", "build us", "build ns/sph", "pair tests"

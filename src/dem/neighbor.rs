@@ -49,9 +49,9 @@ pub struct NeighborLists {
     pub half_skin: f64,
     /// Number of builds so far.
     pub builds: u64,
-    /// Sphere pairs whose distance the last build computed: about 27 × the
-    /// spheres per cell × N, so linear in N at a given density (all pairs
-    /// would be N(N−1)/2).
+    /// Sphere pairs whose distance the last build computed: about half of
+    /// 27 × the spheres per cell × N (each pair once), so linear in N at a
+    /// given density (all pairs would be N(N−1)/2).
     pub pair_tests: u64,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
