@@ -6,7 +6,7 @@
 # grains overlap by 15–35% of R, so the overlap guard is raised to 40%. Its
 # numbers are a preview: the speed-against-error study
 # (results/speed-vs-error/, setting soft1000-0.6s) measures 0.6 s runs off
-# by up to ~0.27 m_p in M_eff, because the transient has not died out;
+# by up to 0.31 m_p in M_eff, because the transient has not died out;
 # `make figures` uses 2 s runs.
 name: quick
 description: >
@@ -28,6 +28,7 @@ sweep:
 record: {fraction: 0.3, min_periods: 2}
 analysis:
   window: {fraction: 0.3, min_periods: 2}
+  weights: spacing          # as in experiments/paper.yaml
 figures: [fig1b, fig2, fig3, fig4, fig5, fig6, added-mass]
 publish:
   timeseries:

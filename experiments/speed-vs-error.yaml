@@ -323,6 +323,15 @@ compare:
         checks: {max_overlap: 0.4}
       sweep:
         box.lz: [0.057]
+    soft1000-dt2-3s-dense:
+      description: soft1000-dt2 with 3 s runs (last 1.5 s analysed) in the dense bed, against paper-long-dense
+      against: paper-long-dense
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 3.0}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.057]
     soft1000-dt2-4s:
       description: soft1000-dt2 with 4 s runs (last 2 s analysed), the default fast since it was chosen over 2 s runs; Lz = 0.057 m shares soft1000-dt2-4s-dense's runs
       scene:
@@ -339,9 +348,12 @@ compare:
       sweep:
         box.lz: [0.1225, 0.372]
     # --- C = 26.3 N s/m at its optimal height (0.087 m), which the default
-    # runs in its dense regime: the reference and each regime's setting there
+    # runs in its regime chaotic-c26 (E/10): the reference and the candidate
+    # settings there
     paper-c26:
-      description: the reference at C = 26.3 N s/m, Lz = 0.087 m (its optimum, in the default's dense regime)
+      description: the reference at C = 26.3 N s/m, Lz = 0.087 m (its optimum; the default's regime chaotic-c26)
+      # the reference of the settings at C = 26.3 (`paper` has no such curve)
+      against: paper-c26
       sweep: {sdof.c: [26.3], box.lz: [0.087]}
     paper-c26-seed2:
       description: paper-c26 from the bed of deposition seed 2 (seed-to-seed scatter at C = 26.3)
@@ -364,7 +376,7 @@ compare:
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
     soft1000-dt2-4s-c26:
-      description: the default's dense regime (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m
+      description: the dense regime's setting (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m, where the default does not use it
       against: paper-c26
       scene:
         material: {softening: 1000}
@@ -380,7 +392,7 @@ compare:
         checks: {max_overlap: 0.45}
       sweep: {sdof.c: [26.3], box.lz: [0.087]}
     soft100-c26:
-      description: the default's chaotic-regime setting (E/100, 2 s) at C = 26.3, Lz = 0.087 m
+      description: the chaotic regime's setting at C = 7.6 (E/100, 2 s) at C = 26.3, Lz = 0.087 m, where the default does not use it
       against: paper-c26
       scene:
         material: {softening: 100}

@@ -150,6 +150,21 @@ fn one_and_two_threads_publish_identical_bytes() {
     }
 }
 
+#[test]
+fn published_time_series_say_which_run_they_are() {
+    let d = seeded("tags");
+    let df = pdlab::io::read_parquet(&d.join("results/tiny/timeseries.parquet")).unwrap();
+    let one = |c: &str| {
+        let v = pdlab::io::f64_column(&df, c).unwrap();
+        assert!(!v.is_empty() && v.iter().all(|x| *x == v[0]), "{c}: {v:?}");
+        v[0]
+    };
+    // tests/fixtures/tiny.yaml: the point c = 7.6, lz = 0.03, f = 14 at E = 2.03e9 Pa, δt = 5e-7 s, 0.5 s, seed 3
+    assert_eq!([one("c"), one("lz"), one("f"), one("young"), one("dt"), one("duration")], [7.6, 0.03, 14.0, 2.03e9, 5.0e-7, 0.5]);
+    let seed = df.column("seed").unwrap().u64().unwrap().into_no_null_iter().collect::<Vec<_>>();
+    assert!(seed.iter().all(|&s| s == 3), "{seed:?}");
+}
+
 fn dem_series_files(root: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root.join("results/cache/dem"))
         .unwrap()

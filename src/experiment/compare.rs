@@ -63,7 +63,9 @@ impl CurveError {
 }
 
 fn role(cmp: &Compare, s: &str) -> &'static str {
-    if s == cmp.reference {
+    // a setting measured against itself is a reference for others (e.g. the
+    // paper's model at another dashpot, which the main reference lacks)
+    if s == cmp.reference || cmp.against_of(s) == s {
         "reference"
     } else if cmp.scatter.iter().any(|x| x == s) {
         "scatter"
@@ -300,5 +302,18 @@ mod tests {
     fn median_ignores_nan() {
         assert_eq!(median(vec![3.0, f64::NAN, 1.0, 2.0]), 2.0);
         assert!(median(vec![]).is_nan());
+    }
+
+    #[test]
+    fn a_setting_measured_against_itself_is_a_reference() {
+        let cmp = Compare {
+            reference: "paper".into(),
+            scatter: vec!["seed2".into()],
+            settings: ["paper", "paper-c26", "seed2", "soft"].iter().map(|s| (s.to_string(), String::new())).collect(),
+            against: [("paper-c26".to_string(), "paper-c26".to_string()), ("soft".to_string(), "paper-c26".to_string())].into_iter().collect(),
+            own_grid: vec![],
+        };
+        let roles: Vec<&str> = ["paper", "paper-c26", "seed2", "soft"].iter().map(|s| role(&cmp, s)).collect();
+        assert_eq!(roles, ["reference", "reference", "scatter", "shortcut"]);
     }
 }

@@ -4,7 +4,8 @@
 //! - `fits.parquet`: one row per curve and numerator (plus `curve` and
 //!   `regime`);
 //! - `timeseries.parquet`: the recorded tails of `publish.timeseries`
-//!   (the time-series columns plus `c`, `lz`, `f`);
+//!   (the time-series columns plus `c`, `lz`, `f` and the run's `young`,
+//!   `dt`, `duration` and deposition `seed`);
 //! - `snapshot.parquet`: the final particles of `publish.snapshot`;
 //! - `optimum.parquet`: per dashpot and numerator, the Lz of largest C_eff
 //!   and the Lz where M_eff crosses M, with uncertainties;
@@ -91,6 +92,21 @@ fn tagged(df: DataFrame, c: f64, lz: f64, f: f64) -> PolarsResult<DataFrame> {
     for (name, v) in [("c", c), ("lz", lz), ("f", f)] {
         df.with_column(Column::new(name.into(), vec![v; n]))?;
     }
+    Ok(df)
+}
+
+/// A recorded tail tagged with its point and with what sets its fidelity,
+/// so that a dataset that mixes settings says which run each row is:
+/// `young` (Pa, after any softening), `dt` (s), `duration` (s, the run's
+/// length) and `seed` (the deposition's).
+fn tagged_run(df: DataFrame, p: &super::plan::Point) -> PolarsResult<DataFrame> {
+    let s = &p.scene;
+    let mut df = tagged(df, s.params.sdof.c, s.params.geom.lz, p.f)?;
+    let n = df.height();
+    for (name, v) in [("young", s.params.material.young), ("dt", s.params.dt), ("duration", s.run.duration)] {
+        df.with_column(Column::new(name.into(), vec![v; n]))?;
+    }
+    df.with_column(Column::new("seed".into(), vec![s.deposition.seed; n]))?;
     Ok(df)
 }
 
@@ -211,7 +227,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         let mut all: Option<DataFrame> = None;
         for &i in &plan.timeseries {
             let p = &plan.points[i];
-            let df = tagged(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p.scene.params.sdof.c, p.scene.params.geom.lz, p.f)?;
+            let df = tagged_run(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p)?;
             all = Some(match all {
                 None => df,
                 Some(mut a) => {
