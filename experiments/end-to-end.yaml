@@ -7,7 +7,11 @@
 # 12-18 Hz; this measures the fits that are published.
 #
 # Checked curves: C = 7.6 at Lz = 0.1225 m (near the optimum, the thinnest
-# margin) and 0.372 m (the gas); C = 26.3 at its optimum, 0.087 m. The dense
+# margin) and 0.372 m (the gas); C = 26.3 at its optimum, 0.087 m. At
+# 0.1225 m both the reference and the default run from a second bed as well
+# (`paper-seed2`, `fast-seed2`), and the previous default's chaotic regime
+# (E/100 grains, `e100`, `e100-seed2`) is kept: it read M_eff 0.131 m_p low
+# here, which is why the default now runs E/10 grains in that regime. The dense
 # bed (0.057 m) is left out: there the 2 s reference misses the paper's
 # 13.12 s runs by 8.8% in C_eff, and 13.12 s runs at the paper's model cost
 # 10-55 core-minutes each (speed-vs-error's paper-long-dense).
@@ -58,6 +62,15 @@ compare:
   settings:
     paper:
       description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed, on the default's grid
+    # the reference from another bed, at the thinnest margin (C = 7.6,
+    # Lz = 0.1225 m): its seed-to-seed scatter on this grid
+    paper-seed2:
+      description: paper from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m (the reference's seed-to-seed scatter on the default's grid)
+      scene:
+        deposition: {seed: 2}
+      regimes:
+        optimum:
+          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
     fast:
       description: the published default (the fast preset of experiments/paper.yaml, results/paper/)
       scene:
@@ -68,8 +81,8 @@ compare:
       regimes:
         chaotic:
           scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.1225]}
         chaotic-c26:
           scene:
@@ -78,42 +91,33 @@ compare:
           sweep: {sdof.c: [26.3], box.lz: [0.087]}
         gas:
           sweep: {sdof.c: [7.6], box.lz: [0.372]}
-    # the scatter at the thinnest margin (C = 7.6, Lz = 0.1225 m): the
-    # reference from another bed, and the default from another bed
-    paper-seed2:
-      description: paper from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m (the reference's seed-to-seed scatter on the default's grid)
-      scene:
-        deposition: {seed: 2}
-      regimes:
-        optimum:
-          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
     fast-seed2:
-      description: the default from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m
-      scene:
-        material: {softening: 100}
-        time: {dt: 5.521e-7, duration: 2.0}
-        checks: {max_overlap: 0.45}
-        deposition: {seed: 2, fill_fraction: 0.3}
-      regimes:
-        chaotic:
-          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
-    # a candidate for the chaotic regime at C = 7.6: E/10 grains, as the
-    # default's chaotic-c26 regime, from both beds
-    e10:
-      description: the default with E/10 grains at 2.198e-7 s at C = 7.6, Lz = 0.1225 m (a candidate for its chaotic regime)
+      description: the default from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m (its E/10 chaotic regime)
       scene:
         material: {softening: 10}
         time: {dt: 2.198e-7, duration: 2.0}
+        checks: {max_overlap: 0.45}
+        # this bed of E/10 grains is still creeping (2.3e-3 m/s) after 3 s
+        deposition: {seed: 2, fill_fraction: 0.3, max_time: 6.0}
+      regimes:
+        chaotic:
+          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
+    # the previous default's chaotic regime: E/100 grains at 5.521e-7 s
+    e100:
+      description: the previous default at C = 7.6, Lz = 0.1225 m (E/100 grains at 5.521e-7 s in its chaotic regime)
+      scene:
+        material: {softening: 100}
+        time: {dt: 5.521e-7, duration: 2.0}
         checks: {max_overlap: 0.45}
         deposition: {fill_fraction: 0.3}
       regimes:
         chaotic:
           sweep: {sdof.c: [7.6], box.lz: [0.1225]}
-    e10-seed2:
-      description: e10 from the bed of deposition seed 2
+    e100-seed2:
+      description: e100 from the bed of deposition seed 2
       scene:
-        material: {softening: 10}
-        time: {dt: 2.198e-7, duration: 2.0}
+        material: {softening: 100}
+        time: {dt: 5.521e-7, duration: 2.0}
         checks: {max_overlap: 0.45}
         deposition: {seed: 2, fill_fraction: 0.3}
       regimes:

@@ -1,16 +1,23 @@
-# The frequency-grid shortcut (issue 6): the default's 24 frequencies, dense
+# The frequency-grid shortcut (issue 6): the default's 25 frequencies, dense
 # only near the resonance (`fast` in experiments/paper.yaml), against the
 # paper's grid of 60 (0.5-30 Hz in steps of 0.5 Hz), both at the default's
 # fidelity, at the four checked curves of the speed-against-error study
 # (C = 7.6: Lz = 0.057, 0.1225, 0.372 m; C = 26.3: 0.087 m), each in its
-# regime. The scenes are exactly those of the `fast` preset, so the setting
-# `fast` is the published default's runs (cache hits) and `paper-grid` adds
-# the 36 frequencies per curve the default leaves out. Both grids take the
+# regime. The scenes were exactly those of the `fast` preset, so the setting
+# `fast` was the published default's runs (cache hits) and `paper-grid` adds
+# the 35 frequencies per curve the default leaves out. Both grids take the
 # rigid added mass below 0.8 g (shortcuts.rigid_below_g, checked on its own
 # in tests/shortcuts.rs), so what is measured is the grid alone.
+#
+# The fidelity here is the previous default's (4 s runs in the dense bed,
+# E/100 grains near the optimum at C = 7.6), at which this study was run; the
+# default has since moved to 3 s and E/10 there (experiments/paper.yaml,
+# experiments/end-to-end.yaml). The grid's error depends on the shape of the
+# FRF, which those changes move by a few per cent in X, so it is kept as
+# measured rather than rerun (145 more runs).
 name: grid
 description: >
-  The default's frequency grid (24 points over 0.5-30 Hz, dense near the
+  The default's frequency grid (25 points over 0.5-30 Hz, dense near the
   resonance) against the paper's 60-point grid, at the default fidelity, on
   the four checked curves.
 scene:
@@ -63,7 +70,7 @@ compare:
     paper-grid:
       description: the paper's grid, 0.5-30 Hz in steps of 0.5 Hz (60 points), at the default fidelity
     fast:
-      description: the default's grid, 24 points, 1 or 0.5 Hz apart from 12 to 16 Hz (the published results/paper/ runs)
+      description: the default's grid, 25 points, 1 or 0.5 Hz apart from 12 to 16 Hz, then 17 and 18 Hz (the previous default's runs)
       own_grid: true
       sweep:
         drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]

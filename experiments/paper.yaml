@@ -65,8 +65,9 @@ fidelity:
         1000 times softer (material.softening: 1000: E/1000, damping x
         1000^(-3/5), the same binary restitution) at twice the time step that
         softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
-        except dense beds (4 s runs) and the chaotic beds near the optimal
-        height (grains 100 times softer).
+        except dense beds (3 s runs, the last 1.5 s analysed) and the chaotic
+        beds near the optimal height (grains 10 times softer, at the step
+        that softening allows, 2.198e-7 s).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -88,29 +89,33 @@ fidelity:
         dense:
           description: >
             Beds that fill the box to near its lid (the M_eff overshoot): near
-            resonance they relax over more than 2 s, so 4 s runs, last 2 s
+            resonance they relax over more than 2 s, so 3 s runs, last 1.5 s
             analysed. Against the paper's 13.12 s runs at Lz = 0.057 m, 2 s
-            runs miss C_eff by 6.8%, 4 s runs come within 0.009 m_p and 0.5%
-            (settings soft1000-dt2-vs-long-dense, soft1000-dt2-4s-dense).
-          scene: {time: {duration: 4.0}}
+            runs miss C_eff by 6.8%, 3 s runs come within 0.020 m_p and
+            0.04%, 4 s runs within 0.009 m_p and 0.5% at a third more cost
+            (settings soft1000-dt2-vs-long-dense, soft1000-dt2-3s-dense,
+            soft1000-dt2-4s-dense).
+          scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072, 0.087]}
         dense-c26:
           description: the dense regime at C = 26.3 N s/m, whose overshoot ends below 0.087 m
-          scene: {time: {duration: 4.0}}
+          scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057, 0.072]}
         chaotic:
           description: >
-            Near the optimal height the bed is chaotic and E/1000 grains bias
-            M_eff by 0.09-0.19 m_p (at C = 7.6, Lz = 0.1225 m: soft1000-dt2,
-            soft1000-dt2-4s; at C = 26.3, Lz = 0.087 m: soft1000-dt2-c26,
-            soft1000-dt2-4s-c26); at C = 7.6 E/100 at its scaled step
-            (5.521e-7 s) is within 0.048 m_p and 2.6% (soft100,
-            soft100-vs-long). 2 s runs suffice here: the paper's 2 s and
-            13.12 s runs agree within 0.001 m_p (C = 7.6, 0.1225 m) and
-            0.015 m_p (C = 26.3, 0.087 m).
+            Near the optimal height the bed is chaotic and softened grains
+            bias M_eff: E/1000 by 0.09-0.19 m_p (at C = 7.6, Lz = 0.1225 m:
+            soft1000-dt2, soft1000-dt2-4s; at C = 26.3, Lz = 0.087 m:
+            soft1000-dt2-c26, soft1000-dt2-4s-c26), E/100 by about 0.07 m_p
+            on the published grid (experiments/end-to-end.yaml: two beds,
+            0.049 and 0.131 m_p low). E/10 at its scaled step (2.198e-7 s)
+            reads 0.023 and 0.045 m_p low from the same two beds, inside the
+            paper's own bed-to-bed scatter (0.036 m_p). 2 s runs suffice here:
+            the paper's 2 s and 13.12 s runs agree within 0.001 m_p (C = 7.6,
+            0.1225 m) and 0.015 m_p (C = 26.3, 0.087 m).
           scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.1095, 0.1225, 0.147]}
         chaotic-c26:
           description: >

@@ -336,6 +336,19 @@ fn status_says_why_entries_must_run() {
 }
 
 #[test]
+fn every_shipped_experiment_resolves() {
+    // the experiment files (scene-*.yaml are `pdlab sim` scenes)
+    let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
+    let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
+    names.sort();
+    assert_eq!(names, ["end-to-end.yaml", "grid.yaml", "paper.yaml", "quick.yaml", "speed-vs-error.yaml"]);
+    for n in &names {
+        let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
+        assert!(!p.points.is_empty(), "{n}");
+    }
+}
+
+#[test]
 fn the_paper_experiment_declares_the_whole_study() {
     let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/paper.yaml"));
     // the default fidelity: a subset of the study, published as results/paper/
@@ -347,13 +360,13 @@ fn the_paper_experiment_declares_the_whole_study() {
     let rigid: Vec<f64> = d.curves[0].points.iter().filter(|&&i| d.points[i].rigid.is_some()).map(|&i| d.points[i].f).collect();
     assert_eq!(rigid.len(), 12);
     assert!(rigid.iter().all(|&f| f <= 6.0));
-    // regimes by (C, Lz): dense beds run 4 s, the chaotic middle E/100 (E/10 at C = 26.3), gases 2 s at E/1000
+    // regimes by (C, Lz): dense beds run 3 s at E/1000, the chaotic middle 2 s at E/10, gases 2 s at E/1000
     let at = |c: f64, lz: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
     for (c, lz, regime, young, duration) in [
-        (7.6, 0.057, "dense", 2.03e8, 4.0),
-        (7.6, 0.087, "dense", 2.03e8, 4.0),
+        (7.6, 0.057, "dense", 2.03e8, 3.0),
+        (7.6, 0.087, "dense", 2.03e8, 3.0),
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
-        (7.6, 0.1225, "chaotic", 2.03e9, 2.0),
+        (7.6, 0.1225, "chaotic", 2.03e10, 2.0),
         (26.3, 0.372, "gas", 2.03e8, 2.0),
     ] {
         let p = at(c, lz);
