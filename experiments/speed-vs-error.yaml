@@ -196,13 +196,22 @@ compare:
       sweep:
         box.lz: [0.1225, 0.372]
     soft10:
-      description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs; the gas (Lz = 0.372 m) only, for cost
+      description: E/10, damping x 10^(-3/5), dt x 10^(2/5); 2 s runs; near the optimum (the default's chaotic regime) and in the gas
       scene:
         material: {softening: 10}
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
       sweep:
-        box.lz: [0.372]
+        box.lz: [0.1225, 0.372]
+    soft10-vs-long:
+      description: soft10 against the paper's 13.12 s runs
+      against: paper-long
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        checks: {max_overlap: 0.4}
+      sweep:
+        box.lz: [0.1225, 0.372]
     soft100:
       description: E/100, dt x 100^(2/5); 2 s runs
       scene:

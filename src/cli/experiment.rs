@@ -136,9 +136,9 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         println!("rigid    {:>7} points skip the DEM: the box stays below shortcuts.rigid_below_g × g, so the bed rests on the floor", s.rigid);
     }
     let calib = if s.calibrated_on > 0 {
-        format!("median {:.2} µs/step over {} cached runs", s.s_per_step * 1e6, s.calibrated_on)
+        format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs", s.s_per_step * 1e6, s.scale, s.calibrated_on)
     } else {
-        format!("{:.1} µs/step assumed: no cached runs to calibrate on", s.s_per_step * 1e6)
+        format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)
     };
     let cs = s.core_seconds();
     println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));

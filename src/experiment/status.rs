@@ -30,9 +30,13 @@ pub struct Status {
     pub stages: Vec<StageStatus>,
     /// Steps of the DEM runs to do.
     pub steps: u64,
-    /// Seconds per step used for the estimate, and how many cached runs calibrated it.
+    /// Mean seconds per step of the estimate (its core-seconds / `steps`).
     pub s_per_step: f64,
+    /// The cached runs whose measured cost scaled the prior (0: the prior alone).
     pub calibrated_on: usize,
+    /// The machine's factor on [`prior_s_per_step`]: the median over the
+    /// cached runs of measured ÷ prior seconds per step (1 uncalibrated).
+    pub scale: f64,
     /// Points that skip the DEM (rigid bed, `shortcuts.rigid_below_g`).
     pub rigid: usize,
 }
@@ -42,6 +46,40 @@ impl Status {
     pub fn core_seconds(&self) -> f64 {
         self.steps as f64 * self.s_per_step
     }
+}
+
+/// The prior cost of one DEM step of `p`, s, before any run is measured,
+/// per 250 spheres. A step costs a fixed part plus a part per active contact.
+/// - A bed that never leaves the floor (the rigid box's peak acceleration
+///   under g, or a fixed box) keeps every resting contact active: 37 µs, the
+///   benchmark's bed at rest (`make bench`), whatever the grains' stiffness.
+/// - A bed that flies: (3 + 0.5 r) µs, with r the scene's Hertz contact time
+///   over that of the paper's grains (sphere–sphere at 1 m/s), since the
+///   contacts active at once grow with their duration. Fitted to this
+///   machine's coupled runs of the paper's scene: 3.5 µs at the paper's
+///   grains (r = 1), 4.4 at E/10 (r = 2.5), 6.2 at E/100 (6.3), 10 at E/1000
+///   (15.8) in a gas; a dense bed at E/1000 costs twice that.
+///
+/// The cached runs then scale it to the machine and the scenes at hand.
+pub fn prior_s_per_step(p: &crate::dem::Params) -> f64 {
+    use crate::analysis::rigid::RigidSystem;
+    use crate::dem::checks::hertz_contact_time;
+    use crate::dem::Drive;
+    let per = (p.n as f64 / 250.0).max(0.05);
+    let w = p.drive.omega();
+    let rests = match p.drive {
+        Drive::Coupled { f, u } => RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u }.peak_acceleration(f) < p.gravity,
+        Drive::Shaker { a, .. } => a * w * w < p.gravity,
+        Drive::Fixed => true,
+    };
+    if rests {
+        return 37e-6 * per;
+    }
+    let tc = |q: &crate::dem::Params| hertz_contact_time(0.5 * q.particle_mass(), q.kn_pair(), 1.0);
+    let paper = crate::dem::Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
+    let r = tc(p) / tc(&paper);
+    let r = if r.is_finite() && r > 0.0 { r } else { 1.0 };
+    1e-6 * (3.0 + 0.5 * r) * per
 }
 
 /// The keys of the last published manifest: label → [deposit, dem, steady],
@@ -118,6 +156,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let mut seen_dep: BTreeMap<&Hash, ()> = BTreeMap::new();
     let mut seen_dem: std::collections::BTreeSet<Hash> = std::collections::BTreeSet::new();
     let mut steps = 0u64;
+    // the missing runs' steps weighted by their prior cost, s
+    let mut prior = 0.0;
     let mut rigid = 0;
     for (i, p) in plan.points.iter().enumerate() {
         if p.rigid.is_some() {
@@ -149,6 +189,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         if first {
             if r.is_some() {
                 steps += dem_input.steps();
+                prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
             }
             tally(&mut dem, r);
         }
@@ -170,23 +211,45 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         };
         tally(&mut fit, r);
     }
-    // calibrate seconds per step on the cached runs of this plan
-    let mut rates: Vec<f64> = keys
+    // scale the prior by the cached runs of this plan: measured ÷ prior
+    let mut ratios: Vec<f64> = keys
         .dem
         .iter()
-        .flatten()
-        .filter_map(|k| store.meta("dem", k))
-        .filter(|m| m.work > 0.0 && m.wall_s > 0.0)
-        .map(|m| m.wall_s / m.work)
+        .zip(&plan.points)
+        .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
+        .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0)
+        .map(|(m, p)| m.wall_s / m.work / prior_s_per_step(&p.scene.params))
         .collect();
-    rates.sort_by(f64::total_cmp);
-    let calibrated_on = rates.len();
-    let s_per_step = if rates.is_empty() {
-        // uncalibrated: the benchmark's figures (3.6 µs in flight, 36 µs at rest, for 250 spheres)
-        let n = plan.points.first().map_or(250, |p| p.scene.params.n) as f64;
-        1e-5 * (n / 250.0).max(0.05)
-    } else {
-        rates[rates.len() / 2]
-    };
-    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, rigid }
+    ratios.sort_by(f64::total_cmp);
+    let calibrated_on = ratios.len();
+    let scale = if ratios.is_empty() { 1.0 } else { ratios[ratios.len() / 2] };
+    let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
+    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, scale, rigid }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dem::{Drive, Params};
+
+    #[test]
+    fn the_prior_grows_with_the_contact_time() {
+        let paper = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
+        assert!((prior_s_per_step(&paper) - 3.5e-6).abs() < 1e-12);
+        // E/s lengthens contacts by s^(2/5) (t_c ∝ k_n^(-2/5))
+        for (s, want) in [(10.0f64, 4.256e-6), (100.0, 6.155e-6), (1000.0, 10.924e-6)] {
+            let mut p = paper.clone();
+            p.material.young /= s;
+            let got = prior_s_per_step(&p);
+            assert!((got - want).abs() < 2e-9, "E/{s}: {got:e} vs {want:e}");
+        }
+        // per sphere
+        let mut p = paper.clone();
+        p.n = 1000;
+        assert!((prior_s_per_step(&p) - 4.0 * 3.5e-6).abs() < 1e-12);
+        // a bed that stays on the floor (4 Hz: the rigid box at 0.29 g) keeps its resting contacts
+        let low = Params::paper(0.1225, 7.6, Drive::Coupled { f: 4.0, u: 0.0045 });
+        assert_eq!(prior_s_per_step(&low), 37e-6);
+        assert_eq!(prior_s_per_step(&Params::paper(0.1225, 7.6, Drive::Fixed)), 37e-6);
+    }
 }
