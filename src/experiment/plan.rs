@@ -199,6 +199,14 @@ fn where_(label: &str) -> String {
     }
 }
 
+/// The box of a coupled scene with its bed as a rigid added mass (None for
+/// the other drives): what `shortcuts.rigid_below_g` and the status's cost
+/// prior judge the bed's rest by.
+pub(super) fn rigid_system(p: &crate::dem::Params) -> Option<RigidSystem> {
+    let Drive::Coupled { u, .. } = p.drive else { return None };
+    Some(RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u })
+}
+
 fn drive_f(d: &Drive) -> Option<f64> {
     match *d {
         Drive::Coupled { f, .. } | Drive::Shaker { f, .. } => Some(f),
@@ -522,9 +530,8 @@ fn points_of(
         };
         let rigid = below.and_then(|b| {
             let p = &scene.params;
-            let Drive::Coupled { u, .. } = p.drive else { return None };
-            let s = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
-            (p.n > 0 && u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
+            let s = rigid_system(p)?;
+            (p.n > 0 && s.u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
         });
         // a rigid point has no run, so no window to fit in it
         if rigid.is_none() {

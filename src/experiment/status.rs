@@ -62,13 +62,12 @@ impl Status {
 ///
 /// The cached runs then scale it to the machine and the scenes at hand.
 pub fn prior_s_per_step(p: &crate::dem::Params) -> f64 {
-    use crate::analysis::rigid::RigidSystem;
     use crate::dem::checks::hertz_contact_time;
     use crate::dem::Drive;
     let per = (p.n as f64 / 250.0).max(0.05);
     let w = p.drive.omega();
     let rests = match p.drive {
-        Drive::Coupled { f, u } => RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u }.peak_acceleration(f) < p.gravity,
+        Drive::Coupled { f, .. } => super::plan::rigid_system(p).is_some_and(|s| s.peak_acceleration(f) < p.gravity),
         Drive::Shaker { a, .. } => a * w * w < p.gravity,
         Drive::Fixed => true,
     };
