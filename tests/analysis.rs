@@ -75,6 +75,46 @@ fn standard_errors_cover_the_truth_90_to_99_percent() {
 }
 
 #[test]
+fn weighted_standard_errors_mean_what_they_say() {
+    // The published fits weight points by spacing on the uneven grid: the
+    // weights are not inverse variances, so the SE must be the sandwich form.
+    // 400 draws of even noise (σ = 0.2 mm): ±2 SE holds the truth in 90–99%,
+    // and the SE matches the draws' own scatter of the estimates within 15%
+    // (the scatter of a 400-draw standard deviation is 3.5%: 4σ). The former
+    // s²(JᵀWJ)⁻¹, s² = Σwr²/(n − 2), gives 1.43 (M) and 1.65 (C) here.
+    let m = model(Numerator::Effective);
+    let clean = synthetic(&m, 2.6, 12.0, &sparse_grid());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+    let (mut hit_m, mut hit_c) = (0, 0);
+    let (mut est_m, mut est_c, mut se_m, mut se_c) = (Vec::new(), Vec::new(), 0.0, 0.0);
+    let draws = 400;
+    for _ in 0..draws {
+        let mut d = clean.clone();
+        for x in &mut d.x {
+            *x = (*x + 2e-4 * normal(&mut rng)).abs();
+        }
+        let r = fit_frf(&d, &FitOptions { weights: Weights::Spacing, ..FitOptions::new(m) }).unwrap();
+        assert!(r.converged, "{}", r.termination);
+        hit_m += ((r.m_eff - 2.6).abs() <= 2.0 * r.m_eff_se) as u32;
+        hit_c += ((r.c_eff - 12.0).abs() <= 2.0 * r.c_eff_se) as u32;
+        est_m.push(r.m_eff);
+        est_c.push(r.c_eff);
+        se_m += r.m_eff_se / draws as f64;
+        se_c += r.c_eff_se / draws as f64;
+    }
+    let sd = |v: &[f64]| {
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+    };
+    let (ratio_m, ratio_c) = (se_m / sd(&est_m), se_c / sd(&est_c));
+    eprintln!("spacing weights, {draws} draws: ±2 SE holds M_eff {hit_m}, C_eff {hit_c}; mean SE / scatter: M {ratio_m:.3}, C {ratio_c:.3}");
+    for (name, hits, ratio) in [("M_eff", hit_m, ratio_m), ("C_eff", hit_c, ratio_c)] {
+        assert!((360..=396).contains(&hits), "{name}: {hits}/{draws} within 2 SE");
+        assert!((0.85..=1.15).contains(&ratio), "{name}: mean SE / scatter of the estimates = {ratio}");
+    }
+}
+
+#[test]
 fn very_light_damping_with_few_points_near_the_peak() {
     // ζ ≈ 0.001: the half-power band (0.03 Hz) falls between grid points.
     let m = model(Numerator::Effective);

@@ -100,7 +100,8 @@ impl FitOptions {
 /// The fitted equivalent system of one FRF curve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FitResult {
-    /// Effective mass, kg, and its asymptotic standard error.
+    /// Effective mass, kg, and its asymptotic standard error (the sandwich
+    /// form s² A⁻¹BA⁻¹ of weighted least squares, s²(JᵀJ)⁻¹ when uniform).
     pub m_eff: f64,
     pub m_eff_se: f64,
     /// Effective damping, N s/m, and its asymptotic standard error.
@@ -110,9 +111,10 @@ pub struct FitResult {
     pub rms_residual: f64,
     pub n_points: usize,
     pub iterations: u64,
-    /// Why the solver stopped (argmin's termination reason).
+    /// Why the solver stopped (argmin's termination reason; "stalled: …"
+    /// where argmin reported convergence at a point that is not stationary).
     pub termination: String,
-    /// The solver reported convergence.
+    /// The solver reported convergence and the gradient is nil there.
     pub converged: bool,
     /// The start the solver was given (M kg, C N s/m).
     pub start: (f64, f64),
@@ -297,6 +299,58 @@ pub fn robust_start(d: &FrfData, model: &FrfModel) -> (f64, f64) {
     (best.1, best.2)
 }
 
+/// Standard errors, the weighted SSR and stationarity at (M, C).
+struct Stats {
+    m_se: f64,
+    c_se: f64,
+    ssr_w: f64,
+    stationary: bool,
+}
+
+fn statistics(omega: &[f64], x_obs: &[f64], weights: &[f64], model: &FrfModel, m: f64, c: f64) -> Stats {
+    // standard errors in (M, C), residuals in metres. Weights that are not
+    // inverse variances (spacing weights are quadrature weights) need the
+    // sandwich covariance of weighted least squares under even noise σ²:
+    // Cov = σ² A⁻¹ B A⁻¹, A = JᵀWJ, B = JᵀW²J, and σ̂² = Σr² / ν with
+    // ν = E[Σr²]/σ² = n − 2 tr H + tr HᵀH = n − 4 + tr(A⁻¹BA⁻¹ G), G = JᵀJ,
+    // H = JA⁻¹JᵀW. With W = I this is s²(JᵀJ)⁻¹, s² = SSR/(n − 2).
+    let n = x_obs.len();
+    let (mut a, mut b, mut g2) = (Matrix2::zeros(), Matrix2::zeros(), Matrix2::zeros());
+    let (mut ssr_w, mut ssr) = (0.0, 0.0);
+    let mut grad = Vector2::zeros();
+    for ((&w, &x), &wt) in omega.iter().zip(x_obs).zip(weights) {
+        let (xm, dm, dc) = model.amplitude_and_gradient(w, m, c);
+        let g = Vector2::new(dm, dc);
+        let gg = g * g.transpose();
+        a += wt * gg;
+        b += wt * wt * gg;
+        g2 += gg;
+        ssr_w += wt * (xm - x).powi(2);
+        ssr += (xm - x).powi(2);
+        grad += wt * (xm - x) * g;
+    }
+    let (m_se, c_se) = match a.try_inverse() {
+        Some(ai) if n > 2 => {
+            let cov_unit = ai * b * ai;
+            let dof = n as f64 - 4.0 + (cov_unit * g2).trace();
+            let s2 = ssr / dof;
+            ((s2 * cov_unit[(0, 0)]).sqrt(), (s2 * cov_unit[(1, 1)]).sqrt())
+        }
+        Some(_) => (f64::NAN, f64::NAN),
+        None => (f64::INFINITY, f64::INFINITY),
+    };
+    // argmin stops when the cost stops changing, which a plateau or a
+    // vanishing line-search step does as well as a minimum: call it converged
+    // only where the gradient of the weighted SSR is also nil relative to the
+    // residual and the Jacobian, |Σ w r ∇X| ≤ 1e-6 √(Σ w r²) √(Σ w |∇X|²)
+    // per parameter; residuals at the rounding level (an exact fit, whose
+    // residuals are noise with no direction) count as nil
+    let x_max = x_obs.iter().cloned().fold(0.0, f64::max);
+    let exact = (ssr_w / n as f64).sqrt() <= 1e-12 * x_max;
+    let stationary = exact || (0..2).all(|k| grad[k].abs() <= 1e-6 * ssr_w.sqrt() * a[(k, k)].sqrt());
+    Stats { m_se, c_se, ssr_w, stationary }
+}
+
 /// Fits Eq. 5 to one FRF curve.
 pub fn fit_frf(d: &FrfData, opts: &FitOptions) -> Result<FitResult, AnalysisError> {
     check_data(d)?;
@@ -332,32 +386,79 @@ pub fn fit_frf(d: &FrfData, opts: &FitOptions) -> Result<FitResult, AnalysisErro
     if !(m.is_finite() && c.is_finite()) {
         return Err(AnalysisError::FitFailed { reason: format!("the solver diverged to M_eff = {m}, C_eff = {c}") });
     }
-    // standard errors in (M, C), residuals in metres
     let n = d.x.len();
-    let mut jtj = Matrix2::zeros();
-    let mut ssr = 0.0;
-    for ((&w, &x), &wt) in omega.iter().zip(&d.x).zip(&weights) {
-        let (xm, dm, dc) = model.amplitude_and_gradient(w, m, c);
-        let g = Vector2::new(dm, dc);
-        jtj += wt * (g * g.transpose());
-        ssr += wt * (xm - x).powi(2);
-    }
-    let s2 = if n > 2 { ssr / (n - 2) as f64 } else { f64::NAN };
-    let (m_se, c_se) = match jtj.try_inverse() {
-        Some(inv) => ((s2 * inv[(0, 0)]).sqrt(), (s2 * inv[(1, 1)]).sqrt()),
-        None => (f64::INFINITY, f64::INFINITY),
+    let st = statistics(&omega, &d.x, &weights, &model, m, c);
+    let (m_se, c_se, ssr_w, stationary) = (st.m_se, st.c_se, st.ssr_w, st.stationary);
+    let solver_converged = matches!(reason, Some(TerminationReason::SolverConverged));
+    let converged = solver_converged && stationary;
+    let termination = match reason.map(|r| r.text().to_string()) {
+        Some(t) if solver_converged && !stationary => format!("stalled: {t} but the gradient is not nil"),
+        Some(t) => t,
+        None => "unknown".into(),
     };
-    let converged = matches!(reason, Some(TerminationReason::SolverConverged));
     Ok(FitResult {
         m_eff: m,
         m_eff_se: m_se,
         c_eff: c,
         c_eff_se: c_se,
-        rms_residual: (ssr / n as f64).sqrt(),
+        rms_residual: (ssr_w / n as f64).sqrt(),
         n_points: n,
         iterations,
-        termination: reason.map(|r| r.text().to_string()).unwrap_or_else(|| "unknown".into()),
+        termination,
         converged,
         start,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Jacobian the solver uses (log parameters, √w, 1/U) against central
+    /// differences of the residuals it uses, for both numerators and both
+    /// weightings, on an uneven grid: within 1e-6 of the column's largest
+    /// entry (differences of step 1e-5 in ln M, ln C are good to ~1e-10).
+    #[test]
+    fn solver_jacobian_matches_finite_differences() {
+        let f: Vec<f64> = [0.5, 2.0, 5.0, 8.0, 12.0, 13.5, 14.2, 14.5, 15.0, 15.3, 16.0, 18.0, 22.0, 30.0].to_vec();
+        let x: Vec<f64> = f.iter().map(|f| 1e-3 * (1.0 + (f / 7.0f64).sin().abs())).collect();
+        for numerator in [Numerator::Effective, Numerator::Primary] {
+            for weights in [Weights::Uniform, Weights::Spacing] {
+                let model = FrfModel { k: 21500.0, u: 0.0045, c_primary: 7.6, numerator };
+                let sw = weights.of(&f).iter().map(|w| w.sqrt()).collect();
+                let p = Problem { omega: f.iter().map(|f| 2.0 * PI * f).collect(), x: &x, sw, model, scale: (2.5, 20.0) };
+                let th = DVector::from_vec(vec![0.07, -0.3]);
+                let j = p.jacobian(&th).unwrap();
+                let h = 1e-5;
+                for k in 0..2 {
+                    let (mut tp, mut tm) = (th.clone(), th.clone());
+                    tp[k] += h;
+                    tm[k] -= h;
+                    let fd = (p.apply(&tp).unwrap() - p.apply(&tm).unwrap()) / (2.0 * h);
+                    let scale = j.column(k).amax();
+                    let err = (j.column(k) - &fd).amax();
+                    assert!(err <= 1e-6 * scale, "{numerator:?} {weights:?} column {k}: error {err:e} of {scale:e}");
+                }
+            }
+        }
+    }
+
+    /// The stationarity test behind `converged`: nil at the minimum (of an
+    /// exact and of a noisy curve), not nil 0.1% away from it.
+    #[test]
+    fn only_the_minimum_is_stationary() {
+        let model = FrfModel { k: 21500.0, u: 0.0045, c_primary: 7.6, numerator: Numerator::Effective };
+        let f: Vec<f64> = (1..=60).map(|i| 0.5 * i as f64).collect();
+        let omega: Vec<f64> = f.iter().map(|f| 2.0 * PI * f).collect();
+        let exact: Vec<f64> = omega.iter().map(|&w| model.amplitude(w, 2.6, 12.0)).collect();
+        let noisy: Vec<f64> = exact.iter().enumerate().map(|(i, x)| x * (1.0 + 0.01 * ((i * 7919) % 13) as f64 / 13.0)).collect();
+        for (name, x, weights) in [("exact", &exact, Weights::Uniform), ("noisy", &noisy, Weights::Spacing)] {
+            let w = weights.of(&f);
+            let r = fit_frf(&FrfData { f: f.clone(), x: x.clone() }, &FitOptions { weights, ..FitOptions::new(model) }).unwrap();
+            assert!(r.converged && statistics(&omega, x, &w, &model, r.m_eff, r.c_eff).stationary, "{name}: {}", r.termination);
+            for (m, c) in [(r.m_eff * 1.001, r.c_eff), (r.m_eff, r.c_eff * 1.001)] {
+                assert!(!statistics(&omega, x, &w, &model, m, c).stationary, "{name}: ({m}, {c}) is not the minimum");
+            }
+        }
+    }
 }

@@ -31,7 +31,8 @@ use crate::io;
 /// Stage versions: bump one when its code changes what it computes; that
 /// stage and every stage after it rerun. deposit and dem 2: the integrator
 /// stores half-step velocities (one merged kick per step), which changes the
-/// rounding of every trajectory.
+/// rounding of every trajectory. fit 2: sandwich standard errors for
+/// weighted fits and the stalled-solver check.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Versions {
     pub deposit: u32,
@@ -42,7 +43,7 @@ pub struct Versions {
 
 impl Default for Versions {
     fn default() -> Self {
-        Versions { deposit: 2, dem: 2, steady: 1, fit: 1 }
+        Versions { deposit: 2, dem: 2, steady: 1, fit: 2 }
     }
 }
 
