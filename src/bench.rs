@@ -1,8 +1,12 @@
 //! The speed benchmark (`pdlab bench`, `make bench`): the paper's scene —
 //! 250 deposited spheres, Lz = 0.1225 m, δt = 8.75e-8 s, one core — coupled
 //! at 15 Hz and shaken with A = 0.02 m at 15 Hz, F_part gathered every step.
-//! Reports the median over segments of µs per step and ns per contact
-//! evaluation, measured in the same run; the gas case runs with and without
+//! The driven cases settle for 1 s of simulated time (the transient of the
+//! spring–mass decays in well under that) and are then timed over three whole
+//! drive periods, one segment per period: the figure quoted is the total wall
+//! time over the total steps of those periods (what a steady-state run costs),
+//! beside the median and the slowest period, and ns per contact evaluation,
+//! measured in the same run; the gas case runs with and without
 //! adaptive time steps (µs per δt of simulated time), so their ratio is
 //! measured in one run. A last set of cases tiles the deposited bed over
 //! boxes k × k times the paper's cross-section (N = 250, 1000, 4000) and times
@@ -20,11 +24,16 @@ use crate::dem::{Drive, Params, Simulation};
 #[derive(Debug, Clone)]
 pub struct BenchRow {
     pub case: String,
-    /// Median wall time per step of δt (simulated time / δt), µs.
+    /// Wall time per step of δt (simulated time / δt) over all timed
+    /// segments: total wall time / total steps, µs.
     pub us_per_step: f64,
-    /// Median active contacts per step.
+    /// The median segment's µs per step.
+    pub us_median: f64,
+    /// The slowest segment's µs per step.
+    pub us_max: f64,
+    /// Active contacts per step over all segments.
     pub contacts_per_step: f64,
-    /// Median wall time per contact evaluation (step time / contacts), ns.
+    /// Wall time per contact evaluation (total wall / total contacts), ns.
     pub ns_per_contact: f64,
     /// Candidate pairs + wall entries in the lists at the end.
     pub candidates: usize,
@@ -45,7 +54,8 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
-/// Times `segments` × `steps` steps after `warmup` s of simulated time.
+/// Times `segments` × `steps` steps after `warmup` s of simulated time
+/// (for a driven case, `steps` is one drive period).
 pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segments: usize, steps: u64) -> anyhow::Result<BenchRow> {
     let mut sim = Simulation::new(params.clone(), bed)?;
     let w = (warmup / params.dt) as u64;
@@ -65,13 +75,18 @@ pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segm
         cps.push((sim.acc.contact_evals - c0) as f64 / steps as f64);
     }
     let builds = (sim.list_builds() - b0).max(1);
-    let ns: Vec<f64> = us.iter().zip(&cps).map(|(u, c)| u * 1e3 / c.max(1.0)).collect();
     let (p, wl) = sim.list_sizes();
+    // segments are of equal length: means over them are totals over the steps
+    let n = us.len() as f64;
+    let us_mean = us.iter().sum::<f64>() / n;
+    let cps_mean = cps.iter().sum::<f64>() / n;
     Ok(BenchRow {
         case: case.to_string(),
-        us_per_step: median(us),
-        contacts_per_step: median(cps),
-        ns_per_contact: median(ns),
+        us_per_step: us_mean,
+        us_median: median(us.clone()),
+        us_max: us.iter().cloned().fold(0.0, f64::max),
+        contacts_per_step: cps_mean,
+        ns_per_contact: us_mean * 1e3 / cps_mean.max(1.0),
         candidates: p + wl,
         steps_per_build: (segments as u64 * steps) as f64 / builds as f64,
         contact_free: (sim.acc.contact_free - f0) as f64 / (segments as u64 * steps) as f64,
@@ -85,7 +100,9 @@ pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
     // the bed is a static equilibrium: settle it at a coarser step, time at the paper's
     let bed = deposit(&base, &DepositionParams { dt: Some(4e-7), ..DepositionParams::default() })?;
     let dep = t0.elapsed().as_secs_f64();
-    let (warm, seg, steps) = if quick { (0.01, 3, 20_000) } else { (0.2, 7, 100_000) };
+    // driven: 1 s to steady state, then three periods of 15 Hz, one segment each
+    let period = (1.0 / (15.0 * base.dt)).round() as u64;
+    let (warm, seg, steps) = if quick { (0.01, 3, 20_000) } else { (1.0, 3, period) };
     let rows = vec![
         time_case("bed at rest (fixed box)", base.clone(), &bed.positions, 0.0, seg, steps)?,
         time_case(
@@ -131,7 +148,7 @@ pub struct ScaleRow {
     pub n: usize,
     /// The steps, as in [`BenchRow`].
     pub step: BenchRow,
-    /// Median wall time per step per sphere, ns.
+    /// Wall time per step per sphere (mean over the segments), ns.
     pub ns_per_sphere_step: f64,
     /// Median wall time of one neighbour-list build, µs.
     pub build_us: f64,

@@ -30,14 +30,16 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
         dep, bed.steps, bed.settle_time, bed.top
     );
     println!(
-        "{:<42} {:>10} {:>12} {:>12} {:>11} {:>14} {:>13}",
-        "case", "us/step", "contacts", "ns/contact", "candidates", "steps/rebuild", "contact-free"
+        "{:<42} {:>10} {:>9} {:>9} {:>10} {:>12} {:>11} {:>14} {:>13}",
+        "case", "us/step", "median", "slowest", "contacts", "ns/contact", "candidates", "steps/rebuild", "contact-free"
     );
     for r in rows {
         println!(
-            "{:<42} {:>10.3} {:>12.1} {:>12.2} {:>11} {:>14.0} {:>12.2}%",
+            "{:<42} {:>10.3} {:>9.3} {:>9.3} {:>10.1} {:>12.2} {:>11} {:>14.0} {:>12.2}%",
             r.case,
             r.us_per_step,
+            r.us_median,
+            r.us_max,
             r.contacts_per_step,
             r.ns_per_contact,
             r.candidates,
@@ -45,6 +47,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
             100.0 * r.contact_free
         );
     }
+    println!("us/step: total wall / total steps over the timed segments (driven cases: 3 whole periods after 1 s); median and slowest: per segment");
     println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
     println!();
     println!("growth with N: the bed tiled over k x k times the cross-section (it relaxes where the side walls were)");

@@ -81,6 +81,45 @@ pub(super) struct Consts {
     pub(super) i: f64,
 }
 
+/// Runs `$body` for every entry k, in ascending order, of `$recheck` that is
+/// due at this `drift` (`!(drift < recheck[k])`, so a NaN is due): the same
+/// entries in the same order as a plain loop with a skip. Most entries of a
+/// flying bed sleep, and testing them eight at a time (a compare and a mask
+/// the compiler vectorises) costs a fraction of a branch on each; where most
+/// are due (`dense`: a bed at rest or jammed) the plain loop, whose branch is
+/// then well predicted, is cheaper and is taken. A macro, so that the body
+/// is written once and compiled into both loops; it may rewrite
+/// `$recheck[k]` (its mask was taken before).
+macro_rules! for_each_due {
+    ($recheck:ident, $drift:expr, $dense:expr, |$k:ident| $body:block) => {{
+        const W: usize = 8;
+        let drift: f64 = $drift;
+        let n = $recheck.len();
+        let mut k0 = 0;
+        if !$dense {
+            while k0 + W <= n {
+                let c: &[f64; W] = $recheck[k0..k0 + W].try_into().expect("a chunk of W");
+                let mut mask = 0u32;
+                for (b, &w) in c.iter().enumerate() {
+                    mask |= u32::from(!(drift < w)) << b;
+                }
+                while mask != 0 {
+                    let $k = k0 + mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    $body
+                }
+                k0 += W;
+            }
+        }
+        for $k in k0..n {
+            if drift < $recheck[$k] {
+                continue;
+            }
+            $body
+        }
+    }};
+}
+
 /// One DEM run: parameters, state, lists, scratch and totals, kept apart.
 pub struct Simulation {
     pub params: Params,
@@ -238,8 +277,7 @@ impl Simulation {
         {
             let (x, y, z) = (&mut p.x[..n], &mut p.y[..n], &mut p.z[..n]);
             let (vx, vy, vz) = (&p.hvx[..n], &p.hvy[..n], &mut p.hvz[..n]);
-            for i in 0..n {
-                let l = i % 4;
+            let mut drift_one = |i: usize, l: usize| {
                 let wz = vz[i] - dtg;
                 vz[i] = wz;
                 x[i] += dt * vx[i];
@@ -249,6 +287,17 @@ impl Simulation {
                 let q = vx[i] * vx[i] + vy[i] * vy[i] + rz * rz;
                 m4[l] = if q > m4[l] { q } else { m4[l] };
                 s4[l] += q;
+            };
+            // lane l = i mod 4 as written; the fixed inner trip count keeps
+            // the lanes in registers instead of a stack array indexed at run time
+            let whole = n - n % 4;
+            for c in (0..whole).step_by(4) {
+                for l in 0..4 {
+                    drift_one(c + l, l);
+                }
+            }
+            for i in whole..n {
+                drift_one(i, i % 4);
             }
         }
         let vmax2 = m4[0].max(m4[1]).max(m4[2]).max(m4[3]);
@@ -321,16 +370,15 @@ impl Simulation {
         let mut nc = 0usize;
         // phase 1: which candidate pairs touch. A pair seen apart is skipped
         // until the displacement bound could have closed its gap.
+        // the contacts of the last step against the candidates: a dense bed
+        let dense = 4 * self.contacts > self.lists.pi.len() + self.lists.wall_candidates();
         let (li, lj) = (&self.lists.pi, &self.lists.pj);
         let recheck = &mut self.lists.precheck;
         let drift = self.lists.drift;
         let active = &mut self.active;
         active.clear();
         let (px, py, pz) = (&p.x[..], &p.y[..], &p.z[..]);
-        for k in 0..li.len() {
-            if drift < recheck[k] {
-                continue;
-            }
+        for_each_due!(recheck, drift, dense, |k| {
             let i = li[k] as usize;
             let j = lj[k] as usize;
             let dx = px[i] - px[j];
@@ -342,7 +390,7 @@ impl Simulation {
             } else {
                 recheck[k] = drift + 0.5 * (r2.sqrt() - d);
             }
-        }
+        });
         // phase 2: the contact law on touching pairs only
         for &ku in active.iter() {
             let k = ku as usize;

@@ -56,6 +56,8 @@ pub struct NeighborLists {
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
     cell_of: Vec<u32>,
+    /// Scratch of the build: (i << 32 | j, surface gap) of the pairs found.
+    cand: Vec<(u64, f64)>,
 }
 
 impl NeighborLists {
@@ -90,79 +92,82 @@ impl NeighborLists {
             fill[c] += 1;
         }
 
-        let mut cand: Vec<(f64, u32, u32)> = Vec::new();
+        // pairs, cell by cell: the 27 neighbour cells' ranges are found once
+        // per cell, not once per sphere; each pair i < j is tested once
+        let mut cand = std::mem::take(&mut self.cand);
+        cand.clear();
         let cut2 = cut * cut;
         let d = 2.0 * radius;
         let mut tests = 0u64;
-        for i in 0..n {
-            let first = cand.len();
-            let c = self.cell_of[i] as usize;
+        let mut ranges: Vec<(u32, u32)> = Vec::with_capacity(27);
+        for c in 0..ncell {
+            let (a, b) = (self.cell_start[c], self.cell_start[c + 1]);
+            if a == b {
+                continue;
+            }
             let (cx, cy, cz) = (c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1]));
-            let zi = z[i] - z_box;
-            for dz in -1i64..=1 {
-                let kz = cz as i64 + dz;
-                if kz < 0 || kz >= nc[2] as i64 {
-                    continue;
+            ranges.clear();
+            for kz in cz.saturating_sub(1)..(cz + 2).min(nc[2]) {
+                for ky in cy.saturating_sub(1)..(cy + 2).min(nc[1]) {
+                    let row = (kz * nc[1] + ky) * nc[0];
+                    // the cells of one row are contiguous in cell_items
+                    let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nc[0]));
+                    ranges.push((self.cell_start[row + x0], self.cell_start[row + x1]));
                 }
-                for dy in -1i64..=1 {
-                    let ky = cy as i64 + dy;
-                    if ky < 0 || ky >= nc[1] as i64 {
-                        continue;
-                    }
-                    for dx in -1i64..=1 {
-                        let kx = cx as i64 + dx;
-                        if kx < 0 || kx >= nc[0] as i64 {
+            }
+            for s in a..b {
+                let i = self.cell_items[s as usize] as usize;
+                let (xi, yi, zi) = (x[i], y[i], z[i] - z_box);
+                for &(r0, r1) in &ranges {
+                    for t in r0..r1 {
+                        let j = self.cell_items[t as usize] as usize;
+                        if j <= i {
                             continue;
                         }
-                        let cc = ((kz as usize * nc[1] + ky as usize) * nc[0]) + kx as usize;
-                        for s in self.cell_start[cc]..self.cell_start[cc + 1] {
-                            let j = self.cell_items[s as usize] as usize;
-                            if j <= i {
-                                continue;
-                            }
-                            tests += 1;
-                            let (ddx, ddy, ddz) = (x[i] - x[j], y[i] - y[j], zi - (z[j] - z_box));
-                            let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
-                            if r2 < cut2 {
-                                cand.push((r2.sqrt() - d, i as u32, j as u32));
-                            }
+                        tests += 1;
+                        let (ddx, ddy, ddz) = (xi - x[j], yi - y[j], zi - (z[j] - z_box));
+                        let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+                        if r2 < cut2 {
+                            cand.push(((i as u64) << 32 | j as u64, r2.sqrt() - d));
                         }
                     }
                 }
             }
-            // (i, j) order: the contact loop then sums forces in an order that
-            // does not depend on the skin or on when the lists were built. i
-            // ascends with the outer loop, so only each i's few partners are
-            // sorted: the build stays linear in N
-            cand[first..].sort_unstable_by_key(|e| e.2);
         }
+        // (i, j) order: the contact loop then sums forces in an order that
+        // does not depend on the skin, the cells or when the lists were built
+        cand.sort_unstable_by_key(|e| e.0);
         self.pair_tests = tests;
         self.pi.clear();
         self.pj.clear();
         self.precheck.clear();
-        for (g, i, j) in cand {
+        for &(key, g) in &cand {
             self.precheck.push(0.5 * g);
-            self.pi.push(i);
-            self.pj.push(j);
+            self.pi.push((key >> 32) as u32);
+            self.pj.push(key as u32);
         }
+        self.cand = cand;
 
         let reach = radius + skin;
         for (w, wall) in WALLS.iter().enumerate() {
-            let mut list: Vec<(f64, u32)> = Vec::new();
+            let (list, gaps) = (&mut self.walls[w], &mut self.wrecheck[w]);
+            list.clear();
+            gaps.clear();
             let l = dims[wall.axis];
-            for i in 0..n {
-                let p = match wall.axis {
-                    0 => x[i],
-                    1 => y[i],
-                    _ => z[i] - z_box,
-                };
+            let coord = match wall.axis {
+                0 => x,
+                1 => y,
+                _ => z,
+            };
+            let off = if wall.axis == 2 { z_box } else { 0.0 };
+            for (i, &c) in coord.iter().enumerate() {
+                let p = c - off;
                 let d = if wall.upper { l - p } else { p };
                 if d < reach {
-                    list.push((d - radius, i as u32));
+                    list.push(i as u32);
+                    gaps.push(d - radius);
                 }
             }
-            self.walls[w] = list.iter().map(|e| e.1).collect();
-            self.wrecheck[w] = list.iter().map(|e| e.0).collect();
         }
         self.drift = 0.0;
         self.half_skin = 0.5 * skin;
