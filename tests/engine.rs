@@ -65,6 +65,22 @@ fn parquet_output_is_bit_identical_on_one_and_two_threads() {
 }
 
 #[test]
+fn the_run_summary_is_a_one_row_table() {
+    let b = &quick_bed().1;
+    let out = run_scene(&coupled(15.0), &b.positions, &spec(false), |_| {}).unwrap();
+    let df = io::summary_frame(&out.summary).unwrap();
+    assert_eq!(df.height(), 1);
+    let get = |c: &str| df.column(c).unwrap().get(0).unwrap().to_string();
+    assert_eq!(get("steps"), out.summary.steps.to_string());
+    assert_eq!(get("list_builds"), out.summary.list_builds.to_string());
+    let e = df.column("e_dissipated_contacts").unwrap().f64().unwrap().get(0).unwrap();
+    assert_eq!(e.to_bits(), out.summary.e_dissipated_contacts.to_bits());
+    for c in ["max_overlap_rel", "max_impact_speed", "e_dissipated_dashpot", "w_drive", "energy_residual", "wall_time_s"] {
+        assert!(df.column(c).is_ok(), "{c}");
+    }
+}
+
+#[test]
 fn orientations_change_no_other_output_bit() {
     let b = &quick_bed().1;
     let off = run_scene(&coupled(15.0), &b.positions, &spec(true), |_| {}).unwrap();
@@ -152,10 +168,57 @@ fn overlapping_positions_are_rejected() {
 }
 
 #[test]
+fn given_positions_may_overlap_only_as_much_as_a_static_contact() {
+    // 0.67% of R between two spheres: inside the 1% a settled bed may have,
+    // but ~50× the static overlap of the whole bed's weight on one contact,
+    // so as `particles.positions` it is stored energy, not a contact
+    let yaml = |gap: f64| {
+        format!(
+            "particles: {{n: 2, positions: [[0.01, 0.01, 0.01], [{}, 0.01, 0.01]]}}\ndrive: {{mode: shaker, f: 15, a: 0.001}}\n",
+            0.01 + 0.006 - gap
+        )
+    };
+    let e = pdlab::dem::scene::parse_scene(&yaml(2e-5)).err().expect("refused");
+    assert!(e.to_string().contains("particles 0 and 1 overlap"), "{e}");
+    let p = pdlab::dem::scene::parse_scene(&yaml(0.0)).expect("touching is fine").params;
+    let tol = pdlab::dem::start::given_overlap_tolerance(&p);
+    assert!(tol > 1e-8 && tol < 1e-7, "two of the paper's grains: {tol} m");
+    assert!(pdlab::dem::scene::parse_scene(&yaml(0.5 * tol)).is_ok());
+    // the same pair as a settled bed (a contact of soft grains) is accepted
+    let mut q = Params::paper(0.1225, 7.6, Drive::Fixed);
+    q.n = 2;
+    assert!(Simulation::new(q, &[[0.01, 0.01, 0.01], [0.01 + 0.006 - 2e-5, 0.01, 0.01]]).is_ok());
+    // and a lid below a bed that is otherwise in the box names box.lz
+    let e = pdlab::dem::scene::parse_scene(
+        "particles: {n: 2, positions: [[0.01, 0.01, 0.003], [0.01, 0.01, 0.009]]}\nbox: {lz: 0.008}\n",
+    )
+    .err()
+    .expect("refused");
+    assert!(e.to_string().contains("box.lz = 0.008"), "{e}");
+}
+
+#[test]
+fn bad_deposition_settings_name_their_field() {
+    let (p, _) = quick_bed();
+    let dp = pdlab::dem::deposit::DepositionParams::default();
+    for (dp, field) in [
+        (pdlab::dem::deposit::DepositionParams { hold: 0, ..dp }, "deposition.hold"),
+        (pdlab::dem::deposit::DepositionParams { dt: Some(-1.0), ..dp }, "deposition.dt"),
+        // a settling step too large for the contacts is deposition.dt's, not time.dt's
+        (pdlab::dem::deposit::DepositionParams { dt: Some(1e-4), ..dp }, "deposition.dt <="),
+    ] {
+        let e = pdlab::dem::deposit::deposit(&p, &dp).err().expect("refused");
+        assert!(e.to_string().contains(field), "{field}: {e}");
+    }
+}
+
+#[test]
 fn too_many_particles_and_bad_fields_are_named() {
     let mut p = Params::paper(0.05, 7.6, Drive::Fixed);
     p.n = 5000;
-    assert!(matches!(p.validate(), Err(DemError::TooManyParticles { .. })));
+    let e = p.validate().unwrap_err();
+    assert!(matches!(e, DemError::TooManyParticles { .. }));
+    assert!(e.to_string().contains("particles.n = 5000"), "{e}");
     let mut p = Params::paper(0.05, 7.6, Drive::Fixed);
     p.sdof.k = -1.0;
     assert!(p.validate().unwrap_err().to_string().contains("sdof.k"));

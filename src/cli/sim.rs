@@ -74,6 +74,8 @@ pub fn run(a: SimArgs) -> anyhow::Result<()> {
     let summary = serde_json::to_string_pretty(&out.summary)?;
     let spath = a.out.with_extension("summary.json");
     std::fs::write(&spath, &summary).with_context(|| format!("cannot write {}", spath.display()))?;
+    let mut sum_df = io::summary_frame(&out.summary)?;
+    io::write_parquet(&a.out.with_extension("summary.parquet"), &mut sum_df)?;
     println!("{summary}");
     println!("wrote {} ({} samples)", a.out.display(), out.series.t.len());
     Ok(())

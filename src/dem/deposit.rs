@@ -28,10 +28,11 @@ pub struct DepositionParams {
     pub hold: u32,
     /// Give up after this long, s (default 3).
     pub max_time: f64,
-    /// Time step of the settling, s. `None`: the larger of the run's δt and
-    /// 1/50 of the Hertz contact time at the free-fall speed from the top of
-    /// the dilute fill (within the run's friction guard). The settled bed is a
-    /// static equilibrium, which does not depend on δt.
+    /// Time step of the settling, s. `None`: 1/50 of the Hertz contact time
+    /// at the free-fall speed from the top of the dilute fill (1/
+    /// `checks.min_steps_per_contact` where that asks for more), within the
+    /// friction guard; the run's δt plays no part. The settled bed is a static
+    /// equilibrium, which does not depend on δt.
     pub dt: Option<f64>,
 }
 
@@ -96,7 +97,7 @@ fn auto_step(p: &Params, height: f64) -> f64 {
     let m = p.particle_mass();
     let mut dt = f64::INFINITY;
     for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
-        dt = dt.min(hertz_contact_time(m_eff, kn, v) / 50.0);
+        dt = dt.min(hertz_contact_time(m_eff, kn, v) / p.guards.min_steps_per_contact.max(50.0));
         let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {
             dt = dt.min(0.5 * 2.0 / 7.0 * m_eff / gs);
@@ -116,6 +117,14 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
             return Err(DemError::invalid(f, v, "must be a finite number > 0"));
         }
     }
+    if dp.hold == 0 {
+        return Err(DemError::invalid("deposition.hold", dp.hold, "must be at least 1 (consecutive checks at rest; default 5)"));
+    }
+    if let Some(dt) = dp.dt {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(DemError::invalid("deposition.dt", dt, "must be a finite number > 0 s, or left out to choose one"));
+        }
+    }
     let vs = 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3);
     let height = p.n as f64 * vs / (dp.fill_fraction * p.geom.lx * p.geom.ly) + 2.2 * p.radius;
     let mut q = p.clone();
@@ -128,7 +137,18 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
         None => auto_step(&q, height),
     };
     let pos = dilute_arrangement(&q, height, dp.seed)?;
-    let mut sim = Simulation::new(q.clone(), &pos)?;
+    // the settling's step is deposition.dt, not time.dt: say so in its errors
+    let mut sim = Simulation::new(q.clone(), &pos).map_err(|e| match e {
+        DemError::TimeStepTooLarge { suggested, .. } | DemError::FrictionStepTooLarge { suggested, .. } => DemError::invalid(
+            "deposition.dt",
+            format!("{:e} s", q.dt),
+            &format!(
+                "too large for the settling's contacts ({}); use deposition.dt <= {suggested:e} s, or leave it out to choose one",
+                e.to_string().replace("time.dt", "the step")
+            ),
+        ),
+        other => other,
+    })?;
     let every = ((dp.check_interval / q.dt).round() as u64).max(1);
     let mut calm = 0;
     let mut vmax = f64::INFINITY;

@@ -11,8 +11,8 @@ pub enum DemError {
     InvalidParameter { field: String, value: String, fix: String },
 
     #[error(
-        "{n} spheres of radius {radius} m do not fit in the {what} ({capacity} fit at random close packing); \
-         use fewer spheres or a larger box"
+        "particles.n = {n} spheres of radius {radius} m do not fit in the {what} ({capacity} fit at random \
+         close packing); lower particles.n or particles.radius, or enlarge box.lx, box.ly (or box.lz)"
     )]
     TooManyParticles { n: usize, radius: f64, capacity: usize, what: String },
 
@@ -59,7 +59,8 @@ pub enum DemError {
 
     #[error(
         "initial positions of particles {i} and {j} overlap by {overlap:e} m; \
-         give non-overlapping positions (centre distance >= 2 radius)"
+         give non-overlapping positions (centre distance >= 2 radius; `particles.positions` \
+         may overlap by at most the static overlap of the bed's weight)"
     )]
     OverlappingPositions { i: usize, j: usize, overlap: f64 },
 

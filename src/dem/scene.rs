@@ -352,6 +352,12 @@ impl RawScene {
             keep_end: false,
         };
         let positions = if n == 0 { Some(Vec::new()) } else { self.particles.positions };
+        if let Some(pos) = &positions {
+            // given positions are an arrangement, not a settled bed: no more
+            // overlap than a static contact can have
+            params.validate()?;
+            super::start::check_positions_within(&params, pos, super::start::given_overlap_tolerance(&params))?;
+        }
         Ok(Scene { params, deposition, run, positions })
     }
 }

@@ -146,13 +146,31 @@ impl Simulation {
 /// Rejects positions outside the box and overlapping spheres (O(N²) once).
 /// Overlaps below 1e-2 R (those of a settled bed) are accepted.
 pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
-    let r = p.radius;
     // 1% of R: the static overlaps of a settled bed of soft grains (about 0.1% of R
     // at the bottom of the paper's bed with E/1000) are contacts, not errors
-    let tol = 1e-2 * r;
+    check_positions_within(p, pos, 1e-2 * p.radius)
+}
+
+/// The overlap, m, that user-given positions (`particles.positions`) may
+/// have: that of one sphere–wall contact carrying the weight of the whole
+/// bed, (N m g / k_n)^(2/3) (an upper bound of any static overlap; 1.4e-4 R
+/// for the paper's 250 spheres), at most 1% of R. A larger overlap is stored
+/// elastic energy the run would release as a spurious kick.
+pub fn given_overlap_tolerance(p: &Params) -> f64 {
+    let w = p.n as f64 * p.particle_mass() * p.gravity.abs();
+    (w / p.kn_wall()).powf(2.0 / 3.0).min(1e-2 * p.radius)
+}
+
+/// As [`check_positions`] with overlaps (between spheres, and into a wall)
+/// of at most `tol` m.
+pub fn check_positions_within(p: &Params, pos: &[[f64; 3]], tol: f64) -> Result<(), DemError> {
+    let r = p.radius;
     let g = p.geom;
     let top = pos.iter().map(|q| q[2] + r).fold(f64::NEG_INFINITY, f64::max);
-    if top > g.lz + tol && pos.iter().all(|q| q[2] < g.lz) {
+    // a bed whose top is above the lid: name box.lz whenever the spheres are
+    // otherwise inside the side walls and above the floor
+    let inside_sides = pos.iter().all(|q| q[0] >= r - tol && q[0] <= g.lx - r + tol && q[1] >= r - tol && q[1] <= g.ly - r + tol && q[2] >= r - tol);
+    if top > g.lz + tol && inside_sides {
         return Err(DemError::LidBelowBed { lz: g.lz, bed_top: top });
     }
     for (i, q) in pos.iter().enumerate() {

@@ -41,6 +41,31 @@ pub fn timeseries_frame(s: &TimeSeries) -> PolarsResult<DataFrame> {
     ])
 }
 
+/// A run's summary as a one-row table: one column per field of
+/// [`crate::dem::record::Summary`] (counts UInt64, the rest Float64), the
+/// adaptive step's fields as `adaptive_*` where present, in name order. The
+/// one non-deterministic column is `wall_time_s`.
+pub fn summary_frame(s: &crate::dem::record::Summary) -> PolarsResult<DataFrame> {
+    fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<Column>) {
+        match v {
+            serde_json::Value::Object(m) => {
+                for (k, v) in m {
+                    flatten(&if prefix.is_empty() { k.clone() } else { format!("{prefix}_{k}") }, v, out);
+                }
+            }
+            serde_json::Value::Number(n) => out.push(match n.as_u64() {
+                Some(u) => Column::new(prefix.into(), [u]),
+                None => Column::new(prefix.into(), [n.as_f64().unwrap_or(f64::NAN)]),
+            }),
+            _ => {}
+        }
+    }
+    let v = serde_json::to_value(s).map_err(|e| PolarsError::ComputeError(e.to_string().into()))?;
+    let mut cols = Vec::new();
+    flatten("", &v, &mut cols);
+    DataFrame::new(cols)
+}
+
 /// Bed positions (columns x, y, z; box frame, m).
 pub fn bed_frame(positions: &[[f64; 3]]) -> PolarsResult<DataFrame> {
     let get = |k: usize| positions.iter().map(|p| p[k]).collect::<Vec<f64>>();
