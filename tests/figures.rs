@@ -121,7 +121,11 @@ fn check(dir: &Path, stem: &str, size: (u32, u32)) {
     assert!(coloured > 200, "{stem}: only {coloured} data pixels in the plot area");
     let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains(&format!("width=\"{w}\"")) && svg.contains(&format!("height=\"{h}\"")), "{stem}.svg header");
-    assert!(svg.contains("<text") && (svg.contains("<polyline") || svg.contains("<path") || svg.contains("<circle")), "{stem}.svg has no drawing");
+    assert!(svg.contains("<polyline") || svg.contains("<circle") || svg.contains("<polygon"), "{stem}.svg has no drawing");
+    // text is drawn as glyph outlines of the embedded font: no <text> element
+    // (whose font the viewer would have to find), and glyph paths instead
+    assert!(!svg.contains("<text") && !svg.contains("font-family"), "{stem}.svg still asks the viewer for a font");
+    assert!(svg.matches("<path d=\"M").count() >= 5, "{stem}.svg has no glyph outlines");
 }
 
 #[test]
@@ -134,7 +138,7 @@ fn every_figure_writes_png_and_svg_with_data() {
         ("fig4", "fig4", (900, 650)),
         ("fig5", "fig5", (900, 650)),
         ("added-mass", "added-mass", (900, 1000)),
-        ("fig6", "fig6", (1400, 1000)),
+        ("fig6", "fig6", (1400, 1036)),
         ("speed-error", "speed-error", (1400, 560)),
     ] {
         let files = figures::draw(&[name.to_string()], &d, &dir).unwrap();

@@ -16,8 +16,10 @@ use crate::figures::{draw, FigureData, FigureError};
 
 /// Bump when the drawing code changes what a figure shows (2: labels of the
 /// speed-against-error figure placed clear of each other; 3: leader lines to
-/// far labels there, and Fig. 6's tick labels without "-0.000").
-pub const FIGURES_VERSION: u32 = 3;
+/// far labels there, and Fig. 6's tick labels without "-0.000"; 4: SVG text
+/// as outlines, hollow rigid and crossed unsteady points, M and M + m_p told
+/// apart, Fig. 6 key and steadiness, Fig. 1b at one scale).
+pub const FIGURES_VERSION: u32 = 4;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {

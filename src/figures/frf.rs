@@ -11,6 +11,7 @@ use super::data::FigureData;
 use super::style::{self, render, DrawResult, Figure, BLUE_, GREEN_, RED_};
 use super::FigureError;
 use crate::analysis::Numerator;
+use crate::io::analysis::FrfRow;
 
 /// The box heights of Fig. 2 and 3 and the dashpot they use.
 pub const FIG2_LZ: [f64; 3] = [0.057, 0.1225, 0.372];
@@ -25,32 +26,106 @@ enum Marker {
 
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
 
-/// Filled markers at `pts` with a legend entry.
-fn markers<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, m: Marker, pts: &[(f64, f64)], c: RGBColor, label: String) -> DrawResult
+/// How a point was obtained, for its marker.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// A DEM run whose window is steady: filled.
+    Steady,
+    /// A DEM run flagged not steady: filled, crossed.
+    Unsteady,
+    /// The rigid-bed shortcut, no DEM run: hollow.
+    Rigid,
+}
+
+fn kind(r: &FrfRow) -> Kind {
+    if r.point.n_periods == 0 && r.point.window_s == 0.0 {
+        Kind::Rigid
+    } else if r.point.steady {
+        Kind::Steady
+    } else {
+        Kind::Unsteady
+    }
+}
+
+/// Markers at `pts` with a legend entry: filled where a steady DEM run gave
+/// the point, filled and crossed where the run was flagged not steady,
+/// hollow where the rigid shortcut gave it (no DEM run).
+fn markers<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, m: Marker, pts: &[(f64, f64, Kind)], c: RGBColor, label: String) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
     let s = style::MARK as i32;
     let d = s + 2;
-    match m {
-        Marker::Square => {
-            chart
-                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], c.filled())))?
-                .label(label)
-                .legend(move |(x, y)| Rectangle::new([(x + 12 - s, y - s), (x + 12 + s, y + s)], c.filled()));
+    let mut labelled = false;
+    for kind in [Kind::Rigid, Kind::Steady, Kind::Unsteady] {
+        let these: Vec<(f64, f64)> = pts.iter().filter(|p| p.2 == kind).map(|p| (p.0, p.1)).collect();
+        if these.is_empty() {
+            continue;
         }
-        Marker::Circle => {
-            chart
-                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, c.filled())))?
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + 12, y), s, c.filled()));
+        let st = if kind == Kind::Rigid { c.stroke_width(2) } else { c.filled() };
+        if kind == Kind::Rigid {
+            // white inside, so a hollow marker reads as hollow over others
+            let w = WHITE.filled();
+            match m {
+                Marker::Square => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], w)))?,
+                Marker::Circle => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, w)))?,
+                Marker::Diamond => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], w)))?,
+            };
         }
-        Marker::Diamond => {
-            chart
-                .draw_series(pts.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], c.filled())))?
-                .label(label)
-                .legend(move |(x, y)| Polygon::new(vec![(x + 12, y - d), (x + 12 + d, y), (x + 12, y + d), (x + 12 - d, y)], c.filled()));
+        let ann = match m {
+            Marker::Square => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], st)))?,
+            Marker::Circle => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, st)))?,
+            // a polygon is always filled: the hollow diamond is a closed path
+            Marker::Diamond if kind == Kind::Rigid => chart.draw_series(
+                these.iter().map(|&p| EmptyElement::at(p) + PathElement::new(vec![(0, -d), (d, 0), (0, d), (-d, 0), (0, -d)], st)),
+            )?,
+            Marker::Diamond => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], st)))?,
+        };
+        if !labelled {
+            labelled = true;
+            let fill = c.filled();
+            ann.label(label.clone()).legend(move |(x, y)| -> DynElement<'static, DB, (i32, i32)> {
+                match m {
+                    Marker::Square => Rectangle::new([(x + 12 - s, y - s), (x + 12 + s, y + s)], fill).into_dyn(),
+                    Marker::Circle => Circle::new((x + 12, y), s, fill).into_dyn(),
+                    Marker::Diamond => Polygon::new(vec![(x + 12, y - d), (x + 12 + d, y), (x + 12, y + d), (x + 12 - d, y)], fill).into_dyn(),
+                }
+            });
         }
+        if kind == Kind::Unsteady {
+            let k = s + 1;
+            chart.draw_series(these.iter().map(|&p| {
+                EmptyElement::at(p) + PathElement::new(vec![(-k, -k), (k, k)], BLACK.stroke_width(2)) + PathElement::new(vec![(-k, k), (k, -k)], BLACK.stroke_width(2))
+            }))?;
+        }
+    }
+    Ok(())
+}
+
+/// Legend entries (grey) for the marker kinds present in `rows`.
+fn kind_key<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, rows: &[&FrfRow]) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let s = style::MARK as i32;
+    let g = style::GREY;
+    if rows.iter().any(|r| kind(r) == Kind::Rigid) {
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+            .label("hollow: rigid bed, no DEM run")
+            .legend(move |(x, y)| Circle::new((x + 12, y), s, g.stroke_width(2)));
+    }
+    if rows.iter().any(|r| kind(r) == Kind::Unsteady) {
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+            .label("crossed: run not steady")
+            .legend(move |(x, y)| {
+                let k = s + 1;
+                EmptyElement::at((x + 12, y))
+                    + Circle::new((0, 0), s, g.filled())
+                    + PathElement::new(vec![(-k, -k), (k, k)], BLACK.stroke_width(2))
+                    + PathElement::new(vec![(-k, k), (k, -k)], BLACK.stroke_width(2))
+            });
     }
     Ok(())
 }
@@ -139,7 +214,7 @@ impl Figure for FrfFigure<'_> {
         for &(lz, m, c) in &self.curves {
             let pts = d.curve(FIG2_C, lz);
             let label = format!("Lz = {lz} m");
-            let xy: Vec<(f64, f64)> = pts.iter().map(|r| (r.point.f, r.point.x)).collect();
+            let xy: Vec<(f64, f64, Kind)> = pts.iter().map(|r| (r.point.f, r.point.x, kind(r))).collect();
             markers(&mut chart, m, &xy, c, label)?;
             if !self.with_references {
                 if let Some(fit) = d.fit(FIG2_C, lz) {
@@ -149,6 +224,8 @@ impl Figure for FrfFigure<'_> {
                 }
             }
         }
+        let rows: Vec<&FrfRow> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        kind_key(&mut chart, &rows)?;
         style::legend(&mut chart)?;
         Ok(())
     }
@@ -230,27 +307,22 @@ impl Figure for AddedMass<'_> {
                 .axis_desc_style((style::FAMILY, style::LABEL))
                 .draw()?;
             if pi == 0 {
-                for (level, name) in [(m, "M"), (m + mp, "M + m_p")] {
-                    chart
-                        .draw_series(DashedLineSeries::new([(fr.start, level), (fr.end, level)], 6, 4, style::GREY.stroke_width(1)))?
-                        .label(name)
-                        .legend(|(x, y)| {
-                            EmptyElement::at((x, y))
-                                + PathElement::new(vec![(0, 0), (9, 0)], style::GREY.stroke_width(1))
-                                + PathElement::new(vec![(15, 0), (24, 0)], style::GREY.stroke_width(1))
-                        });
-                }
+                style::mass_levels(&mut chart, fr.clone(), m, mp)?;
             }
             for &(lz, mk, c) in &curves {
                 let cp = d.curve(FIG2_C, lz);
-                let xy: Vec<(f64, f64)> = cp.iter().map(|r| (r.point.f, value(r))).collect();
+                let xy: Vec<(f64, f64, Kind)> = cp.iter().map(|r| (r.point.f, value(r), kind(r))).collect();
                 markers(&mut chart, mk, &xy, c, format!("Lz = {lz} m"))?;
                 if let Some(f) = d.fit(FIG2_C, lz) {
                     let v = fitted(f);
                     chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
                 }
             }
-            style::legend(&mut chart)?;
+            if pi == 0 {
+                let rows: Vec<&FrfRow> = curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+                kind_key(&mut chart, &rows)?;
+            }
+            style::legend_at(&mut chart, if pi == 0 { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
         }
         Ok(())
     }

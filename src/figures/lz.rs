@@ -44,7 +44,11 @@ where
         ys.extend([m, m + mp]);
     }
     let xr = style::range(xs, 0.05);
-    let yr = style::range(ys, 0.08);
+    let mut yr = style::range(ys, 0.08);
+    if !marks.is_empty() {
+        // room above the highest point for the arrows and their letters
+        yr.end += 0.12 * (yr.end - yr.start);
+    }
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (style::FAMILY, style::LABEL))
         .margin(14)
@@ -60,15 +64,9 @@ where
         .axis_desc_style((style::FAMILY, style::LABEL))
         .draw()?;
     if q == Quantity::Mass {
-        for (level, name) in [(m, "M"), (m + mp, "M + m_p")] {
-            chart
-                .draw_series(DashedLineSeries::new([(xr.start, level), (xr.end, level)], 6, 4, BLACK.stroke_width(1)))?
-                .label(name)
-                .legend(|(x, y)| {
-                    EmptyElement::at((x, y)) + PathElement::new(vec![(0, 0), (9, 0)], BLACK.stroke_width(1)) + PathElement::new(vec![(15, 0), (24, 0)], BLACK.stroke_width(1))
-                });
-        }
+        style::mass_levels(&mut chart, xr.clone(), m, mp)?;
     }
+    let mut all: Vec<Vec<(f64, f64, f64)>> = Vec::new();
     for (i, c) in d.dashpots().into_iter().enumerate() {
         let fits = d.fits_of(c);
         let col = colour(i);
@@ -85,21 +83,26 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
         chart.draw_series(pts.iter().map(|p| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
         chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;
-        if i == 0 {
-            for (lz, letter) in marks {
-                if let Some(p) = pts.iter().find(|p| (p.0 - lz).abs() <= 5e-3 * lz) {
-                    let style_ = TextStyle::from((style::FAMILY, style::LABEL).into_font()).color(&style::RED_);
-                    chart.draw_series([
-                        (EmptyElement::at((p.0, p.1))
-                            + PathElement::new(vec![(0, -8), (0, -34)], style::RED_.stroke_width(2))
-                            + Polygon::new(vec![(-4, -12), (4, -12), (0, -6)], style::RED_.filled())
-                            + Text::new(letter.clone(), (-6, -56), style_)),
-                    ])?;
-                }
-            }
-        }
+        all.push(pts);
     }
-    style::legend(&mut chart)?;
+    // the arrows of Fig. 6(h), drawn last: at each marked height, down onto
+    // the highest of the curves' points there (error bar included), so no
+    // arrow crosses a marker
+    for (lz, letter) in marks {
+        let at = |p: &&(f64, f64, f64)| (p.0 - lz).abs() <= 5e-3 * lz;
+        if all.first().and_then(|first| first.iter().find(at)).is_none() {
+            continue;
+        }
+        let top = all.iter().filter_map(|pts| pts.iter().find(at)).map(|p| p.1 + p.2).fold(f64::NEG_INFINITY, f64::max);
+        let style_ = TextStyle::from((style::FAMILY, style::LABEL).into_font()).color(&style::RED_);
+        chart.draw_series([
+            (EmptyElement::at((*lz, top))
+                + PathElement::new(vec![(0, -8), (0, -30)], style::RED_.stroke_width(2))
+                + Polygon::new(vec![(-4, -12), (4, -12), (0, -6)], style::RED_.filled())
+                + Text::new(letter.clone(), (-6, -52), style_)),
+        ])?;
+    }
+    style::legend_at(&mut chart, if q == Quantity::Mass { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
     Ok(())
 }
 

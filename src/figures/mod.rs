@@ -20,6 +20,7 @@ pub mod lz;
 pub mod pareto;
 pub mod snapshot;
 pub mod style;
+pub mod svg_text;
 pub mod trajectories;
 
 use std::path::{Path, PathBuf};

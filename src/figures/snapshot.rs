@@ -1,5 +1,6 @@
 //! Fig. 1b: the particles in the box at the end of a run, seen from the
-//! front (x–z) and the side (y–z), each sphere to scale, shaded by height.
+//! front (x–z) and the side (y–z), one scale for both axes and the spheres,
+//! shaded by height.
 
 use std::path::{Path, PathBuf};
 
@@ -25,7 +26,19 @@ impl Figure for Fig1b<'_> {
         let views = root.split_evenly((1, 2));
         for (vi, area) in views.iter().enumerate() {
             let (hor, width, name) = if vi == 0 { (&p.x, k.lx, "x (m)") } else { (&p.y, k.ly, "y (m)") };
-            let mut c = ChartBuilder::on(area).margin(12).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(0.0..width, 0.0..p.lz)?;
+            // one scale for both axes: probe the plotting area, then widen
+            // the range of whichever axis has room to spare, the box centred
+            let (w_px, h_px) = ChartBuilder::on(area)
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(70)
+                .build_cartesian_2d(0.0..width, 0.0..p.lz)?
+                .plotting_area()
+                .dim_in_pixel();
+            let scale = (w_px as f64 / width).min(h_px as f64 / p.lz); // px per m
+            let (xs, zs) = (w_px as f64 / scale, h_px as f64 / scale);
+            let xr = (-(xs - width) / 2.0)..(width + (xs - width) / 2.0);
+            let mut c = ChartBuilder::on(area).margin(12).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(xr, 0.0..zs)?;
             c.configure_mesh()
                 .x_desc(name)
                 .y_desc("z above the floor (m)")
@@ -34,8 +47,7 @@ impl Figure for Fig1b<'_> {
                 .axis_desc_style((style::FAMILY, style::TICK))
                 .x_labels(3)
                 .draw()?;
-            let (w_px, _) = c.plotting_area().dim_in_pixel();
-            let r_px = ((k.radius / width) * w_px as f64).round().max(1.0) as i32;
+            let r_px = (k.radius * scale).round().max(1.0) as i32;
             // far spheres first so near ones are drawn over them
             let depth = if vi == 0 { &p.y } else { &p.x };
             let mut order: Vec<usize> = (0..hor.len()).collect();
@@ -46,7 +58,8 @@ impl Figure for Fig1b<'_> {
                 let col = RGBColor((70.0 + 150.0 * h) as u8, (90.0 + 60.0 * h) as u8, (200.0 - 120.0 * h) as u8);
                 EmptyElement::at((hor[i], p.z[i])) + Circle::new((0, 0), r_px, col.filled()) + Circle::new((0, 0), r_px, BLACK.stroke_width(1))
             }))?;
-            c.draw_series([Rectangle::new([(0.0, 0.0), (width, p.lz)], BLACK.stroke_width(3))])?;
+            // the box as a path: plotters' SVG rectangles drop the stroke width
+            c.draw_series([PathElement::new(vec![(0.0, 0.0), (width, 0.0), (width, p.lz), (0.0, p.lz), (0.0, 0.0)], BLACK.stroke_width(3))])?;
         }
         Ok(())
     }

@@ -65,10 +65,17 @@ pub fn render(out: &Path, stem: &str, size: (u32, u32), f: &impl Figure) -> Resu
         root.present().map_err(|e| err(e.into()))?;
     }
     {
-        let root = SVGBackend::new(&tmp_svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| err(e.into()))?;
-        f.draw(&root).map_err(err)?;
-        root.present().map_err(|e| err(e.into()))?;
+        // text as outlines of the embedded font: no font lookup in the viewer
+        let mut buf = String::new();
+        let texts = super::svg_text::Texts::default();
+        {
+            let root = super::svg_text::OutlinedSvg::new(&mut buf, size, FONT, texts.clone()).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| err(e.into()))?;
+            f.draw(&root).map_err(err)?;
+            root.present().map_err(|e| err(e.into()))?;
+        }
+        std::fs::write(&tmp_svg, super::svg_text::finish(&buf, &texts.borrow()))
+            .map_err(|e| FigureError::Draw { figure: stem.into(), message: format!("{}: {e}", tmp_svg.display()) })?;
     }
     for (t, p) in [(&tmp_png, &png), (&tmp_svg, &svg)] {
         std::fs::rename(t, p).map_err(|e| FigureError::Draw { figure: stem.into(), message: format!("{}: {e}", p.display()) })?;
@@ -83,13 +90,50 @@ where
     DB::ErrorType: 'static,
     CT: plotters::coord::CoordTranslate,
 {
+    legend_at(chart, SeriesLabelPosition::UpperRight)
+}
+
+/// The same legend box at `pos` (where the upper right holds data).
+pub fn legend_at<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>, pos: SeriesLabelPosition) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+    CT: plotters::coord::CoordTranslate,
+{
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(pos)
         .label_font((FAMILY, TICK))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()?;
+    Ok(())
+}
+
+/// The reference levels M (dashed) and M + m_p (dotted), black, across
+/// `x`, with legend entries that tell them apart (Fig. 5, 6(h), added mass).
+pub fn mass_levels<'a, DB>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    x: std::ops::Range<f64>,
+    m: f64,
+    mp: f64,
+) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+{
+    // legend glyphs: four segments each (the dashed one repeats its second)
+    let dashed = [(0, 8), (13, 21), (13, 21), (13, 21)];
+    let dotted = [(0, 2), (6, 8), (12, 14), (18, 20)];
+    for (level, name, dash, gap, segs) in [(m, "M", 8u32, 5u32, dashed), (m + mp, "M + m_p", 2, 4, dotted)] {
+        chart
+            .draw_series(DashedLineSeries::new([(x.start, level), (x.end, level)], dash, gap, BLACK.stroke_width(LINE)))?
+            .label(name)
+            .legend(move |(x0, y)| {
+                let seg = |k: usize| PathElement::new(vec![(segs[k].0, 0), (segs[k].1, 0)], BLACK.stroke_width(LINE));
+                EmptyElement::at((x0, y)) + seg(0) + seg(1) + seg(2) + seg(3)
+            });
+    }
     Ok(())
 }
 

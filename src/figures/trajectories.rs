@@ -24,7 +24,12 @@ fn find<'a>(d: &'a FigureData, lz: f64, f: f64) -> Option<&'a Series> {
     d.series.iter().find(|s| (s.lz - lz).abs() <= 5e-3 * lz && s.f == f)
 }
 
-fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str) -> DrawResult
+/// The steadiness of the run behind `s` (its FRF point): (steady, spread).
+fn steadiness(d: &FigureData, s: &Series) -> Option<(bool, f64)> {
+    d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread))
+}
+
+fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -36,7 +41,14 @@ where
     let pos: Vec<f64> = idx.iter().flat_map(|&i| [s.z[i], s.z[i] + s.lz]).collect();
     let yr = style::range(pos, 0.06);
     let mut c = ChartBuilder::on(&top)
-        .caption(format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f), (style::FAMILY, style::LABEL))
+        .caption(
+            match steady {
+                // the analysis's own flag: X of the window's halves differ by more than the tolerance
+                Some((false, spread)) => format!("({letter}) Lz = {} m, f = {} Hz — not steady (halves differ {:.1}%)", s.lz, s.f, 100.0 * spread),
+                _ => format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f),
+            },
+            (style::FAMILY, style::LABEL),
+        )
         .margin(8)
         .x_label_area_size(10)
         .y_label_area_size(70)
@@ -61,7 +73,7 @@ where
     let fdec = style::decimals_for((fr.end - fr.start) / 6.0);
     let mut c = ChartBuilder::on(&bottom).margin(8).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(tr, fr)?;
     c.configure_mesh()
-        .x_desc("t − t₀ (s)")
+        .x_desc("t − t₀ (s), t₀ three periods before the end")
         .y_desc("F_part (N)")
         .y_labels(6)
         .y_label_formatter(&|v| style::tick(*v, fdec))
@@ -82,13 +94,24 @@ impl Figure for Fig6<'_> {
         DB::ErrorType: 'static,
     {
         let present: Vec<_> = PANELS.iter().filter_map(|&(l, lz, f)| find(self.d, lz, f).map(|s| (l, lz, s))).collect();
-        let cells = root.split_evenly((rows(present.len()), 2));
+        // a key line above the grid says what every run panel draws
+        let (key, grid) = root.split_vertically(KEY);
+        let items: [(&str, RGBColor); 3] =
+            [("floor and ceiling of the box", BLACK), ("the bed: lowest to highest particle centre", BED), ("F_part, the particles' force on the box", BLUE_)];
+        let mut x = 80;
+        for (text, colour) in items {
+            key.draw(&Rectangle::new([(x, 14), (x + 30, 24)], colour.filled()))?;
+            key.draw(&Text::new(text, (x + 38, 10), (style::FAMILY, style::TICK).into_font()))?;
+            x += 40 + 9 * text.chars().count() as i32 + 40;
+        }
+        let cells = grid.split_evenly((rows(present.len()), 2));
         let mut marks = Vec::new();
         for (k, (letter, lz, s)) in present.iter().enumerate() {
-            run_panel(&cells[k], s, letter)?;
+            run_panel(&cells[k], s, letter, steadiness(self.d, s))?;
             marks.push((*lz, letter.to_string()));
         }
-        meff_panel(&cells[cells.len() - 1], self.d, "(h) M_eff against Lz; arrows: the panels", &marks)?;
+        // (h) in the cell after the last run panel, so no cell stays empty
+        meff_panel(&cells[present.len()], self.d, "(h) M_eff against Lz; arrows: the panels", &marks)?;
         Ok(())
     }
 }
@@ -97,6 +120,9 @@ impl Figure for Fig6<'_> {
 fn rows(n: usize) -> usize {
     (n + 2) / 2
 }
+
+/// Height of the key line above the grid, px.
+const KEY: u32 = 36;
 
 /// Fig. 6: the panels whose runs the experiment published (at least one),
 /// and (h).
@@ -109,5 +135,5 @@ pub fn fig6(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
         });
     }
     let n = PANELS.iter().filter(|&&(_, lz, f)| find(d, lz, f).is_some()).count();
-    render(out, "fig6", (1400, 500 * rows(n) as u32), &Fig6 { d })
+    render(out, "fig6", (1400, 500 * rows(n) as u32 + KEY), &Fig6 { d })
 }
