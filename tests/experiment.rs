@@ -110,6 +110,22 @@ fn changing_an_analysis_option_runs_no_dem_stage() {
 }
 
 #[test]
+fn without_a_record_section_an_analysis_change_reruns_dem_only_for_more_data() {
+    // the default record (the last half, ≥ 2 periods) is what tiny.yaml
+    // sets: a narrower window reuses every run, a wider one needs longer tails
+    let d = seeded("no-record");
+    let bare = TINY.replace("record: {fraction: 0.5}\n", "");
+    assert_ne!(bare, TINY);
+    let r = run_in(&d, &bare.replace("window: {fraction: 0.5}", "window: {fraction: 0.25}"), Versions::default(), 2);
+    assert_eq!(counts(&r).1, 0, "{:?}", r.executed);
+    // 0.6 of 0.5 s: longer tails, except at 6 Hz, where 0.5 and 0.6 of the
+    // run's three periods both widen to the two-period minimum
+    let r = run_in(&d, &bare.replace("window: {fraction: 0.5}", "window: {fraction: 0.6}"), Versions::default(), 2);
+    assert_eq!(counts(&r).1, 6, "{:?}", r.executed);
+    assert!(r.executed.iter().filter(|e| e.stage == "dem").all(|e| !e.label.contains("drive.f=6")), "{:?}", r.executed);
+}
+
+#[test]
 fn changing_the_frequency_list_reuses_the_depositions() {
     let d = seeded("freq");
     let r = run_in(&d, &TINY.replace("drive.f: [6.0, 10.0, 14.0, 18.0]", "drive.f: [6.0, 10.0, 14.0, 18.0, 22.0]"), Versions::default(), 2);
@@ -191,6 +207,48 @@ fn a_corrupted_entry_is_reported_and_recomputed() {
     // the run is recomputed, bit-identical, so its analysis is not
     assert_eq!(counts(&r), (0, 1, 0, 0));
     assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
+}
+
+#[test]
+fn a_corrupted_published_run_is_removed_then_recomputed() {
+    // without `verify` first: the runner reuses DEM entries by their
+    // metadata, and publishing the time series of c = 7.6, lz = 0.03, f = 14
+    // and the snapshot of lz = 0.04, f = 10 (tiny.yaml) find their files
+    // corrupt. That run fails, removes both entries and says so; the next run
+    // recomputes those two alone (bit-identical, so no analysis reruns).
+    let d = seeded("corrupt-published");
+    for f in dem_series_files(&d) {
+        let mut bytes = std::fs::read(&f).unwrap();
+        let n = bytes.len();
+        bytes[n / 2] ^= 0xff;
+        std::fs::write(&f, bytes).unwrap();
+    }
+    let opts = RunOptions {
+        jobs: 2,
+        versions: Versions::default(),
+        cancel: Arc::new(AtomicBool::new(false)),
+        progress: Arc::new(Silent),
+        results: d.join("results"),
+        figures: None,
+    };
+    let e = run(&plan(TINY), &Store::new(d.join("results/cache")), &opts).err().expect("publishing a corrupt series fails");
+    assert!(e.to_string().contains("was corrupt") && e.to_string().contains("removed"), "{e}");
+    assert!(e.to_string().contains("and 1 more"), "{e}");
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 2, 0, 0), "{:?}", r.executed);
+}
+
+#[test]
+fn a_table_no_longer_published_is_removed() {
+    let d = seeded("stale");
+    let snap = d.join("results/tiny/snapshot.parquet");
+    assert!(snap.exists());
+    let r = run_in(&d, &TINY.replace("  snapshot: {c: 7.6, lz: 0.04, f: 10.0}\n", ""), Versions::default(), 2);
+    // the snapshot flag is part of that run's key (the run writes its end
+    // particles): it reruns, bit-identical, and no analysis follows
+    assert_eq!(counts(&r), (0, 1, 0, 0));
+    assert!(!snap.exists(), "a stale snapshot.parquet would be drawn as Fig. 1b");
+    assert!(d.join("results/tiny/timeseries.parquet").exists());
 }
 
 fn write(d: &Path, name: &str, text: &str) -> PathBuf {

@@ -18,6 +18,10 @@ use crate::dem::record::RunSpec;
 use crate::dem::scene::{RawScene, Scene};
 use crate::dem::Drive;
 
+/// The default recorded tail (`record`): fraction of the run, at least so
+/// many whole periods.
+pub const DEFAULT_RECORD: (f64, u32) = (0.5, 2);
+
 pub type Coords = Vec<(String, AxisValue)>;
 
 /// One sweep point: one DEM run.
@@ -486,7 +490,14 @@ fn points_of(
     if !(window.skip >= 0.0 && window.skip + window.fraction <= 1.0) {
         return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", window.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
     }
-    let record = WindowSpec::last(raw.record.fraction.unwrap_or(window.fraction + window.skip), raw.record.min_periods.unwrap_or(window.min_periods));
+    // the recorded tail is part of every DEM key: by default the last half
+    // of the run (two periods at least), or more where the analysis window
+    // needs more, so an analysis change reruns DEM only when the runs do
+    // not hold the data it asks for
+    let record = WindowSpec::last(
+        raw.record.fraction.unwrap_or((window.fraction + window.skip).max(DEFAULT_RECORD.0)),
+        raw.record.min_periods.unwrap_or(window.min_periods.max(DEFAULT_RECORD.1)),
+    );
     if record.fraction < window.fraction + window.skip || record.min_periods < window.min_periods {
         return Err(ctx.err(
             &["record"],

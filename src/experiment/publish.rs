@@ -48,6 +48,8 @@ pub enum PublishError {
     Io { path: PathBuf, error: std::io::Error },
     #[error("the cached {stage} entry {key} is missing; run the experiment again")]
     Missing { stage: String, key: String },
+    #[error("the cached {stage} entry {key} was corrupt ({why}) and has been removed; run the experiment again to recompute it")]
+    Corrupt { stage: String, key: String, why: String },
 }
 
 #[derive(Serialize)]
@@ -109,6 +111,19 @@ fn tagged_run(df: DataFrame, p: &super::plan::Point) -> PolarsResult<DataFrame> 
     df.with_column(Column::new("seed".into(), vec![s.deposition.seed; n]))?;
     Ok(df)
 }
+
+/// Every table `publish` may write into `results/<name>/`.
+const PUBLISHED: [&str; 9] = [
+    "frf.parquet",
+    "fits.parquet",
+    "optimum.parquet",
+    "timeseries.parquet",
+    "snapshot.parquet",
+    "comparison.parquet",
+    "comparison_fits.parquet",
+    "comparison_points.parquet",
+    "cost.parquet",
+];
 
 fn dem_file(store: &Store, key: &str, suffix: &str) -> Result<Vec<u8>, PublishError> {
     let e = store.load("dem", key).map_err(|_| PublishError::Missing { stage: "dem".into(), key: key.into() })?;
@@ -223,6 +238,21 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     }
     // time series and snapshot
     let dem_key = |i: usize| keys.dem[i].clone().ok_or_else(|| PublishError::Missing { stage: "dem".into(), key: plan.points[i].label.clone() });
+    // every run whose files are published is verified first; the corrupt
+    // ones are all removed (the runner reuses DEM entries by their
+    // metadata), so that one rerun recomputes them
+    let mut corrupt = Vec::new();
+    for i in plan.timeseries.iter().copied().chain(plan.snapshot) {
+        let k = dem_key(i)?;
+        if let Err(super::cache::Lookup::Corrupt(why)) = store.load("dem", &k) {
+            store.remove("dem", &k);
+            corrupt.push((k, why));
+        }
+    }
+    if let Some((k, why)) = corrupt.first() {
+        let key = if corrupt.len() > 1 { format!("{k} (and {} more)", corrupt.len() - 1) } else { k.clone() };
+        return Err(PublishError::Corrupt { stage: "dem".into(), key, why: why.clone() });
+    }
     if !plan.timeseries.is_empty() {
         let mut all: Option<DataFrame> = None;
         for &i in &plan.timeseries {
@@ -289,6 +319,15 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     for (name, bytes) in &files {
         let path = dir.join(name);
         write_atomic(&path, bytes).map_err(|e| PublishError::Io { path, error: e })?;
+    }
+    // a table an earlier version of the experiment published and this one
+    // does not (say, a time series no longer listed) would be drawn and
+    // archived as if current: remove it
+    for stale in PUBLISHED.iter().filter(|n| !files.iter().any(|(f, _)| f == *n)) {
+        let path = dir.join(stale);
+        if path.exists() {
+            std::fs::remove_file(&path).map_err(|e| PublishError::Io { path, error: e })?;
+        }
     }
     Ok(Published { dir, files: files.iter().map(|(n, b)| (n.clone(), hash_bytes(b))).collect() })
 }
