@@ -10,7 +10,8 @@ name: paper
 description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
   mechanical systems with a particle damper: FRFs of the SDoF system with a
-  particle damper for 22 box heights and C = 7.6 and 26.3 N s/m.
+  particle damper for 22 box heights as written (10 in the default preset
+  `fast`) and C = 7.6 and 26.3 N s/m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
@@ -71,7 +72,7 @@ fidelity:
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
-        # E/1000 grains overlap by up to 0.37 R in the checked runs and 0.40 R
+        # E/1000 grains overlap by up to 0.37 R in the checked runs and 0.42 R
         # at Lz = 0.222 m, 15.5 Hz; Hertz is stretched there (see README)
         checks: {max_overlap: 0.45}
         deposition: {dt: null, fill_fraction: 0.3}
@@ -110,7 +111,8 @@ fidelity:
             on the published grid (experiments/end-to-end.yaml: two beds,
             0.049 and 0.131 m_p low). E/10 at its scaled step (2.198e-7 s)
             reads 0.023 and 0.045 m_p low from the same two beds, inside the
-            paper's own bed-to-bed scatter (0.036 m_p). 2 s runs suffice here:
+            goal of 0.05 m_p and inside twice the paper's own bed-to-bed
+            scatter (0.036 m_p). 2 s runs suffice here:
             the paper's 2 s and 13.12 s runs agree within 0.001 m_p (C = 7.6,
             0.1225 m) and 0.015 m_p (C = 26.3, 0.087 m).
           scene:
