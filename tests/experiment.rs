@@ -251,6 +251,19 @@ fn a_table_no_longer_published_is_removed() {
     assert!(d.join("results/tiny/timeseries.parquet").exists());
 }
 
+#[test]
+fn gc_keeps_every_fidelity_of_an_experiment() {
+    // `pdlab gc experiments/paper.yaml` keeps the entries of the presets
+    // not run today (the comparison's settings, the study as written)
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let f = pdlab::experiment::plan::fidelities(&root.join("experiments/paper.yaml")).unwrap();
+    assert_eq!(f[0], "as-written");
+    assert!(f.iter().any(|x| x == "fast"), "{f:?}");
+    // a comparison's settings are one plan, its one fidelity
+    let f = pdlab::experiment::plan::fidelities(&root.join("experiments/speed-vs-error.yaml")).unwrap();
+    assert_eq!(f, ["as-written"]);
+}
+
 fn write(d: &Path, name: &str, text: &str) -> PathBuf {
     let p = d.join(name);
     std::fs::write(&p, text).unwrap();
@@ -369,6 +382,11 @@ fn bad_experiments_get_clear_errors() {
     assert!(e.contains("line"), "{e}");
     let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
     assert!(e.contains("appears twice"), "{e}");
+    // a typo in the base scene is the scene's, not the first swept value's,
+    // and points at its own line
+    let e = err("scene:\n  box: {lx: 0.03675}\n  particles:\n    radus: 0.003\nsweep:\n  box.lz: [0.03, 0.04]\n");
+    assert!(e.contains("scene.particles.radus") && e.contains("did you mean `radius`") && e.contains("line 4"), "{e}");
+    assert!(!e.contains("sweep.box.lz"), "{e}");
     let e = pdlab::experiment::plan::resolve_at(pdlab::experiment::config::RawExperiment::parse("fidelity: {presets: {fast: {}}}\n", "e.yaml").unwrap(), "e.yaml", "", Some("fats")).unwrap_err().to_string();
     assert!(e.contains("did you mean `fast`"), "{e}");
     let e = err("figures: [fig7]\n");

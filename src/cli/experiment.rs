@@ -78,7 +78,8 @@ pub struct VerifyArgs {
 
 #[derive(Args)]
 pub struct GcArgs {
-    /// The experiments whose entries to keep.
+    /// The experiments whose entries to keep (at every fidelity: as written
+    /// and each preset).
     #[arg(required = true)]
     pub experiments: Vec<PathBuf>,
     #[command(flatten)]
@@ -219,7 +220,17 @@ pub fn verify(a: VerifyArgs) -> anyhow::Result<()> {
 }
 
 pub fn gc(a: GcArgs) -> anyhow::Result<()> {
-    let plans = a.experiments.iter().map(|p| plan(p)).collect::<anyhow::Result<Vec<_>>>()?;
+    // every fidelity of every listed file: the cache of a preset not run
+    // today (paper-as-written, a comparison's settings) is kept
+    let mut plans = Vec::new();
+    for p in &a.experiments {
+        if !p.exists() {
+            bail!("experiment file {} does not exist; the experiments are in experiments/ (for example experiments/quick.yaml)", p.display());
+        }
+        for f in pdlab::experiment::plan::fidelities(p)? {
+            plans.push(plan_at(p, Some(&f)).with_context(|| format!("{} at fidelity {f}", p.display()))?);
+        }
+    }
     let (files, bytes) = maintenance::gc(&plans, &a.dirs.store(), &Versions::default());
     println!("removed {} files ({:.1} MB) that no listed experiment uses", files.len(), bytes as f64 / 1e6);
     Ok(())

@@ -151,6 +151,29 @@ impl Ctx<'_> {
     }
 }
 
+/// The name in serde's "unknown field `name`" message.
+fn unknown_field(msg: &str) -> Option<&str> {
+    let rest = &msg[msg.find("unknown field `")? + "unknown field `".len()..];
+    Some(&rest[..rest.find('`')?])
+}
+
+/// The path of the first key named `name` in `m`, depth first in key order.
+fn key_path(m: &Mapping, name: &str) -> Option<Vec<String>> {
+    for (k, v) in m {
+        let Some(k) = k.as_str() else { continue };
+        if k == name {
+            return Some(vec![k.to_string()]);
+        }
+        if let Value::Mapping(sub) = v {
+            if let Some(mut p) = key_path(sub, name) {
+                p.insert(0, k.to_string());
+                return Some(p);
+            }
+        }
+    }
+    None
+}
+
 fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigError> {
     let mut m = base.clone();
     for (path, v) in coords.iter().filter(|(p, _)| p != SETTING) {
@@ -159,14 +182,23 @@ fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigE
     let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
     let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
         let msg = crate::suggest::improve(&e.to_string());
-        // the culprit: the first swept value that fails on the base alone
-        let swept = coords.iter().find(|(p, v)| {
+        // the culprit: the base scene itself, else the first swept value
+        // that fails on the base alone
+        let base_ok = serde_yaml::from_value::<RawScene>(Value::Mapping(base.clone())).is_ok();
+        let swept = coords.iter().filter(|_| base_ok).find(|(p, v)| {
             let mut one = base.clone();
             set_path(&mut one, p, v.to_yaml()).is_err() || serde_yaml::from_value::<RawScene>(Value::Mapping(one)).is_err()
         });
         match swept {
             Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
-            None => ctx.err(&["scene"], "scene", where_(&label), &msg),
+            None => {
+                // an unknown key of the scene: point at it (its line and column)
+                let at = unknown_field(&msg).and_then(|k| key_path(base, k)).unwrap_or_default();
+                let mut path = vec!["scene"];
+                path.extend(at.iter().map(String::as_str));
+                let key = std::iter::once("scene").chain(at.iter().map(String::as_str)).collect::<Vec<_>>().join(".");
+                ctx.err(&path, &key, where_(&label), &msg)
+            }
         }
     })?;
     if raw.output.window.is_some() || raw.output.snapshot.is_some() {
@@ -588,6 +620,15 @@ pub fn load_at(path: &Path, fidelity: Option<&str>) -> Result<Plan, ConfigError>
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), error: e })?;
     resolve_at(RawExperiment::parse(&text, &file)?, &file, &text, fidelity)
+}
+
+/// Every fidelity of an experiment file: "as-written" and each preset, in
+/// name order (what `pdlab gc` keeps).
+pub fn fidelities(path: &Path) -> Result<Vec<String>, ConfigError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), error: e })?;
+    let raw = RawExperiment::parse(&text, &file)?;
+    Ok(std::iter::once("as-written".to_string()).chain(raw.fidelity.presets.keys().cloned()).collect())
 }
 
 /// Parses and resolves experiment text (tests and tools).
