@@ -22,7 +22,24 @@ fn elastic_collisions_match_hertz() {
 
 #[test]
 fn viscoelastic_restitution_matches_theory() {
-    assert_all("viscoelastic", collisions::viscoelastic(Resolution::Quick).unwrap());
+    let checks = collisions::viscoelastic(Resolution::Quick).unwrap();
+    assert_all("viscoelastic", checks.clone());
+    // the clamped and the unclamped law are told apart: at 5 m/s head-on
+    // (D = 0.154) their restitutions differ by 1.9e-3, and each law's run
+    // matches its own reference 50× closer than that
+    let find = |unclamped: bool| {
+        checks
+            .iter()
+            .find(|c| c.name.contains("sphere-sphere v=5 ") && c.name.contains("unclamped") == unclamped)
+            .expect("the 5 m/s head-on case")
+            .clone()
+    };
+    let (cl, un) = (find(false), find(true));
+    assert!((cl.reference - un.reference).abs() > 1.5e-3, "{} vs {}", cl.reference, un.reference);
+    for c in [&cl, &un] {
+        assert!((c.measured - c.reference).abs() < 4e-5, "{}: {} vs {}", c.name, c.measured, c.reference);
+    }
+    assert!((un.measured - cl.reference).abs() > 1e-3, "the unclamped run is not the clamped law");
 }
 
 #[test]

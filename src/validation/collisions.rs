@@ -33,6 +33,11 @@ struct Collision {
 /// Collides two spheres head-on (`wall` = false) or a sphere with the floor
 /// at relative speed `v`, with `steps` steps per Hertz contact time.
 fn collide(material: Material, wall: bool, v: f64, steps: f64) -> Result<Collision, DemError> {
+    collide_law(material, true, wall, v, steps)
+}
+
+/// As [`collide`], with the normal force clamped at zero (`clamp`) or not.
+fn collide_law(material: Material, clamp: bool, wall: bool, v: f64, steps: f64) -> Result<Collision, DemError> {
     let probe = two_body(1, material, v, 1.0);
     let m = probe.particle_mass();
     let (m_eff, kn) = if wall { (m, probe.kn_wall()) } else { (0.5 * m, probe.kn_pair()) };
@@ -48,6 +53,8 @@ fn collide(material: Material, wall: bool, v: f64, steps: f64) -> Result<Collisi
             vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]],
         )
     };
+    let mut p = p;
+    p.law.clamp_normal = clamp;
     let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
     let overlap = |s: &Simulation| -> f64 {
         let q = &s.particles;
@@ -103,23 +110,24 @@ pub fn elastic(res: Resolution) -> Result<Vec<Check>, DemError> {
 }
 
 /// Viscoelastic (paper Table 1) restitution at 0.01, 0.1, 1 and 5 m/s against
-/// the converged dimensionless collision, within 1e-3.
+/// the converged dimensionless collision, within 1e-3: the clamped law (the
+/// default; Schwager & Pöschel 2008) and the unclamped one (`clamp_normal:
+/// false`, whose attraction near separation dissipates more; Ramírez et al.
+/// 1999), each against its own reference.
 pub fn viscoelastic(res: Resolution) -> Result<Vec<Check>, DemError> {
     let mut mat = Material::paper();
     mat.gamma_s = 0.0;
     mat.friction = 0.0;
     let steps = if res == Resolution::Full { 2000.0 } else { 400.0 };
     let mut out = Vec::new();
-    for (wall, what) in [(false, "sphere-sphere"), (true, "sphere-wall")] {
-        for v in [0.01, 0.1, 1.0, 5.0] {
-            let c = collide(mat, wall, v, steps)?;
-            let d = damping_parameter(mat.gamma_n, c.kn, c.m_eff, v);
-            out.push(Check::abs(
-                format!("viscoelastic {what} v={v} (D={d:.4}): restitution"),
-                c.restitution,
-                restitution(d, true),
-                1e-3,
-            ));
+    for (clamp, law) in [(true, "clamped"), (false, "unclamped")] {
+        for (wall, what) in [(false, "sphere-sphere"), (true, "sphere-wall")] {
+            for v in [0.01, 0.1, 1.0, 5.0] {
+                let c = collide_law(mat, clamp, wall, v, steps)?;
+                let d = damping_parameter(mat.gamma_n, c.kn, c.m_eff, v);
+                let name = if clamp { format!("viscoelastic {what} v={v} (D={d:.4}): restitution") } else { format!("viscoelastic {law} {what} v={v} (D={d:.4}): restitution") };
+                out.push(Check::abs(name, c.restitution, restitution(d, clamp), 1e-3));
+            }
         }
     }
     Ok(out)
