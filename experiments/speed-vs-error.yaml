@@ -384,6 +384,20 @@ compare:
       sweep: {sdof.c: [26.3], box.lz: [0.087]}
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
+    # --- C = 26.3 N s/m at 0.072 m, on the fall of its overshoot, which the
+    # default runs in its regime dense-c26 (E/1000, 3 s)
+    paper-c26-dense:
+      description: the reference at C = 26.3 N s/m, Lz = 0.072 m (the default's regime dense-c26, where M_eff falls from the overshoot)
+      against: paper-c26-dense
+      sweep: {sdof.c: [26.3], box.lz: [0.072]}
+    soft1000-dt2-3s-dense-c26:
+      description: the default's dense-c26 setting (E/1000 at its step, 3 s runs, last 1.5 s analysed) at C = 26.3, Lz = 0.072 m
+      against: paper-c26-dense
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 3.0}
+        checks: {max_overlap: 0.45}
+      sweep: {sdof.c: [26.3], box.lz: [0.072]}
     soft1000-dt2-4s-c26:
       description: the dense regime's setting (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m, where the default does not use it
       against: paper-c26

@@ -80,7 +80,11 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
 pub fn static_bed(res: Resolution) -> Result<Vec<Check>, DemError> {
     let (p, b) = bed(res)?;
     let mut sim = Simulation::new(p.clone(), &b.positions)?;
-    let t = 0.01;
+    // the mean of F_part over t differs from the weight by the bed's change of
+    // momentum over t (it starts at rest and keeps a small vibration of its
+    // contacts): m_p Δv / t, which falls as 1/t. 0.01 s left 9.3e-4 of the
+    // 1e-3 tolerance at full resolution; 0.05 s leaves a fifth of it
+    let t = if res == Resolution::Full { 0.05 } else { 0.02 };
     sim.run((t / p.dt).round() as u64, u64::MAX, |_| {})?;
     let mean = sim.acc.impulse_part / sim.t;
     let weight = p.total_particle_mass() * p.gravity;
