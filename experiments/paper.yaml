@@ -99,9 +99,15 @@ fidelity:
           scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072, 0.087]}
         dense-c26:
-          description: the dense regime at C = 26.3 N s/m, whose overshoot ends below 0.087 m
+          description: >
+            The dense regime at C = 26.3 N s/m, whose overshoot ends below
+            0.072 m. At 0.072 m, where M_eff falls from the overshoot, E/1000
+            (3 s) reads M_eff 0.233 m_p high and C_eff 5.2% low against the
+            2 s reference (soft1000-dt2-3s-dense-c26 against paper-c26-dense),
+            E/10 (2 s) 0.021 m_p and 0.9% (soft10-c26-dense): 0.072 m is in
+            chaotic-c26.
           scene: {time: {duration: 3.0}}
-          sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057, 0.072]}
+          sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:
           description: >
             Near the optimal height the bed is chaotic and softened grains
@@ -126,11 +132,12 @@ fidelity:
             against the 13.12 s runs; soft100-c26, soft100-c26-vs-long), E/10
             at its scaled step (2.198e-7 s) is within 0.020 m_p and 0.4%
             (0.005 m_p and 0.2% against the 13.12 s runs; soft10-c26,
-            soft10-c26-vs-long), at 36 core-seconds a run.
+            soft10-c26-vs-long), at 36 core-seconds a run. It starts at
+            0.072 m, on the fall from the overshoot (see dense-c26).
           scene:
             material: {softening: 10}
             time: {dt: 2.198e-7}
-          sweep: {sdof.c: [26.3], box.lz: [0.087, 0.1095, 0.1225, 0.147]}
+          sweep: {sdof.c: [26.3], box.lz: [0.072, 0.087, 0.1095, 0.1225, 0.147]}
         gas:
           description: >
             Tall boxes where the bed flies as a gas: E/1000 2 s runs are within

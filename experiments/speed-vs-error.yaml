@@ -398,6 +398,14 @@ compare:
         time: {dt: 2.774e-6, duration: 3.0}
         checks: {max_overlap: 0.45}
       sweep: {sdof.c: [26.3], box.lz: [0.072]}
+    soft10-c26-dense:
+      description: E/10 at its scaled step (2.198e-7 s), 2 s, at C = 26.3, Lz = 0.072 m (the chaotic-c26 regime's setting, where the default runs dense-c26)
+      against: paper-c26-dense
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        checks: {max_overlap: 0.4}
+      sweep: {sdof.c: [26.3], box.lz: [0.072]}
     soft1000-dt2-4s-c26:
       description: the dense regime's setting (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m, where the default does not use it
       against: paper-c26
