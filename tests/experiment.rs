@@ -28,9 +28,13 @@ fn plan(text: &str) -> Plan {
     from_text(text, "tiny.yaml").unwrap()
 }
 
-fn run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Report {
+fn try_run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Result<Report, pdlab::experiment::runner::RunError> {
     let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
-    run(&plan(text), &Store::new(root.join("results/cache")), &opts).unwrap()
+    run(&plan(text), &Store::new(root.join("results/cache")), &opts)
+}
+
+fn run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Report {
+    try_run_in(root, text, versions, jobs).unwrap()
 }
 
 fn copy_dir(from: &Path, to: &Path) {
@@ -223,15 +227,7 @@ fn a_corrupted_published_run_is_removed_then_recomputed() {
         bytes[n / 2] ^= 0xff;
         std::fs::write(&f, bytes).unwrap();
     }
-    let opts = RunOptions {
-        jobs: 2,
-        versions: Versions::default(),
-        cancel: Arc::new(AtomicBool::new(false)),
-        progress: Arc::new(Silent),
-        results: d.join("results"),
-        figures: None,
-    };
-    let e = run(&plan(TINY), &Store::new(d.join("results/cache")), &opts).err().expect("publishing a corrupt series fails");
+    let e = try_run_in(&d, TINY, Versions::default(), 2).err().expect("publishing a corrupt series fails");
     assert!(e.to_string().contains("was corrupt") && e.to_string().contains("removed"), "{e}");
     assert!(e.to_string().contains("and 1 more"), "{e}");
     let r = run_in(&d, TINY, Versions::default(), 2);

@@ -47,6 +47,21 @@ fn kind(r: &FrfRow) -> Kind {
     }
 }
 
+/// The marker `m` centred at `at` (pixels), filled or outlined as `st` says
+/// (a polygon is always filled, so the outlined diamond is a closed path).
+fn glyph<DB: DrawingBackend>(m: Marker, at: (i32, i32), st: ShapeStyle) -> DynElement<'static, DB, (i32, i32)> {
+    let (x, y) = at;
+    let s = style::MARK as i32;
+    let d = s + 2;
+    let diamond = vec![(x, y - d), (x + d, y), (x, y + d), (x - d, y)];
+    match m {
+        Marker::Square => Rectangle::new([(x - s, y - s), (x + s, y + s)], st).into_dyn(),
+        Marker::Circle => Circle::new((x, y), s, st).into_dyn(),
+        Marker::Diamond if st.filled => Polygon::new(diamond, st).into_dyn(),
+        Marker::Diamond => PathElement::new([diamond.clone(), vec![diamond[0]]].concat(), st).into_dyn(),
+    }
+}
+
 /// Markers at `pts` with a legend entry: filled where a steady DEM run gave
 /// the point, filled and crossed where the run was flagged not steady,
 /// hollow where the rigid shortcut gave it (no DEM run).
@@ -55,42 +70,22 @@ where
     DB::ErrorType: 'static,
 {
     let s = style::MARK as i32;
-    let d = s + 2;
     let mut labelled = false;
     for kind in [Kind::Rigid, Kind::Steady, Kind::Unsteady] {
         let these: Vec<(f64, f64)> = pts.iter().filter(|p| p.2 == kind).map(|p| (p.0, p.1)).collect();
         if these.is_empty() {
             continue;
         }
-        let st = if kind == Kind::Rigid { c.stroke_width(2) } else { c.filled() };
         if kind == Kind::Rigid {
             // white inside, so a hollow marker reads as hollow over others
-            let w = WHITE.filled();
-            match m {
-                Marker::Square => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], w)))?,
-                Marker::Circle => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, w)))?,
-                Marker::Diamond => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], w)))?,
-            };
+            chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + glyph::<DB>(m, (0, 0), WHITE.filled())))?;
         }
-        let ann = match m {
-            Marker::Square => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-s, -s), (s, s)], st)))?,
-            Marker::Circle => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Circle::new((0, 0), s, st)))?,
-            // a polygon is always filled: the hollow diamond is a closed path
-            Marker::Diamond if kind == Kind::Rigid => chart.draw_series(
-                these.iter().map(|&p| EmptyElement::at(p) + PathElement::new(vec![(0, -d), (d, 0), (0, d), (-d, 0), (0, -d)], st)),
-            )?,
-            Marker::Diamond => chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + Polygon::new(vec![(0, -d), (d, 0), (0, d), (-d, 0)], st)))?,
-        };
+        let st = if kind == Kind::Rigid { c.stroke_width(2) } else { c.filled() };
+        let ann = chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + glyph::<DB>(m, (0, 0), st)))?;
         if !labelled {
             labelled = true;
             let fill = c.filled();
-            ann.label(label.clone()).legend(move |(x, y)| -> DynElement<'static, DB, (i32, i32)> {
-                match m {
-                    Marker::Square => Rectangle::new([(x + 12 - s, y - s), (x + 12 + s, y + s)], fill).into_dyn(),
-                    Marker::Circle => Circle::new((x + 12, y), s, fill).into_dyn(),
-                    Marker::Diamond => Polygon::new(vec![(x + 12, y - d), (x + 12 + d, y), (x + 12, y + d), (x + 12 - d, y)], fill).into_dyn(),
-                }
-            });
+            ann.label(label.clone()).legend(move |(x, y)| glyph::<DB>(m, (x + 12, y), fill));
         }
         if kind == Kind::Unsteady {
             let k = s + 1;
