@@ -84,8 +84,9 @@ pub(super) struct Consts {
 /// Runs `$body` for every entry k, in ascending order, of `$recheck` that is
 /// due at this `drift` (`!(drift < recheck[k])`, so a NaN is due): the same
 /// entries in the same order as a plain loop with a skip. Most entries of a
-/// flying bed sleep, and testing them eight at a time (a compare and a mask
-/// the compiler vectorises) costs a fraction of a branch on each; where most
+/// flying bed sleep, and testing them eight at a time ([`due_mask`]: four
+/// packed compares and their sign masks) costs a fraction of a branch on
+/// each; where most
 /// are due (`dense`: a bed at rest or jammed) the plain loop, whose branch is
 /// then well predicted, is cheaper and is taken. A macro, so that the body
 /// is written once and compiled into both loops; it may rewrite
@@ -99,10 +100,7 @@ macro_rules! for_each_due {
         if !$dense {
             while k0 + W <= n {
                 let c: &[f64; W] = $recheck[k0..k0 + W].try_into().expect("a chunk of W");
-                let mut mask = 0u32;
-                for (b, &w) in c.iter().enumerate() {
-                    mask |= u32::from(!(drift < w)) << b;
-                }
+                let mut mask = due_mask(c, drift);
                 while mask != 0 {
                     let $k = k0 + mask.trailing_zeros() as usize;
                     mask &= mask - 1;
@@ -118,6 +116,31 @@ macro_rules! for_each_due {
             $body
         }
     }};
+}
+
+/// Bit b set where `!(drift < c[b])` (due; NaN is due).
+#[inline(always)]
+fn due_mask(c: &[f64; 8], drift: f64) -> u32 {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use std::arch::x86_64::{_mm_cmpnlt_pd, _mm_loadu_pd, _mm_movemask_pd, _mm_set1_pd};
+        // SAFETY: SSE2 is enabled (cfg above); the four unaligned loads read
+        // c[0..2], c[2..4], c[4..6], c[6..8], all inside the array.
+        unsafe {
+            let d = _mm_set1_pd(drift);
+            let p = c.as_ptr();
+            let m = |o: usize| _mm_movemask_pd(_mm_cmpnlt_pd(d, _mm_loadu_pd(p.add(o)))) as u32;
+            m(0) | m(2) << 2 | m(4) << 4 | m(6) << 6
+        }
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let mut mask = 0u32;
+        for (b, &w) in c.iter().enumerate() {
+            mask |= u32::from(!(drift < w)) << b;
+        }
+        mask
+    }
 }
 
 /// One DEM run: parameters, state, lists, scratch and totals, kept apart.
@@ -277,7 +300,31 @@ impl Simulation {
         {
             let (x, y, z) = (&mut p.x[..n], &mut p.y[..n], &mut p.z[..n]);
             let (vx, vy, vz) = (&p.hvx[..n], &p.hvy[..n], &mut p.hvz[..n]);
-            let mut drift_one = |i: usize, l: usize| {
+            // lane l = i mod 4; whole chunks of four, each lane in a fixed
+            // register, so that the compiler packs two lanes per instruction
+            let whole = n - n % 4;
+            let chunks = x[..whole]
+                .chunks_exact_mut(4)
+                .zip(y[..whole].chunks_exact_mut(4))
+                .zip(z[..whole].chunks_exact_mut(4))
+                .zip(vx[..whole].chunks_exact(4))
+                .zip(vy[..whole].chunks_exact(4))
+                .zip(vz[..whole].chunks_exact_mut(4));
+            for (((((xc, yc), zc), vxc), vyc), vzc) in chunks {
+                for l in 0..4 {
+                    let wz = vzc[l] - dtg;
+                    vzc[l] = wz;
+                    xc[l] += dt * vxc[l];
+                    yc[l] += dt * vyc[l];
+                    zc[l] += dt * wz;
+                    let rz = wz - vb_mid;
+                    let q = vxc[l] * vxc[l] + vyc[l] * vyc[l] + rz * rz;
+                    m4[l] = if q > m4[l] { q } else { m4[l] };
+                    s4[l] += q;
+                }
+            }
+            for i in whole..n {
+                let l = i % 4;
                 let wz = vz[i] - dtg;
                 vz[i] = wz;
                 x[i] += dt * vx[i];
@@ -287,17 +334,6 @@ impl Simulation {
                 let q = vx[i] * vx[i] + vy[i] * vy[i] + rz * rz;
                 m4[l] = if q > m4[l] { q } else { m4[l] };
                 s4[l] += q;
-            };
-            // lane l = i mod 4 as written; the fixed inner trip count keeps
-            // the lanes in registers instead of a stack array indexed at run time
-            let whole = n - n % 4;
-            for c in (0..whole).step_by(4) {
-                for l in 0..4 {
-                    drift_one(c + l, l);
-                }
-            }
-            for i in whole..n {
-                drift_one(i, i % 4);
             }
         }
         let vmax2 = m4[0].max(m4[1]).max(m4[2]).max(m4[3]);

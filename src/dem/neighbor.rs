@@ -92,43 +92,54 @@ impl NeighborLists {
             fill[c] += 1;
         }
 
-        // pairs, cell by cell: the 27 neighbour cells' ranges are found once
-        // per cell, not once per sphere; each pair i < j is tested once
+        // pairs, cell by cell over half the 27-cell stencil: the pairs within
+        // the cell, and those with the 13 neighbours that come after it in
+        // (z, y, x) order, so each pair is met once and no j ≤ i test is
+        // needed. A row's cells are contiguous in cell_items, so the 13
+        // neighbours are at most 5 ranges: the next cell of the row, the next
+        // row's three cells, and three rows of three cells one layer up.
         let mut cand = std::mem::take(&mut self.cand);
         cand.clear();
         let cut2 = cut * cut;
         let d = 2.0 * radius;
         let mut tests = 0u64;
-        let mut ranges: Vec<(u32, u32)> = Vec::with_capacity(27);
+        let mut ranges: Vec<(u32, u32)> = Vec::with_capacity(5);
+        let row_range = |cs: &[u32], kz: usize, ky: usize, x0: usize, x1: usize| -> (u32, u32) {
+            let row = (kz * nc[1] + ky) * nc[0];
+            (cs[row + x0], cs[row + x1])
+        };
         for c in 0..ncell {
             let (a, b) = (self.cell_start[c], self.cell_start[c + 1]);
             if a == b {
                 continue;
             }
             let (cx, cy, cz) = (c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1]));
+            let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nc[0]));
             ranges.clear();
-            for kz in cz.saturating_sub(1)..(cz + 2).min(nc[2]) {
+            if cx + 1 < nc[0] {
+                ranges.push(row_range(&self.cell_start, cz, cy, cx + 1, cx + 2));
+            }
+            if cy + 1 < nc[1] {
+                ranges.push(row_range(&self.cell_start, cz, cy + 1, x0, x1));
+            }
+            if cz + 1 < nc[2] {
                 for ky in cy.saturating_sub(1)..(cy + 2).min(nc[1]) {
-                    let row = (kz * nc[1] + ky) * nc[0];
-                    // the cells of one row are contiguous in cell_items
-                    let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nc[0]));
-                    ranges.push((self.cell_start[row + x0], self.cell_start[row + x1]));
+                    ranges.push(row_range(&self.cell_start, cz + 1, ky, x0, x1));
                 }
             }
             for s in a..b {
                 let i = self.cell_items[s as usize] as usize;
                 let (xi, yi, zi) = (x[i], y[i], z[i] - z_box);
-                for &(r0, r1) in &ranges {
+                let own = (s + 1, b);
+                for &(r0, r1) in std::iter::once(&own).chain(ranges.iter()) {
                     for t in r0..r1 {
                         let j = self.cell_items[t as usize] as usize;
-                        if j <= i {
-                            continue;
-                        }
                         tests += 1;
                         let (ddx, ddy, ddz) = (xi - x[j], yi - y[j], zi - (z[j] - z_box));
                         let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
                         if r2 < cut2 {
-                            cand.push(((i as u64) << 32 | j as u64, r2.sqrt() - d));
+                            let (lo, hi) = if i < j { (i, j) } else { (j, i) };
+                            cand.push(((lo as u64) << 32 | hi as u64, r2.sqrt() - d));
                         }
                     }
                 }
@@ -136,15 +147,44 @@ impl NeighborLists {
         }
         // (i, j) order: the contact loop then sums forces in an order that
         // does not depend on the skin, the cells or when the lists were built
-        cand.sort_unstable_by_key(|e| e.0);
+        // order, by a counting sort on i and an insertion sort of each i's
+        // few partners by j (linear in the pairs; keys are distinct)
         self.pair_tests = tests;
+        let m = cand.len();
+        let start = &mut self.cell_of; // reused: one slot per sphere + 1
+        start.clear();
+        start.resize(n + 1, 0);
+        for &(key, _) in &cand {
+            start[(key >> 32) as usize + 1] += 1;
+        }
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
         self.pi.clear();
+        self.pi.resize(m, 0);
         self.pj.clear();
+        self.pj.resize(m, 0);
         self.precheck.clear();
+        self.precheck.resize(m, 0.0);
+        let fill = &mut self.cell_items; // reused as the next free slot per sphere
+        fill.clear();
+        fill.extend_from_slice(&start[..n]);
         for &(key, g) in &cand {
-            self.precheck.push(0.5 * g);
-            self.pi.push((key >> 32) as u32);
-            self.pj.push(key as u32);
+            let i = (key >> 32) as usize;
+            let (j, mut at) = (key as u32, fill[i] as usize);
+            fill[i] += 1;
+            // insertion among the partners of i placed so far
+            let lo = start[i] as usize;
+            while at > lo && self.pj[at - 1] > j {
+                self.pj[at] = self.pj[at - 1];
+                self.precheck[at] = self.precheck[at - 1];
+                at -= 1;
+            }
+            self.pj[at] = j;
+            self.precheck[at] = 0.5 * g;
+        }
+        for i in 0..n {
+            self.pi[start[i] as usize..start[i + 1] as usize].fill(i as u32);
         }
         self.cand = cand;
 
@@ -189,8 +229,9 @@ mod tests {
     #[test]
     fn cell_list_matches_brute_force() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        for &lz in &[0.013, 0.05, 0.372] {
-            let geom = BoxGeom { lx: 0.03675, ly: 0.03675, lz };
+        // boxes of one, two and many cells along each axis
+        for &(lx, ly, lz) in &[(0.03675, 0.03675, 0.013), (0.03675, 0.03675, 0.05), (0.03675, 0.03675, 0.372), (0.0065, 0.0127, 0.05)] {
+            let geom = BoxGeom { lx, ly, lz };
             let n = 300;
             let x: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.lx)).collect();
             let y: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.ly)).collect();
