@@ -304,6 +304,58 @@ fn kill_9_mid_sweep_leaves_no_corrupt_entry_and_the_rerun_computes_only_the_rest
     assert_eq!(r.ran("dem"), 8 - cached_dem, "{:?}", r.executed);
 }
 
+/// Crashes at chosen points of the writes, not wherever a timer lands: the
+/// k-th atomic write of a process aborts it between writing the temporary
+/// and renaming it (`PDLAB_FAULT_ABORT_AT_WRITE`, see `cache.rs`). Writes
+/// 1–2 are the deposition's bed and metadata, then each DEM run's files
+/// and metadata, so these points die mid-file, between an entry's files and
+/// its metadata, and between entries. After each crash the cache verifies
+/// clean, and the next process goes on from what the last one left; a last
+/// clean run computes only what is missing and publishes the same bytes as
+/// a run never interrupted.
+#[test]
+fn crashes_at_every_kind_of_write_point_lose_and_corrupt_nothing() {
+    let d = tmp("abort");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let store = Store::new(d.join("results/cache"));
+    let mut dem_before = 0;
+    for k in [1, 2, 3, 4, 5, 7] {
+        let status = pdlab(&d, &["run", exp.to_str().unwrap(), "-j", "1"])
+            .env("PDLAB_FAULT_ABORT_AT_WRITE", k.to_string())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .status()
+            .unwrap();
+        assert!(!status.success() && status.code().is_none(), "write {k}: the run should have aborted, {status:?}");
+        let v = maintenance::verify(&store).unwrap();
+        assert!(v.corrupt.is_empty(), "write {k}: {v:?}");
+        let dem = store.entries().unwrap().iter().filter(|(s, _)| s == "dem").count();
+        assert!(dem >= dem_before, "write {k}: finished runs were lost ({dem} < {dem_before})");
+        dem_before = dem;
+        let temps = walk(&d.join("results/cache")).into_iter().filter(|p| p.file_name().unwrap().to_string_lossy().ends_with(".tmp")).count();
+        assert!(temps >= 1, "write {k}: the abort left no temporary; it did not land mid-write");
+    }
+    assert!(dem_before >= 2, "the crashes should have let some runs finish: {dem_before}");
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    assert_eq!((r.ran("deposit"), r.ran("dem")), (0, 8 - dem_before), "{:?}", r.executed);
+    let clean = seeded("abort-reference");
+    for t in ["frf.parquet", "fits.parquet", "manifest.json"] {
+        assert!(std::fs::read(d.join("results/tiny").join(t)).unwrap() == std::fs::read(clean.join("results/tiny").join(t)).unwrap(), "{t} differs");
+    }
+}
+
+fn walk(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+        if e.path().is_dir() {
+            out.extend(walk(&e.path()));
+        } else {
+            out.push(e.path());
+        }
+    }
+    out
+}
+
 #[test]
 fn ctrl_c_finishes_cleanly_and_keeps_finished_runs() {
     let d = tmp("sigint");
@@ -341,9 +393,16 @@ fn gc_keeps_what_listed_experiments_use() {
     run_in(&d, &bigger, Versions::default(), 2);
     let store = Store::new(d.join("results/cache"));
     std::fs::write(d.join("results/cache/dem/.stray.tmp"), b"half").unwrap();
+    // a temporary of a writer that is gone (no pid is that large), and one of
+    // a writer still running (this process): only the first is stray
+    let dead = d.join(format!("results/cache/dem/.k.parquet.{}.0.tmp", u32::MAX));
+    let alive = d.join(format!("results/cache/dem/.k.parquet.{}.0.tmp", std::process::id()));
+    std::fs::write(&dead, b"half").unwrap();
+    std::fs::write(&alive, b"half").unwrap();
     let (removed, _) = maintenance::gc(&[plan(TINY)], &store, &Versions::default());
-    // 4 DEM runs (meta, series, summary), 4 steady and 2 fits (meta + table), the stray file
-    assert_eq!(removed.len(), 4 * 3 + 4 * 2 + 2 * 2 + 1, "{removed:?}");
+    // 4 DEM runs (meta, series, summary), 4 steady and 2 fits (meta + table), two stray files
+    assert_eq!(removed.len(), 4 * 3 + 4 * 2 + 2 * 2 + 2, "{removed:?}");
+    assert!(removed.contains(&dead) && !removed.contains(&alive) && alive.exists(), "{removed:?}");
     assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
 }
 
@@ -361,6 +420,39 @@ fn an_archive_is_self_describing_and_checked() {
     std::fs::write(&bad, bytes).unwrap();
     let e = archive::check(&bad).unwrap_err().to_string();
     assert!(e.contains("manifest.json: hash mismatch"), "{e}");
+    // a table changed and BLAKE3SUMS redone to match: the manifest disagrees
+    let mut members: Vec<(String, Vec<u8>)> = Vec::new();
+    for e in tar::Archive::new(std::fs::File::open(&out).unwrap()).entries().unwrap() {
+        let mut e = e.unwrap();
+        let name = e.path().unwrap().to_string_lossy().into_owned();
+        let mut b = Vec::new();
+        std::io::Read::read_to_end(&mut e, &mut b).unwrap();
+        members.push((name, b));
+    }
+    let frf = members.iter().position(|(n, _)| n.ends_with("results/frf.parquet")).unwrap();
+    members[frf].1.push(0);
+    let sums: String = members
+        .iter()
+        .filter(|(n, _)| !n.ends_with("BLAKE3SUMS"))
+        .map(|(n, b)| format!("{}  {}\n", pdlab::experiment::canon::hash_bytes(b), n.split_once('/').unwrap().1))
+        .collect();
+    let resummed = d.join("resummed.tar");
+    let mut tb = tar::Builder::new(std::fs::File::create(&resummed).unwrap());
+    for (n, b) in &members {
+        let b = if n.ends_with("BLAKE3SUMS") { sums.as_bytes() } else { b.as_slice() };
+        let mut h = tar::Header::new_gnu();
+        h.set_size(b.len() as u64);
+        h.set_mode(0o644);
+        h.set_cksum();
+        tb.append_data(&mut h, n, b).unwrap();
+    }
+    tb.into_inner().unwrap();
+    let e = archive::check(&resummed).unwrap_err().to_string();
+    assert!(e.contains("results/frf.parquet: its blake3 is not the manifest's") && !e.contains("hash mismatch"), "{e}");
+    // the experiment file edited since its results were published
+    let edited = format!("# a comment\n{TINY}");
+    let e = archive::archive(&plan(&edited), &d.join("results"), &d.join("figures"), &d.join("x.tar")).unwrap_err().to_string();
+    assert!(e.contains("another version of the experiment file") && e.contains("pdlab run"), "{e}");
 }
 
 #[test]

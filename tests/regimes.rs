@@ -90,6 +90,17 @@ fn the_split_enters_no_key_and_is_published() {
     let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(d.join("results/tiny/manifest.json")).unwrap()).unwrap();
     let regimes = &manifest["resolved"]["regimes"];
     assert_eq!((regimes["low"]["points"].as_u64(), regimes["high"]["run"]["duration"].as_f64()), (Some(4), Some(0.4)), "{regimes}");
+    // every point carries its regime and its own resolved scene
+    let points = manifest["points"].as_array().unwrap();
+    assert_eq!(points.len(), 8);
+    for p in points {
+        let lz = p["coords"]["box.lz"].as_f64().unwrap();
+        assert_eq!(p["regime"].as_str(), Some(if lz == 0.03 { "low" } else { "high" }), "{p}");
+        assert_eq!(p["scene"]["params"]["geom"]["lz"].as_f64(), Some(lz), "{p}");
+        assert_eq!(p["scene"]["params"]["drive"]["Coupled"]["f"], p["coords"]["drive.f"], "{p}");
+        assert_eq!(p["scene"]["run"]["duration"].as_f64(), Some(if lz == 0.03 { 0.5 } else { 0.4 }), "{p}");
+        assert_eq!(p["rigid"].as_bool(), Some(false), "{p}");
+    }
     // renaming a regime reruns nothing
     let r = run_text(&d, &format!("{TINY}{}", SPLIT.replace("high:", "short:")));
     assert_eq!(r.ran("dem") + r.ran("steady") + r.ran("fit"), 0, "{:?}", r.executed);

@@ -15,6 +15,8 @@ pub enum ArchiveError {
     Io { path: PathBuf, error: std::io::Error },
     #[error("results/{name}/ has no published results; run `pdlab run` on the experiment first")]
     NotPublished { name: String },
+    #[error("results/{name}/manifest.json was published from another version of the experiment file (its blake3 {published}, the file's now {now}); run `pdlab run` on it first (cached stages make that quick)")]
+    Stale { name: String, published: String, now: String },
     #[error("{0}")]
     Check(String),
 }
@@ -48,8 +50,16 @@ fn files_under(dir: &Path) -> Vec<PathBuf> {
 /// the same results give the same bytes.
 pub fn archive(plan: &Plan, results: &Path, figures: &Path, out: &Path) -> Result<usize, ArchiveError> {
     let rdir = results.join(&plan.name);
-    if !rdir.join("manifest.json").is_file() {
+    let mpath = rdir.join("manifest.json");
+    if !mpath.is_file() {
         return Err(ArchiveError::NotPublished { name: plan.name.clone() });
+    }
+    // the bundle's YAML must be the one its results came from
+    let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(&mpath).map_err(io_err(&mpath))?).unwrap_or_default();
+    let published = manifest["experiment_blake3"].as_str().unwrap_or("").to_string();
+    let now = hash_bytes(plan.source.as_bytes());
+    if published != now {
+        return Err(ArchiveError::Stale { name: plan.name.clone(), published, now });
     }
     let mut members: Vec<(String, Vec<u8>)> = vec![
         ("README.md".into(), README.replace("{name}", &plan.name).replace("{code}", crate::CODE_VERSION).into_bytes()),
@@ -84,7 +94,9 @@ pub fn archive(plan: &Plan, results: &Path, figures: &Path, out: &Path) -> Resul
 }
 
 /// Verifies a bundle: every member listed in BLAKE3SUMS is present with its
-/// hash, and nothing else is. Returns the number of members checked.
+/// hash, and nothing else is; and the manifest agrees with the members (the
+/// experiment file's blake3, and each table it lists present with its
+/// blake3). Returns the number of members checked.
 pub fn check(path: &Path) -> Result<usize, ArchiveError> {
     let file = std::fs::File::open(path).map_err(io_err(path))?;
     let mut ar = tar::Archive::new(file);
@@ -113,9 +125,37 @@ pub fn check(path: &Path) -> Result<usize, ArchiveError> {
     for name in members.keys().filter(|n| !listed.contains(*n)) {
         problems.push(format!("{name}: not listed in BLAKE3SUMS"));
     }
+    problems.extend(manifest_problems(&members));
     if problems.is_empty() {
         Ok(listed.len())
     } else {
         Err(ArchiveError::Check(format!("{}: {}", path.display(), problems.join("; "))))
     }
+}
+
+/// Where `results/manifest.json` disagrees with the other members.
+fn manifest_problems(members: &std::collections::BTreeMap<String, Vec<u8>>) -> Vec<String> {
+    let Some(bytes) = members.get("results/manifest.json") else {
+        return vec!["results/manifest.json: missing".into()];
+    };
+    let Ok(m) = serde_json::from_slice::<serde_json::Value>(bytes) else {
+        return vec!["results/manifest.json: not valid JSON".into()];
+    };
+    let mut out = Vec::new();
+    let yaml = members.get("experiment.yaml").map(|b| hash_bytes(b));
+    if yaml.as_deref() != m["experiment_blake3"].as_str() {
+        out.push("experiment.yaml: its blake3 is not the manifest's experiment_blake3".into());
+    }
+    for t in m["tables"].as_array().into_iter().flatten() {
+        let (Some(name), Some(hash)) = (t[0].as_str(), t[1].as_str()) else {
+            out.push(format!("results/manifest.json: a malformed table entry {t}"));
+            continue;
+        };
+        match members.get(&format!("results/{name}")) {
+            None => out.push(format!("results/{name}: in the manifest but missing")),
+            Some(b) if hash_bytes(b) != hash => out.push(format!("results/{name}: its blake3 is not the manifest's")),
+            _ => {}
+        }
+    }
+    out
 }

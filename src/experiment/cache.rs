@@ -70,6 +70,20 @@ pub fn content_hash(file_hashes: &[&str]) -> Hash {
 
 static TMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 
+/// Fault injection for the crash tests: with `PDLAB_FAULT_ABORT_AT_WRITE=k`
+/// in the environment, the process aborts (SIGABRT, no unwinding, no
+/// cleanup: as a kill does) at its k-th atomic write, after the temporary is
+/// written and before it is renamed into place. The write order of an entry
+/// (data files, then the metadata last) makes every crash point reachable:
+/// a half-done write, and an entry with files but no metadata. Never set
+/// outside tests; it changes no output, only where a run dies.
+const FAULT_ENV: &str = "PDLAB_FAULT_ABORT_AT_WRITE";
+
+fn fault_point() -> Option<u64> {
+    static AT: std::sync::OnceLock<Option<u64>> = std::sync::OnceLock::new();
+    *AT.get_or_init(|| std::env::var(FAULT_ENV).ok().and_then(|v| v.parse().ok()))
+}
+
 /// Writes `bytes` to `path` through a unique temporary file and a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
@@ -78,6 +92,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let tmp = dir.join(format!(".{name}.{}.{}.tmp", std::process::id(), TMP_COUNTER.fetch_add(1, Ordering::Relaxed)));
     let res = (|| {
         std::fs::write(&tmp, bytes)?;
+        static WRITES: AtomicU64 = AtomicU64::new(0);
+        if fault_point().is_some_and(|k| WRITES.fetch_add(1, Ordering::SeqCst) + 1 == k) {
+            std::process::abort();
+        }
         std::fs::rename(&tmp, path)
     })();
     if res.is_err() {
@@ -233,13 +251,40 @@ impl Store {
             for f in std::fs::read_dir(stage.path()).into_iter().flatten().flatten() {
                 let n = f.file_name().to_string_lossy().into_owned();
                 let key = n.split('.').next().unwrap_or("").to_string();
-                if n.starts_with('.') || !live.contains(&(sname.clone(), key)) {
+                if n.starts_with('.') {
+                    // a temporary: stray only if its writer is gone
+                    if !temp_writer_alive(&n) {
+                        out.push(f.path());
+                    }
+                } else if !live.contains(&(sname.clone(), key)) {
                     out.push(f.path());
                 }
             }
         }
         out.sort();
         out
+    }
+}
+
+/// The process id in a temporary's name `.{file}.{pid}.{n}.tmp`
+/// ([`write_atomic`]); None for any other name.
+pub fn temp_writer(name: &str) -> Option<u32> {
+    let mut parts = name.strip_prefix('.')?.rsplitn(4, '.');
+    let (tmp, n, pid) = (parts.next()?, parts.next()?, parts.next()?);
+    parts.next()?;
+    (tmp == "tmp" && n.parse::<u64>().is_ok()).then_some(())?;
+    pid.parse().ok()
+}
+
+/// Whether the process that writes temporary `name` may still be running:
+/// `gc` must not pull a file from under a `pdlab run` beside it. On Linux,
+/// whether /proc holds its pid; elsewhere, or for a name of another form,
+/// false (the file is stray). A pid reused by another process keeps a stray
+/// file until a later `gc`; never the reverse.
+fn temp_writer_alive(name: &str) -> bool {
+    match temp_writer(name) {
+        Some(pid) if Path::new("/proc/self").exists() => Path::new(&format!("/proc/{pid}")).exists(),
+        _ => false,
     }
 }
 

@@ -56,6 +56,13 @@ pub enum PublishError {
 struct PointRecord<'a> {
     label: &'a str,
     coords: serde_json::Value,
+    /// The fidelity regime the point ran at (null without `regimes`).
+    regime: Option<&'a str>,
+    /// Whether the DEM was skipped (`shortcuts.rigid_below_g`).
+    rigid: bool,
+    /// The point's whole resolved scene: model parameters, run and
+    /// deposition, exactly as its stage keys hash them.
+    scene: serde_json::Value,
     keys: [&'a str; 3],
     content: [String; 3],
 }
@@ -283,6 +290,9 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         .map(|(i, p)| PointRecord {
             label: &p.label,
             coords: serde_json::Value::Object(p.coords.iter().map(|(k, v)| (k.clone(), serde_json::to_value(v).expect("a value"))).collect()),
+            regime: p.regime.as_deref(),
+            rigid: p.rigid.is_some(),
+            scene: serde_json::json!({"params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition}),
             keys: [keys.deposit[i].as_str(), keys.dem[i].as_deref().unwrap_or(""), keys.steady[i].as_deref().unwrap_or("")],
             content: [content("deposit", &Some(keys.deposit[i].clone())), content("dem", &keys.dem[i]), content("steady", &keys.steady[i])],
         })
