@@ -142,5 +142,7 @@ fidelity:
           description: >
             Tall boxes where the bed flies as a gas: E/1000 2 s runs are within
             0.002 m_p and 0.9% of the 2 s reference at Lz = 0.372 m, and 0.028
-            m_p and 1.5% of the 13.12 s runs (soft1000-dt2, soft1000-dt2-vs-long).
+            m_p and 1.5% of the 13.12 s runs (soft1000-dt2, soft1000-dt2-vs-long);
+            at C = 26.3 within 0.004 m_p and 0.06% of the 2 s reference there
+            (soft1000-dt2-c26-gas against paper-c26-gas).
           sweep: {sdof.c: [7.6, 26.3], box.lz: [0.185, 0.222, 0.372]}

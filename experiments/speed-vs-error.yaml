@@ -385,13 +385,14 @@ compare:
       record: {fraction: 0.5, min_periods: 2}
       analysis: {window: {fraction: 0.1, min_periods: 2}}
     # --- C = 26.3 N s/m at 0.072 m, on the fall of its overshoot, which the
-    # default runs in its regime dense-c26 (E/1000, 3 s)
+    # default ran in its regime dense-c26 (E/1000, 3 s) until this check
+    # failed there, and now runs in chaotic-c26 (E/10, 2 s)
     paper-c26-dense:
-      description: the reference at C = 26.3 N s/m, Lz = 0.072 m (the default's regime dense-c26, where M_eff falls from the overshoot)
+      description: the reference at C = 26.3 N s/m, Lz = 0.072 m (where M_eff falls from the overshoot; the default's regime chaotic-c26)
       against: paper-c26-dense
       sweep: {sdof.c: [26.3], box.lz: [0.072]}
     soft1000-dt2-3s-dense-c26:
-      description: the default's dense-c26 setting (E/1000 at its step, 3 s runs, last 1.5 s analysed) at C = 26.3, Lz = 0.072 m
+      description: the dense-c26 regime's setting (E/1000 at its step, 3 s runs, last 1.5 s analysed) at C = 26.3, Lz = 0.072 m, where it failed the check and the default no longer uses it
       against: paper-c26-dense
       scene:
         material: {softening: 1000}
@@ -399,13 +400,27 @@ compare:
         checks: {max_overlap: 0.45}
       sweep: {sdof.c: [26.3], box.lz: [0.072]}
     soft10-c26-dense:
-      description: E/10 at its scaled step (2.198e-7 s), 2 s, at C = 26.3, Lz = 0.072 m (the chaotic-c26 regime's setting, where the default runs dense-c26)
+      description: E/10 at its scaled step (2.198e-7 s), 2 s, at C = 26.3, Lz = 0.072 m (the default's regime chaotic-c26 there)
       against: paper-c26-dense
       scene:
         material: {softening: 10}
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
       sweep: {sdof.c: [26.3], box.lz: [0.072]}
+    # --- C = 26.3 N s/m in the tallest box, a gas, which the default runs in
+    # its regime gas (E/1000, 2 s) as at C = 7.6
+    paper-c26-gas:
+      description: the reference at C = 26.3 N s/m, Lz = 0.372 m (a gas; the default's regime gas)
+      against: paper-c26-gas
+      sweep: {sdof.c: [26.3], box.lz: [0.372]}
+    soft1000-dt2-c26-gas:
+      description: the default's gas setting (E/1000 at its step, 2 s) at C = 26.3, Lz = 0.372 m
+      against: paper-c26-gas
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.45}
+      sweep: {sdof.c: [26.3], box.lz: [0.372]}
     soft1000-dt2-4s-c26:
       description: the dense regime's setting (E/1000, 4 s runs, last 2 s analysed) at C = 26.3, Lz = 0.087 m, where the default does not use it
       against: paper-c26
