@@ -105,7 +105,9 @@ fidelity:
             (3 s) reads M_eff 0.233 m_p high and C_eff 5.2% low against the
             2 s reference (soft1000-dt2-3s-dense-c26 against paper-c26-dense),
             E/10 (2 s) 0.021 m_p and 0.9% (soft10-c26-dense): 0.072 m is in
-            chaotic-c26.
+            chaotic-c26. At 0.057 m E/1000 (3 s) is within 0.031 m_p and 1.5%
+            of the 2 s reference (soft1000-dt2-3s-dense057-c26 against
+            paper-c26-dense057).
           scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:

@@ -407,6 +407,20 @@ compare:
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
       sweep: {sdof.c: [26.3], box.lz: [0.072]}
+    # --- C = 26.3 N s/m at 0.057 m, a dense bed near the lid, which the
+    # default runs in its regime dense-c26 (E/1000, 3 s)
+    paper-c26-dense057:
+      description: the reference at C = 26.3 N s/m, Lz = 0.057 m (a dense bed; the default's regime dense-c26)
+      against: paper-c26-dense057
+      sweep: {sdof.c: [26.3], box.lz: [0.057]}
+    soft1000-dt2-3s-dense057-c26:
+      description: the default's dense-c26 setting (E/1000 at its step, 3 s runs, last 1.5 s analysed) at C = 26.3, Lz = 0.057 m
+      against: paper-c26-dense057
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 3.0}
+        checks: {max_overlap: 0.45}
+      sweep: {sdof.c: [26.3], box.lz: [0.057]}
     # --- C = 26.3 N s/m in the tallest box, a gas, which the default runs in
     # its regime gas (E/1000, 2 s) as at C = 7.6
     paper-c26-gas:

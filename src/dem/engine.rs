@@ -312,26 +312,14 @@ impl Simulation {
                 .zip(vz[..whole].chunks_exact_mut(4));
             for (((((xc, yc), zc), vxc), vyc), vzc) in chunks {
                 for l in 0..4 {
-                    let wz = vzc[l] - dtg;
-                    vzc[l] = wz;
-                    xc[l] += dt * vxc[l];
-                    yc[l] += dt * vyc[l];
-                    zc[l] += dt * wz;
-                    let rz = wz - vb_mid;
-                    let q = vxc[l] * vxc[l] + vyc[l] * vyc[l] + rz * rz;
+                    let q = drift_one(&mut xc[l], &mut yc[l], &mut zc[l], vxc[l], vyc[l], &mut vzc[l], [dt, dtg, vb_mid]);
                     m4[l] = if q > m4[l] { q } else { m4[l] };
                     s4[l] += q;
                 }
             }
             for i in whole..n {
                 let l = i % 4;
-                let wz = vz[i] - dtg;
-                vz[i] = wz;
-                x[i] += dt * vx[i];
-                y[i] += dt * vy[i];
-                z[i] += dt * wz;
-                let rz = wz - vb_mid;
-                let q = vx[i] * vx[i] + vy[i] * vy[i] + rz * rz;
+                let q = drift_one(&mut x[i], &mut y[i], &mut z[i], vx[i], vy[i], &mut vz[i], [dt, dtg, vb_mid]);
                 m4[l] = if q > m4[l] { q } else { m4[l] };
                 s4[l] += q;
             }
@@ -555,6 +543,20 @@ impl Simulation {
         Ok(self.steps % every == 0)
     }
 
+}
+
+/// One sphere's gravity kick and drift, `k` = [δt, δt g, ż_box]: vz ← vz − δt g,
+/// x ← x + δt v; returns its squared speed relative to the box, m²/s².
+#[inline(always)]
+fn drift_one(x: &mut f64, y: &mut f64, z: &mut f64, vx: f64, vy: f64, vz: &mut f64, k: [f64; 3]) -> f64 {
+    let [dt, dtg, vb] = k;
+    let wz = *vz - dtg;
+    *vz = wz;
+    *x += dt * vx;
+    *y += dt * vy;
+    *z += dt * wz;
+    let rz = wz - vb;
+    vx * vx + vy * vy + rz * rz
 }
 
 /// Predicted velocity and angular velocity of particle `i`:
