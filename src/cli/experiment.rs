@@ -239,7 +239,7 @@ pub fn gc(a: GcArgs) -> anyhow::Result<()> {
 pub fn archive(a: ArchiveArgs) -> anyhow::Result<()> {
     if let Some(f) = &a.check {
         let n = archive::check(f)?;
-        println!("{}: ok, {n} members match BLAKE3SUMS", f.display());
+        println!("{}: ok, {n} members match BLAKE3SUMS, and the manifest matches its tables and experiment file", f.display());
         return Ok(());
     }
     let Some(exp) = &a.experiment else { bail!("give an experiment file to archive, or --check FILE to verify a bundle") };
