@@ -86,11 +86,10 @@ pub(super) struct Consts {
 /// entries in the same order as a plain loop with a skip. Most entries of a
 /// flying bed sleep, and testing them eight at a time ([`due_mask`]: four
 /// packed compares and their sign masks) costs a fraction of a branch on
-/// each; where most
-/// are due (`dense`: a bed at rest or jammed) the plain loop, whose branch is
-/// then well predicted, is cheaper and is taken. A macro, so that the body
-/// is written once and compiled into both loops; it may rewrite
-/// `$recheck[k]` (its mask was taken before).
+/// each; where most are due (`dense`: a bed at rest or jammed) the plain
+/// loop, whose branch is then well predicted, is cheaper and is taken. A
+/// macro, so that the body is written once and compiled into both loops; it
+/// may rewrite `$recheck[k]` (its mask was taken before).
 macro_rules! for_each_due {
     ($recheck:ident, $drift:expr, $dense:expr, |$k:ident| $body:block) => {{
         const W: usize = 8;

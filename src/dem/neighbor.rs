@@ -145,10 +145,10 @@ impl NeighborLists {
                 }
             }
         }
-        // (i, j) order: the contact loop then sums forces in an order that
-        // does not depend on the skin, the cells or when the lists were built
-        // order, by a counting sort on i and an insertion sort of each i's
-        // few partners by j (linear in the pairs; keys are distinct)
+        // (i, j) order, so that the contact loop sums forces in an order that
+        // does not depend on the skin, the cells or when the lists were
+        // built: a counting sort on i, then an insertion sort of each i's few
+        // partners by j (linear in the pairs; the keys are distinct)
         self.pair_tests = tests;
         let m = cand.len();
         let start = &mut self.cell_of; // reused: one slot per sphere + 1

@@ -270,9 +270,10 @@ impl Store {
 /// ([`write_atomic`]); None for any other name.
 pub fn temp_writer(name: &str) -> Option<u32> {
     let mut parts = name.strip_prefix('.')?.rsplitn(4, '.');
-    let (tmp, n, pid) = (parts.next()?, parts.next()?, parts.next()?);
-    parts.next()?;
-    (tmp == "tmp" && n.parse::<u64>().is_ok()).then_some(())?;
+    let (tmp, n, pid, _file) = (parts.next()?, parts.next()?, parts.next()?, parts.next()?);
+    if tmp != "tmp" || n.parse::<u64>().is_err() {
+        return None;
+    }
     pid.parse().ok()
 }
 

@@ -193,6 +193,12 @@ fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
     ])
 }
 
+/// A resolved scene as the manifest records it: model parameters, run and
+/// deposition.
+fn scene_json(scene: &crate::dem::scene::Scene) -> serde_json::Value {
+    serde_json::json!({"params": &scene.params, "run": scene.run, "deposition": scene.deposition})
+}
+
 /// Per regime (name order), its first point's resolved parameters, run and
 /// deposition, and how many points it holds.
 fn regime_points(plan: &Plan) -> serde_json::Value {
@@ -203,7 +209,11 @@ fn regime_points(plan: &Plan) -> serde_json::Value {
         }
     }
     by.into_iter()
-        .map(|(n, (count, p))| (n.to_string(), serde_json::json!({"points": count, "params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition})))
+        .map(|(n, (count, p))| {
+            let mut v = scene_json(&p.scene);
+            v["points"] = count.into();
+            (n.to_string(), v)
+        })
         .collect()
 }
 
@@ -292,7 +302,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
             coords: serde_json::Value::Object(p.coords.iter().map(|(k, v)| (k.clone(), serde_json::to_value(v).expect("a value"))).collect()),
             regime: p.regime.as_deref(),
             rigid: p.rigid.is_some(),
-            scene: serde_json::json!({"params": &p.scene.params, "run": p.scene.run, "deposition": p.scene.deposition}),
+            scene: scene_json(&p.scene),
             keys: [keys.deposit[i].as_str(), keys.dem[i].as_deref().unwrap_or(""), keys.steady[i].as_deref().unwrap_or("")],
             content: [content("deposit", &Some(keys.deposit[i].clone())), content("dem", &keys.dem[i]), content("steady", &keys.steady[i])],
         })
@@ -308,7 +318,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         "record": plan.record,
         "analysis": {"steady": plan.steady, "numerator": plan.numerator, "max_iters": plan.max_iters, "weights": plan.weights},
         "figures": plan.figures,
-        "base_point": {"params": plan.points.first().map(|p| &p.scene.params), "run": plan.points.first().map(|p| p.scene.run), "deposition": plan.points.first().map(|p| p.scene.deposition)},
+        "base_point": plan.points.first().map(|p| scene_json(&p.scene)),
         // with `regimes`: the first point of each regime, as base_point is for the plan
         "regimes": regime_points(plan),
     });

@@ -62,6 +62,13 @@ fn glyph<DB: DrawingBackend>(m: Marker, at: (i32, i32), st: ShapeStyle) -> DynEl
     }
 }
 
+/// The two strokes of the cross over an unsteady point's marker, half-size
+/// `k` pixels, about (0, 0).
+fn cross(k: i32) -> (PathElement<(i32, i32)>, PathElement<(i32, i32)>) {
+    let st = BLACK.stroke_width(2);
+    (PathElement::new(vec![(-k, -k), (k, k)], st), PathElement::new(vec![(-k, k), (k, -k)], st))
+}
+
 /// Markers at `pts` with a legend entry: filled where a steady DEM run gave
 /// the point, filled and crossed where the run was flagged not steady,
 /// hollow where the rigid shortcut gave it (no DEM run).
@@ -90,7 +97,8 @@ where
         if kind == Kind::Unsteady {
             let k = s + 1;
             chart.draw_series(these.iter().map(|&p| {
-                EmptyElement::at(p) + PathElement::new(vec![(-k, -k), (k, k)], BLACK.stroke_width(2)) + PathElement::new(vec![(-k, k), (k, -k)], BLACK.stroke_width(2))
+                let (a, b) = cross(k);
+                EmptyElement::at(p) + a + b
             }))?;
         }
     }
@@ -115,11 +123,8 @@ where
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
             .label("crossed: run not steady")
             .legend(move |(x, y)| {
-                let k = s + 1;
-                EmptyElement::at((x + 12, y))
-                    + Circle::new((0, 0), s, g.filled())
-                    + PathElement::new(vec![(-k, -k), (k, k)], BLACK.stroke_width(2))
-                    + PathElement::new(vec![(-k, k), (k, -k)], BLACK.stroke_width(2))
+                let (a, b) = cross(s + 1);
+                EmptyElement::at((x + 12, y)) + Circle::new((0, 0), s, g.filled()) + a + b
             });
     }
     Ok(())
