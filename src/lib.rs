@@ -10,6 +10,7 @@
 //! - [`validation`]: physics checks against analytic or independent results,
 //!   shared by `cargo test` and `pdlab validate`.
 //! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
+//! - [`machine`]: which CPU and build a timing was measured on.
 
 pub mod analysis;
 pub mod bench;
@@ -17,6 +18,7 @@ pub mod dem;
 pub mod experiment;
 pub mod figures;
 pub mod io;
+pub mod machine;
 pub mod suggest;
 pub mod validation;
 

@@ -14,6 +14,7 @@ pub struct BenchArgs {
 }
 
 pub fn run(a: BenchArgs) -> anyhow::Result<()> {
+    println!("machine: {}", pdlab::machine::describe());
     let (bed, dep, rows) = pdlab::bench::run(a.quick)?;
     if let Some(path) = &a.lammps_data {
         let mut s = format!(

@@ -35,6 +35,10 @@ pub struct Meta {
     /// Compute units of the entry (steps for a DEM run), for estimates.
     pub work: f64,
     pub host: String,
+    /// The CPU and build the wall time was measured on
+    /// ([`crate::machine::describe`]; empty in records written before it).
+    #[serde(default)]
+    pub cpu: String,
     pub pdlab: String,
 }
 
@@ -198,6 +202,7 @@ impl Store {
             wall_s,
             work,
             host: host(),
+            cpu: crate::machine::describe(),
             pdlab: crate::CODE_VERSION.into(),
         };
         let p = self.meta_path(stage, key);
