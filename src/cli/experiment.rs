@@ -137,7 +137,8 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         println!("rigid    {:>7} points skip the DEM: the box stays below shortcuts.rigid_below_g × g, so the bed rests on the floor", s.rigid);
     }
     let calib = if s.calibrated_on > 0 {
-        format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs", s.s_per_step * 1e6, s.scale, s.calibrated_on)
+        let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
+        format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs {whose}", s.s_per_step * 1e6, s.scale, s.calibrated_on)
     } else {
         format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)
     };

@@ -34,6 +34,10 @@ pub struct Status {
     pub s_per_step: f64,
     /// The cached runs whose measured cost scaled the prior (0: the prior alone).
     pub calibrated_on: usize,
+    /// Whether those runs were measured on this machine's CPU (their metadata
+    /// records it): the cache may hold runs of another machine, which are
+    /// used only when it holds none of this one.
+    pub calibrated_here: bool,
     /// The machine's factor on [`prior_s_per_step`]: the median over the
     /// cached runs of measured ÷ prior seconds per step (1 uncalibrated).
     pub scale: f64,
@@ -211,25 +215,48 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         tally(&mut fit, r);
     }
     // scale the prior by the cached runs of this plan: measured ÷ prior
-    let mut ratios: Vec<f64> = keys
+    let cpu = crate::machine::describe();
+    let ratios: Vec<(f64, bool)> = keys
         .dem
         .iter()
         .zip(&plan.points)
         .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
         .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0)
-        .map(|(m, p)| m.wall_s / m.work / prior_s_per_step(&p.scene.params))
+        .map(|(m, p)| (m.wall_s / m.work / prior_s_per_step(&p.scene.params), m.cpu == cpu))
         .collect();
-    ratios.sort_by(f64::total_cmp);
-    let calibrated_on = ratios.len();
-    let scale = if ratios.is_empty() { 1.0 } else { ratios[ratios.len() / 2] };
+    let (scale, calibrated_on, calibrated_here) = calibration(&ratios);
     let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
-    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, scale, rigid }
+    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, calibrated_here, scale, rigid }
+}
+
+/// The machine's factor on the prior from the cached runs' (measured ÷
+/// prior, measured on this CPU) ratios: the median of this CPU's runs where
+/// there are any, else of all (timings of another machine are better than
+/// none, but only just: machines here differ by 1.6×). Returns (factor, runs
+/// used, whether they are this CPU's); (1, 0, false) with no runs.
+pub fn calibration(ratios: &[(f64, bool)]) -> (f64, usize, bool) {
+    let here: Vec<f64> = ratios.iter().filter(|r| r.1).map(|r| r.0).collect();
+    let (mut used, is_here) = if here.is_empty() { (ratios.iter().map(|r| r.0).collect::<Vec<f64>>(), false) } else { (here, true) };
+    if used.is_empty() {
+        return (1.0, 0, false);
+    }
+    used.sort_by(f64::total_cmp);
+    (used[used.len() / 2], used.len(), is_here)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::dem::{Drive, Params};
+
+    #[test]
+    fn calibration_prefers_this_machines_runs() {
+        assert_eq!(calibration(&[]), (1.0, 0, false));
+        // only another machine's runs: their median
+        assert_eq!(calibration(&[(1.6, false), (1.2, false), (2.0, false)]), (1.6, 3, false));
+        // this machine's runs, however few, win over more of another's
+        assert_eq!(calibration(&[(1.6, false), (0.6, true), (2.0, false), (0.7, true), (0.5, true)]), (0.6, 3, true));
+    }
 
     #[test]
     fn the_prior_grows_with_the_contact_time() {
