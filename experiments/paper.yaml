@@ -96,8 +96,12 @@ fidelity:
             0.04%, 4 s runs within 0.009 m_p and 0.5% at a third more cost
             (settings soft1000-dt2-vs-long-dense, soft1000-dt2-3s-dense,
             soft1000-dt2-4s-dense).
+            It ends below 0.087 m: there, at the onset of the fall from the
+            overshoot, E/1000 (3 s) reads M_eff 0.145 m_p high and C_eff 10.4%
+            low against the 2 s reference, E/10 (2 s) 0.026 m_p and 3.3%
+            (experiments/regime-check.yaml), so 0.087 m is in chaotic.
           scene: {time: {duration: 3.0}}
-          sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072, 0.087]}
+          sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072]}
         dense-c26:
           description: >
             The dense regime at C = 26.3 N s/m, whose overshoot ends below
@@ -126,7 +130,7 @@ fidelity:
           scene:
             material: {softening: 10}
             time: {dt: 2.198e-7}
-          sweep: {sdof.c: [7.6], box.lz: [0.1095, 0.1225, 0.147]}
+          sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095, 0.1225, 0.147]}
         chaotic-c26:
           description: >
             The chaotic regime at C = 26.3 N s/m, from its optimal height up.
