@@ -55,9 +55,11 @@ pub fn build_simd() -> &'static str {
     }
 }
 
-/// One line for a timing record: the CPU and the build.
+/// One line for a timing record: the CPU and the build. Read once per
+/// process (every cache write records it).
 pub fn describe() -> String {
-    format!("{}; {} build for {}", cpu(), build_simd(), std::env::consts::ARCH)
+    static LINE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    LINE.get_or_init(|| format!("{}; {} build for {}", cpu(), build_simd(), std::env::consts::ARCH)).clone()
 }
 
 #[cfg(test)]

@@ -235,8 +235,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
 /// none, but only just: machines here differ by 1.6×). Returns (factor, runs
 /// used, whether they are this CPU's); (1, 0, false) with no runs.
 pub fn calibration(ratios: &[(f64, bool)]) -> (f64, usize, bool) {
-    let here: Vec<f64> = ratios.iter().filter(|r| r.1).map(|r| r.0).collect();
-    let (mut used, is_here) = if here.is_empty() { (ratios.iter().map(|r| r.0).collect::<Vec<f64>>(), false) } else { (here, true) };
+    let is_here = ratios.iter().any(|r| r.1);
+    let mut used: Vec<f64> = ratios.iter().filter(|r| r.1 || !is_here).map(|r| r.0).collect();
     if used.is_empty() {
         return (1.0, 0, false);
     }
