@@ -34,7 +34,6 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::contact::{self, ContactConsts};
-use super::contact_lanes::{pair_lanes, pair_scalar, PairIn, PairOut};
 use super::error::DemError;
 use super::neighbor::{NeighborLists, WALLS};
 use super::params::{Drive, Params};
@@ -415,25 +414,30 @@ impl Simulation {
                 recheck[k] = drift + 0.5 * (r2.sqrt() - d);
             }
         });
-        // phase 2: the contact law on touching pairs only, two at a time
-        // (bit-identical to one at a time, see contact_lanes); the forces
-        // are applied in the order of `active`
-        let mut sums = [diss, amax, vimp];
-        let mut inp = PairIn::default();
-        let mut pairs = active.chunks_exact(2);
-        for two in &mut pairs {
-            let ij = [gather(p, fp, kick, li, lj, &mut inp, 0, two[0]), gather(p, fp, kick, li, lj, &mut inp, 1, two[1])];
-            let o = pair_lanes(&pc, d, r, &inp);
-            apply(out, &mut sums, &o, 0, ij[0]);
-            apply(out, &mut sums, &o, 1, ij[1]);
+        // phase 2: the contact law on touching pairs only
+        for &ku in active.iter() {
+            let k = ku as usize;
+            let i = li[k] as usize;
+            let j = lj[k] as usize;
+            let dx = p.x[i] - p.x[j];
+            let dy = p.y[i] - p.y[j];
+            let dz = p.z[i] - p.z[j];
+            let r2 = dx * dx + dy * dy + dz * dz;
+            let dist = r2.sqrt();
+            let inv = 1.0 / dist;
+            let nv = Vector3::new(dx * inv, dy * inv, dz * inv);
+            let alpha = d - dist;
+            let ((vi, wi), (vj, wj)) = (pred(i), pred(j));
+            let vc = (vi - vj) - r * (wi + wj).cross(&nv);
+            let cf = contact::evaluate(&pc, alpha, nv, vc);
+            let f = cf.fn_total() * nv + cf.ft;
+            let tq = -r * nv.cross(&cf.ft);
+            out.add(i, f, tq);
+            out.add(j, -f, tq);
+            diss += cf.dissipation;
+            amax = amax.max(alpha);
+            vimp = vimp.max(cf.alpha_dot);
         }
-        for &k in pairs.remainder() {
-            let ij = gather(p, fp, kick, li, lj, &mut inp, 0, k);
-            let mut o = PairOut::default();
-            pair_scalar(&pc, d, r, &inp, &mut o, 0);
-            apply(out, &mut sums, &o, 0, ij);
-        }
-        [diss, amax, vimp] = sums;
         nc += active.len();
         let g = self.params.geom;
         let dims = [g.lx, g.ly, g.lz];
@@ -552,39 +556,6 @@ fn drift_one(x: &mut f64, y: &mut f64, z: &mut f64, vx: f64, vy: f64, vz: &mut f
     *z += dt * wz;
     let rz = wz - vb;
     vx * vx + vy * vy + rz * rz
-}
-
-/// Fills lane `l` of `inp` with candidate pair `k` of the lists `li`, `lj`
-/// (separation, predicted relative velocity, summed predicted angular
-/// velocity); returns the pair (i, j).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn gather(p: &Particles, fp: &Forces, kick: [f64; 3], li: &[u32], lj: &[u32], inp: &mut PairIn, l: usize, k: u32) -> (usize, usize) {
-    let (i, j) = (li[k as usize] as usize, lj[k as usize] as usize);
-    let ((vi, wi), (vj, wj)) = (predicted(p, fp, kick, i), predicted(p, fp, kick, j));
-    let (v, w) = (vi - vj, wi + wj);
-    inp.d[0][l] = p.x[i] - p.x[j];
-    inp.d[1][l] = p.y[i] - p.y[j];
-    inp.d[2][l] = p.z[i] - p.z[j];
-    for c in 0..3 {
-        inp.v[c][l] = v[c];
-        inp.w[c][l] = w[c];
-    }
-    (i, j)
-}
-
-/// Applies lane `l` of `o` to the pair (i, j): the force on i, its opposite
-/// on j, the torque on both; adds the dissipated power to `sums[0]` and
-/// keeps the largest overlap and approach speed in `sums[1]`, `sums[2]`.
-#[inline(always)]
-fn apply(out: &mut Forces, sums: &mut [f64; 3], o: &PairOut, l: usize, (i, j): (usize, usize)) {
-    let f = Vector3::new(o.f[0][l], o.f[1][l], o.f[2][l]);
-    let tq = Vector3::new(o.tq[0][l], o.tq[1][l], o.tq[2][l]);
-    out.add(i, f, tq);
-    out.add(j, -f, tq);
-    sums[0] += o.diss[l];
-    sums[1] = sums[1].max(o.alpha[l]);
-    sums[2] = sums[2].max(o.alpha_dot[l]);
 }
 
 /// Predicted velocity and angular velocity of particle `i`:

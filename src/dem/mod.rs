@@ -11,7 +11,6 @@
 pub mod checks;
 pub mod adaptive;
 pub mod contact;
-pub mod contact_lanes;
 pub mod deposit;
 pub mod diagnostics;
 pub mod engine;
