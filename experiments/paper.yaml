@@ -10,8 +10,8 @@ name: paper
 description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
   mechanical systems with a particle damper: FRFs of the SDoF system with a
-  particle damper for 22 box heights as written (10 in the default preset
-  `fast`) and C = 7.6 and 26.3 N s/m.
+  particle damper for 22 box heights as written (10 at C = 7.6 and 11 at
+  C = 26.3 in the default preset `fast`) and C = 7.6 and 26.3 N s/m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
@@ -58,7 +58,8 @@ fidelity:
       description: >
         The default, chosen by the speed-against-error study
         (experiments/speed-vs-error.yaml, results/speed-vs-error/): 10 box
-        heights and 25 frequencies over 0.5-30 Hz (fitted with spacing
+        heights (11 at C = 26.3, whose optimum is bracketed by 0.087 and
+        0.095 m) and 25 frequencies over 0.5-30 Hz (fitted with spacing
         weights, so they fit as the paper's uniform grid would); below 6 Hz the box stays
         under 0.8 g, the bed rests on the floor, and those 12 points are the
         rigid added mass (shortcuts.rigid_below_g) with no DEM run. The box
@@ -139,11 +140,14 @@ fidelity:
             at its scaled step (2.198e-7 s) is within 0.020 m_p and 0.4%
             (0.005 m_p and 0.2% against the 13.12 s runs; soft10-c26,
             soft10-c26-vs-long), at 36 core-seconds a run. It starts at
-            0.072 m, on the fall from the overshoot (see dense-c26).
+            0.072 m, on the fall from the overshoot (see dense-c26). 0.095 m
+            brackets the optimum at C = 26.3: with 0.087 and 0.1095 m alone
+            M_eff crossed M within a fifth of a standard error of 0.087 m, and
+            the crossing read 0.0902 ± 0.0149 m.
           scene:
             material: {softening: 10}
             time: {dt: 2.198e-7}
-          sweep: {sdof.c: [26.3], box.lz: [0.072, 0.087, 0.1095, 0.1225, 0.147]}
+          sweep: {sdof.c: [26.3], box.lz: [0.072, 0.087, 0.095, 0.1095, 0.1225, 0.147]}
         gas:
           description: >
             Tall boxes where the bed flies as a gas: E/1000 2 s runs are within

@@ -538,7 +538,8 @@ fn the_paper_experiment_declares_the_whole_study() {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
-    assert_eq!(d.curves.len(), 20);
+    assert_eq!(d.curves.len(), 21);
+    assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
     assert_eq!(p.name, "paper-as-written");
