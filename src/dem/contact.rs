@@ -6,7 +6,7 @@
 //! infinite-radius, infinite-mass limit, which only changes the constants in
 //! [`ContactConsts`]. Forces come back split into elastic and dissipative parts
 //! so the integrator can account energy with its own numbers. Called by
-//! [`super::engine`] for every candidate pair in the neighbour lists.
+//! [`super::forces`] for every candidate pair in the neighbour lists.
 
 use nalgebra::Vector3;
 

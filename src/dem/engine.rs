@@ -1,6 +1,7 @@
 //! The integrator: velocity Verlet (paper §2) for the spheres and the primary
-//! mass together (paper Eq. 3), with the contact law of [`super::contact`]
-//! evaluated over the lists of [`super::neighbor`].
+//! mass together (paper Eq. 3). The forces of each step come from
+//! [`super::forces`] (the contact law of [`super::contact`] over the lists of
+//! [`super::neighbor`]).
 //!
 //! One step from t to t + δt:
 //! 1. half kick and drift: v ← v + ½δt a(t); x ← x + δt v. Dissipative forces
@@ -33,11 +34,11 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::contact::{self, ContactConsts};
+use super::contact::ContactConsts;
 use super::error::DemError;
-use super::neighbor::{NeighborLists, WALLS};
+use super::neighbor::NeighborLists;
 use super::params::{Drive, Params};
-use super::state::{BoxState, Forces, Particles, Scratch};
+use super::state::{BoxState, Particles, Scratch};
 
 /// Running totals of one simulation (reported in the summary).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -81,66 +82,6 @@ pub(super) struct Consts {
     pub(super) i: f64,
 }
 
-/// Runs `$body` for every entry k, in ascending order, of `$recheck` that is
-/// due at this `drift` (`!(drift < recheck[k])`, so a NaN is due): the same
-/// entries in the same order as a plain loop with a skip. Most entries of a
-/// flying bed sleep, and testing them eight at a time ([`due_mask`]: four
-/// packed compares and their sign masks) costs a fraction of a branch on
-/// each; where most are due (`dense`: a bed at rest or jammed) the plain
-/// loop, whose branch is then well predicted, is cheaper and is taken. A
-/// macro, so that the body is written once and compiled into both loops; it
-/// may rewrite `$recheck[k]` (its mask was taken before).
-macro_rules! for_each_due {
-    ($recheck:ident, $drift:expr, $dense:expr, |$k:ident| $body:block) => {{
-        const W: usize = 8;
-        let drift: f64 = $drift;
-        let n = $recheck.len();
-        let mut k0 = 0;
-        if !$dense {
-            while k0 + W <= n {
-                let c: &[f64; W] = $recheck[k0..k0 + W].try_into().expect("a chunk of W");
-                let mut mask = due_mask(c, drift);
-                while mask != 0 {
-                    let $k = k0 + mask.trailing_zeros() as usize;
-                    mask &= mask - 1;
-                    $body
-                }
-                k0 += W;
-            }
-        }
-        for $k in k0..n {
-            if drift < $recheck[$k] {
-                continue;
-            }
-            $body
-        }
-    }};
-}
-
-/// Bit b set where `!(drift < c[b])` (due; NaN is due).
-#[inline(always)]
-fn due_mask(c: &[f64; 8], drift: f64) -> u32 {
-    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-    {
-        use std::arch::x86_64::{_mm_cmpnlt_pd, _mm_loadu_pd, _mm_movemask_pd, _mm_set1_pd};
-        // SAFETY: SSE2 is enabled (cfg above); the four unaligned loads read
-        // c[0..2], c[2..4], c[4..6], c[6..8], all inside the array.
-        unsafe {
-            let d = _mm_set1_pd(drift);
-            let p = c.as_ptr();
-            let m = |o: usize| _mm_movemask_pd(_mm_cmpnlt_pd(d, _mm_loadu_pd(p.add(o)))) as u32;
-            m(0) | m(2) << 2 | m(4) << 4 | m(6) << 6
-        }
-    }
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-    {
-        let mut mask = 0u32;
-        for (b, &w) in c.iter().enumerate() {
-            mask |= u32::from(!(drift < w)) << b;
-        }
-        mask
-    }
-}
 
 /// One DEM run: parameters, state, lists, scratch and totals, kept apart.
 pub struct Simulation {
@@ -372,149 +313,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// Evaluates every force at the current positions with predicted
-    /// velocities ṽ = v(t − δt/2) + `hh` a(t − δt) (`hh` = δt/2; 0 at the
-    /// start, where ṽ = v(0)); sets F_part and the force on the primary mass.
-    pub(super) fn compute_forces(&mut self, vb_eval: f64, hh: f64) -> Result<(), DemError> {
-        let s = &mut self.scratch;
-        std::mem::swap(&mut s.now, &mut s.prev);
-        s.now.clear(self.contacts);
-        let (fp, out) = (&s.prev, &mut s.now);
-        let p = &self.particles;
-        let kick = [hh * self.k.inv_m, hh * self.k.inv_i, hh * self.params.gravity];
-        let pred = |i: usize| predicted(p, fp, kick, i);
-        let r = self.params.radius;
-        let d = 2.0 * r;
-        let d2 = d * d;
-        let pc = self.k.pair;
-        let mut diss = 0.0;
-        let mut amax: f64 = 0.0;
-        let mut vimp: f64 = 0.0;
-        let mut nc = 0usize;
-        // phase 1: which candidate pairs touch. A pair seen apart is skipped
-        // until the displacement bound could have closed its gap.
-        // the contacts of the last step against the candidates: a dense bed
-        let dense = 4 * self.contacts > self.lists.pi.len() + self.lists.wall_candidates();
-        let (li, lj) = (&self.lists.pi, &self.lists.pj);
-        let recheck = &mut self.lists.precheck;
-        let drift = self.lists.drift;
-        let active = &mut self.active;
-        active.clear();
-        let (px, py, pz) = (&p.x[..], &p.y[..], &p.z[..]);
-        for_each_due!(recheck, drift, dense, |k| {
-            let i = li[k] as usize;
-            let j = lj[k] as usize;
-            let dx = px[i] - px[j];
-            let dy = py[i] - py[j];
-            let dz = pz[i] - pz[j];
-            let r2 = dx * dx + dy * dy + dz * dz;
-            if r2 < d2 {
-                active.push(k as u32);
-            } else {
-                recheck[k] = drift + 0.5 * (r2.sqrt() - d);
-            }
-        });
-        // phase 2: the contact law on touching pairs only
-        for &ku in active.iter() {
-            let k = ku as usize;
-            let i = li[k] as usize;
-            let j = lj[k] as usize;
-            let dx = p.x[i] - p.x[j];
-            let dy = p.y[i] - p.y[j];
-            let dz = p.z[i] - p.z[j];
-            let r2 = dx * dx + dy * dy + dz * dz;
-            let dist = r2.sqrt();
-            let inv = 1.0 / dist;
-            let nv = Vector3::new(dx * inv, dy * inv, dz * inv);
-            let alpha = d - dist;
-            let ((vi, wi), (vj, wj)) = (pred(i), pred(j));
-            let vc = (vi - vj) - r * (wi + wj).cross(&nv);
-            let cf = contact::evaluate(&pc, alpha, nv, vc);
-            let f = cf.fn_total() * nv + cf.ft;
-            let tq = -r * nv.cross(&cf.ft);
-            out.add(i, f, tq);
-            out.add(j, -f, tq);
-            diss += cf.dissipation;
-            amax = amax.max(alpha);
-            vimp = vimp.max(cf.alpha_dot);
-        }
-        nc += active.len();
-        let g = self.params.geom;
-        let dims = [g.lx, g.ly, g.lz];
-        let wc = self.k.wall;
-        let mut fz_walls = 0.0;
-        for (w, wall) in WALLS.iter().enumerate() {
-            let l = dims[wall.axis];
-            let sign = if wall.upper { -1.0 } else { 1.0 };
-            let mut nv = Vector3::zeros();
-            nv[wall.axis] = sign;
-            let wre = &mut self.lists.wrecheck[w];
-            // distance to the wall: sign·coordinate + offset
-            let (coord, off) = match wall.axis {
-                0 => (&p.x, 0.0),
-                1 => (&p.y, 0.0),
-                _ => (&p.z, -self.boxs.z),
-            };
-            let (sd, od) = if wall.upper { (-1.0, l - off) } else { (1.0, off) };
-            for (e, &iu) in self.lists.walls[w].iter().enumerate() {
-                if drift < wre[e] {
-                    continue;
-                }
-                let i = iu as usize;
-                let dist = sd * coord[i] + od;
-                let alpha = r - dist;
-                if alpha <= 0.0 {
-                    wre[e] = drift - alpha;
-                    continue;
-                }
-                let (vi, wi) = pred(i);
-                let vc = Vector3::new(vi.x, vi.y, vi.z - vb_eval) - r * wi.cross(&nv);
-                let cf = contact::evaluate(&wc, alpha, nv, vc);
-                let f = cf.fn_total() * nv + cf.ft;
-                let tq = -r * nv.cross(&cf.ft);
-                out.add(i, f, tq);
-                fz_walls += f.z;
-                diss += cf.dissipation;
-                amax = amax.max(alpha);
-                vimp = vimp.max(cf.alpha_dot);
-                nc += 1;
-            }
-        }
-        self.f_part = -fz_walls;
-        self.contacts = nc;
-        let dt = self.dt_last;
-        self.acc.e_contacts += diss * dt;
-        self.acc.contact_evals += nc as u64;
-        self.acc.contact_free += (nc == 0) as u64;
-        self.acc.max_impact_speed = self.acc.max_impact_speed.max(vimp);
-        self.acc.max_overlap = self.acc.max_overlap.max(amax);
-        if amax > self.params.guards.max_overlap * r {
-            let particle = self.worst_overlap_particle();
-            return Err(DemError::OverlapTooLarge {
-                t: self.t,
-                particle,
-                overlap_rel: amax / r,
-                limit: self.params.guards.max_overlap,
-            });
-        }
-        if !self.f_part.is_finite() {
-            return Err(DemError::NonFinite { t: self.t, what: "F_part".into() });
-        }
-        if let Drive::Coupled { .. } = self.params.drive {
-            let (u, du) = self.base(self.t);
-            let sd = self.params.sdof;
-            let f_spring = -sd.k * (self.boxs.z - u);
-            // base work through the spring: trapezoid of F_s u̇
-            if self.steps > 0 {
-                self.acc.w_drive += 0.5 * (self.f_spring * self.du_now + f_spring * du) * dt;
-            }
-            self.f_spring = f_spring;
-            self.du_now = du;
-            self.f_box = f_spring - sd.c * (vb_eval - du) + self.f_part;
-        }
-        Ok(())
-    }
-
     /// Runs `n_steps` time steps δt, calling `on_sample` every `every` of
     /// them (and at the start when `self.steps == 0`). With `time.adaptive`
     /// long steps never cross a sample.
@@ -556,15 +354,4 @@ fn drift_one(x: &mut f64, y: &mut f64, z: &mut f64, vx: f64, vy: f64, vz: &mut f
     *z += dt * wz;
     let rz = wz - vb;
     vx * vx + vy * vy + rz * rz
-}
-
-/// Predicted velocity and angular velocity of particle `i`:
-/// v(t − δt/2) + `kick`·a(t − δt), with `kick` = [hh/m, hh/I, hh g].
-#[inline(always)]
-fn predicted(p: &Particles, f: &Forces, kick: [f64; 3], i: usize) -> (Vector3<f64>, Vector3<f64>) {
-    let [hm, hi, hg] = kick;
-    (
-        Vector3::new(p.hvx[i] + hm * f.fx[i], p.hvy[i] + hm * f.fy[i], p.hvz[i] + (hm * f.fz[i] - hg)),
-        Vector3::new(p.hwx[i] + hi * f.tx[i], p.hwy[i] + hi * f.ty[i], p.hwz[i] + hi * f.tz[i]),
-    )
 }

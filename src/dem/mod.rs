@@ -3,8 +3,8 @@
 //! Data flow: a YAML [`scene`] is read raw and resolved into validated
 //! [`params`]; [`deposit`] builds a settled bed (reusable by any box at least as
 //! tall as it); [`engine::Simulation`] integrates spheres and the primary mass
-//! together with velocity Verlet, evaluating the [`contact`] law over
-//! [`neighbor`] lists; [`handoff`] carries a run's end state to the next
+//! together with velocity Verlet, its [`forces`] evaluating the [`contact`]
+//! law over [`neighbor`] lists; [`handoff`] carries a run's end state to the next
 //! frequency; [`record`] samples the time series and the summary that
 //! [`crate::io`] writes as Parquet.
 
@@ -14,6 +14,7 @@ pub mod contact;
 pub mod deposit;
 pub mod diagnostics;
 pub mod engine;
+pub mod forces;
 pub mod error;
 pub mod handoff;
 pub mod neighbor;

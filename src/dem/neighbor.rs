@@ -4,7 +4,7 @@
 //! relative to the box. Cost is linear in N for any box height (cells are only
 //! as many as the box holds) and for beds that fly (the lists follow the
 //! particles, not the floor). Consumed by the contact loop in
-//! [`super::engine`].
+//! [`super::forces`].
 
 use super::params::BoxGeom;
 

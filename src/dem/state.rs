@@ -146,7 +146,7 @@ impl Forces {
 
 /// Per-step force accumulators, reused every step (never part of the state):
 /// the forces at the current step and those of the step before, which the
-/// contact loop needs for the predicted velocities (see [`super::engine`]).
+/// contact loop needs for the predicted velocities (see [`super::forces`]).
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
     /// Forces at the current step t.
