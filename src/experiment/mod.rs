@@ -22,6 +22,7 @@ pub mod maintenance;
 pub mod plan;
 pub mod publish;
 pub mod regimes;
+pub mod resolve;
 pub mod runner;
 pub mod stages;
 pub mod status;

@@ -1,0 +1,497 @@
+//! The experiment file, stage two, the work itself: a [`RawExperiment`]
+//! resolved into the validated [`Plan`] of [`super::plan`]. It applies the
+//! chosen fidelity preset, expands the sweep into points (each a resolved
+//! [`Scene`] with its run length and windows), groups them into FRF curves,
+//! marks the rigid points, lays the neighbour-start chains and resolves the
+//! published selections; every error names the key, its line and column, the
+//! value and the fix.
+
+use std::path::Path;
+
+use serde_yaml::{Mapping, Value};
+
+use super::chain::chain_points;
+use super::config::{locate, ConfigError, RawExperiment, RawSelect};
+use super::plan::*;
+use super::sweep::{axis_values, set_path};
+use crate::analysis::rigid::{rigid_point, RigidSystem};
+use crate::analysis::{FrfModel, Numerator, SteadyOptions, WindowSpec};
+use crate::dem::record::RunSpec;
+use crate::dem::scene::{RawScene, Scene};
+use crate::dem::Drive;
+
+pub(crate) struct Ctx<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Ctx<'_> {
+    pub(crate) fn err(&self, path: &[&str], key: &str, value: impl std::fmt::Display, fix: &str) -> ConfigError {
+        ConfigError::Invalid {
+            file: self.file.into(),
+            location: locate(self.text, path),
+            key: key.into(),
+            value: value.to_string(),
+            fix: fix.into(),
+        }
+    }
+}
+
+/// The name in serde's "unknown field `name`" message.
+fn unknown_field(msg: &str) -> Option<&str> {
+    let rest = &msg[msg.find("unknown field `")? + "unknown field `".len()..];
+    Some(&rest[..rest.find('`')?])
+}
+
+/// The path of the first key named `name` in `m`, depth first in key order.
+fn key_path(m: &Mapping, name: &str) -> Option<Vec<String>> {
+    for (k, v) in m {
+        let Some(k) = k.as_str() else { continue };
+        if k == name {
+            return Some(vec![k.to_string()]);
+        }
+        if let Value::Mapping(sub) = v {
+            if let Some(mut p) = key_path(sub, name) {
+                p.insert(0, k.to_string());
+                return Some(p);
+            }
+        }
+    }
+    None
+}
+
+fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigError> {
+    let mut m = base.clone();
+    for (path, v) in coords.iter().filter(|(p, _)| p != SETTING) {
+        set_path(&mut m, path, v.to_yaml()).map_err(|e| ctx.err(&["sweep", path], &format!("sweep.{path}"), v, &e))?;
+    }
+    let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+    let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
+        let msg = crate::suggest::improve(&e.to_string());
+        // the culprit: the base scene itself, else the first swept value
+        // that fails on the base alone
+        let base_ok = serde_yaml::from_value::<RawScene>(Value::Mapping(base.clone())).is_ok();
+        let swept = coords.iter().filter(|_| base_ok).find(|(p, v)| {
+            let mut one = base.clone();
+            set_path(&mut one, p, v.to_yaml()).is_err() || serde_yaml::from_value::<RawScene>(Value::Mapping(one)).is_err()
+        });
+        match swept {
+            Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
+            None => {
+                // an unknown key of the scene: point at it (its line and column)
+                let at = unknown_field(&msg).and_then(|k| key_path(base, k)).unwrap_or_default();
+                let mut path = vec!["scene"];
+                path.extend(at.iter().map(String::as_str));
+                let key = std::iter::once("scene").chain(at.iter().map(String::as_str)).collect::<Vec<_>>().join(".");
+                ctx.err(&path, &key, where_(&label), &msg)
+            }
+        }
+    })?;
+    if raw.output.window.is_some() || raw.output.snapshot.is_some() {
+        return Err(ctx.err(&["scene", "output"], "scene.output", "window/snapshot", "in an experiment these are set by `record` and `publish.snapshot`; remove them"));
+    }
+    if raw.particles.positions.is_some() {
+        return Err(ctx.err(&["scene", "particles"], "scene.particles.positions", "(given)", "experiments deposit their beds; remove positions"));
+    }
+    raw.resolve().map_err(|e| {
+        // point at the named field when there is one
+        let field = match &e {
+            crate::dem::scene::SceneError::Invalid(crate::dem::DemError::InvalidParameter { field, .. }) => Some(field.clone()),
+            _ => None,
+        };
+        let swept = field.as_ref().and_then(|f| coords.iter().find(|(p, _)| p == f));
+        match (swept, &field) {
+            (Some((p, v)), _) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &e.to_string()),
+            (None, Some(f)) => {
+                let mut path = vec!["scene"];
+                path.extend(f.split('.'));
+                ctx.err(&path, &format!("scene.{f}"), where_(&label), &e.to_string())
+            }
+            (None, None) => ctx.err(&["scene"], "scene", where_(&label), &e.to_string()),
+        }
+    })
+}
+
+/// The "value" slot of an error about the scene as a whole: which point it is.
+fn where_(label: &str) -> String {
+    if label.is_empty() {
+        "(the base scene)".into()
+    } else {
+        format!("(at the sweep point {label})")
+    }
+}
+
+/// The box of a coupled scene with its bed as a rigid added mass (None for
+/// the other drives): what `shortcuts.rigid_below_g` and the status's cost
+/// prior judge the bed's rest by.
+pub(super) fn rigid_system(p: &crate::dem::Params) -> Option<RigidSystem> {
+    let Drive::Coupled { u, .. } = p.drive else { return None };
+    Some(RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u })
+}
+
+fn drive_f(d: &Drive) -> Option<f64> {
+    match *d {
+        Drive::Coupled { f, .. } | Drive::Shaker { f, .. } => Some(f),
+        Drive::Fixed => None,
+    }
+}
+
+fn select(ctx: &Ctx, points: &[Point], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
+    let what = format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f);
+    let i = points
+        .iter()
+        .position(|p| p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f)
+        .ok_or_else(|| ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"))?;
+    if points[i].rigid.is_some() {
+        return Err(ctx.err(&["publish"], key, &what, "this point skips the DEM (shortcuts.rigid_below_g), so it has no run to publish; select another"));
+    }
+    Ok(i)
+}
+
+pub(super) fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
+    for ((_, x), (_, y)) in a.iter().zip(b) {
+        let o = x.cmp(y);
+        if o.is_ne() {
+            return o;
+        }
+    }
+    std::cmp::Ordering::Equal
+}
+
+fn merge(base: &mut Mapping, over: &Mapping) {
+    for (k, v) in over {
+        match (base.get_mut(k), v) {
+            (Some(Value::Mapping(b)), Value::Mapping(o)) => merge(b, o),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+/// Applies the fidelity preset `choice` (or the file's default) to `raw`;
+/// returns the preset's name.
+fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> Result<String, ConfigError> {
+    let name = choice.map(str::to_string).or_else(|| raw.fidelity.default.clone()).unwrap_or_else(|| "as-written".into());
+    if name == "as-written" {
+        return Ok(name);
+    }
+    let Some(p) = raw.fidelity.presets.get(&name).cloned() else {
+        let known: Vec<&str> = raw.fidelity.presets.keys().map(String::as_str).chain(["as-written"]).collect();
+        let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+        return Err(ctx.err(&["fidelity"], "fidelity", &name, &format!("{hint}presets: {}", known.join(", "))));
+    };
+    if let Some(a) = &p.against {
+        return Err(ctx.err(&["fidelity", "presets", &name, "against"], &format!("fidelity.presets.{name}.against"), a, "only comparison settings are measured against another; remove it"));
+    }
+    if let Some(g) = p.own_grid {
+        return Err(ctx.err(&["fidelity", "presets", &name, "own_grid"], &format!("fidelity.presets.{name}.own_grid"), g, "only comparison settings compare fits across grids; remove it"));
+    }
+    overlay(raw, p);
+    Ok(name)
+}
+
+/// Applies a preset, a comparison setting or a regime: scene keys merged in;
+/// sweep axes, the record and analysis windows, the shortcuts and the
+/// regimes replaced.
+pub(super) fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
+    merge(&mut raw.scene, &p.scene);
+    if let Some(r) = p.regimes {
+        raw.regimes = r;
+    }
+    for (k, v) in p.sweep {
+        raw.sweep.insert(k, v);
+    }
+    if let Some(r) = p.record {
+        raw.record = r;
+    }
+    if let Some(a) = p.analysis {
+        raw.analysis.window = a.window;
+    }
+    if let Some(s) = p.shortcuts {
+        raw.shortcuts = s;
+    }
+}
+
+/// Resolves a parsed experiment at its default fidelity. `file` names it in
+/// messages, `text` is its source (kept for the archive and used to locate keys).
+pub fn resolve(raw: RawExperiment, file: &str, text: &str) -> Result<Plan, ConfigError> {
+    resolve_at(raw, file, text, None)
+}
+
+/// Resolves a parsed experiment at the fidelity preset `fidelity` (None: its default).
+pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Option<&str>) -> Result<Plan, ConfigError> {
+    let ctx = Ctx { file, text };
+    let fidelity = apply_fidelity(&ctx, &mut raw, fidelity)?;
+    let base_name = raw.name.clone().unwrap_or_else(|| Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "experiment".into()));
+    let is_default = Some(&fidelity) == raw.fidelity.default.as_ref() || (raw.fidelity.default.is_none() && fidelity == "as-written");
+    let name = if is_default { base_name } else { format!("{base_name}-{fidelity}") };
+    if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+        return Err(ctx.err(&["name"], "name", &name, "use letters, digits, - and _ only (it names results/<name>/)"));
+    }
+    let a = &raw.analysis;
+    let ds = SteadyOptions::default();
+    let steady_base = SteadyOptions {
+        window: WindowSpec::default(),
+        amplitude: a.amplitude.unwrap_or(ds.amplitude),
+        steady_tol: a.steady_tol.unwrap_or(ds.steady_tol),
+        min_samples_per_period: a.min_samples_per_period.unwrap_or(ds.min_samples_per_period),
+    };
+    if !(steady_base.steady_tol > 0.0) {
+        return Err(ctx.err(&["analysis", "steady_tol"], "analysis.steady_tol", steady_base.steady_tol, "use a fraction > 0, e.g. 0.02"));
+    }
+    // a comparison is the union of its settings, each an overlay on the experiment
+    let (variants, compare) = match raw.compare.clone() {
+        None => (vec![(None, raw.clone())], None),
+        Some(c) => {
+            let known: Vec<&str> = c.settings.keys().map(String::as_str).collect();
+            let againsts: Vec<(String, &String)> = c.settings.iter().filter_map(|(n, s)| s.against.as_ref().map(|a| (format!("compare.settings.{n}.against"), a))).collect();
+            for (key, name) in std::iter::once(("compare.reference".to_string(), &c.reference))
+                .chain(c.scatter.iter().map(|s| ("compare.scatter".to_string(), s)))
+                .chain(againsts.iter().cloned())
+            {
+                let key = key.as_str();
+                if !c.settings.contains_key(name) {
+                    let hint = crate::suggest::nearest(name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+                    return Err(ctx.err(&["compare"], key, name, &format!("{hint}settings: {}", known.join(", "))));
+                }
+            }
+            let variants = c
+                .settings
+                .iter()
+                .map(|(n, s)| {
+                    let mut r = raw.clone();
+                    overlay(&mut r, s.clone());
+                    (Some(n.clone()), r)
+                })
+                .collect::<Vec<_>>();
+            let settings = c.settings.iter().map(|(n, s)| (n.clone(), s.description.clone().unwrap_or_default())).collect();
+            let against = c.settings.iter().filter_map(|(n, s)| s.against.clone().map(|a| (n.clone(), a))).collect();
+            let own_grid = c.settings.iter().filter(|(_, s)| s.own_grid == Some(true)).map(|(n, _)| n.clone()).collect();
+            (variants, Some(Compare { reference: c.reference, scatter: c.scatter, settings, against, own_grid }))
+        }
+    };
+    // each variant split into its regimes
+    let mut parts = Vec::new();
+    for (setting, r) in variants {
+        let prefix = match &setting {
+            Some(n) => format!("compare.settings.{n}."),
+            None if fidelity != "as-written" => format!("fidelity.presets.{fidelity}."),
+            None => String::new(),
+        };
+        for (regime, e) in super::regimes::expand(&ctx, r, &prefix)? {
+            parts.push((setting.clone(), regime, e));
+        }
+    }
+    let has_regimes = parts.iter().any(|p| p.1.is_some());
+    let mut points = Vec::new();
+    let mut curves: Vec<Curve> = Vec::new();
+    let mut first: Option<(WindowSpec, WindowSpec)> = None;
+    let mut all_axes = Vec::new();
+    for (setting, regime, r) in &parts {
+        let (axes, record, window) = points_of(&ctx, r, setting.as_deref(), regime.as_deref(), &mut points, &mut curves)?;
+        all_axes.push((regime.clone(), axes));
+        first.get_or_insert((record, window));
+    }
+    let (record, window) = first.expect("at least one variant");
+    let axes = if has_regimes { super::regimes::union_axes(&ctx, all_axes)? } else { all_axes.swap_remove(0).1 };
+    let steady = SteadyOptions { window, ..steady_base };
+    if has_regimes {
+        super::regimes::check_disjoint(&ctx, &points)?;
+        super::regimes::reorder(&mut points, &mut curves);
+    }
+    for c in &mut curves {
+        c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
+        c.regime = super::regimes::of_curve(&points, &c.points);
+    }
+    let chains = chain_points(&ctx, &mut points, &curves)?;
+    let timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
+    let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
+    if let Some(i) = snapshot {
+        points[i].scene.run.snapshot = true;
+    }
+    let figures = raw.figures.clone().unwrap_or_default();
+    for f in &figures {
+        if !FIGURES.contains(&f.as_str()) {
+            let hint = crate::suggest::nearest(f, FIGURES.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
+            return Err(ctx.err(&["figures"], "figures", f, &format!("{hint}known figures: {}", FIGURES.join(", "))));
+        }
+    }
+    Ok(Plan {
+        name,
+        file: file.into(),
+        source: text.into(),
+        description: raw.description.unwrap_or_default(),
+        axes,
+        points,
+        curves,
+        record,
+        steady,
+        numerator: a.numerator.unwrap_or(Numerator::Effective),
+        max_iters: a.max_iters.unwrap_or(200),
+        weights: a.weights.unwrap_or_default(),
+        timeseries,
+        snapshot,
+        figures,
+        fidelity,
+        compare,
+        chains,
+    })
+}
+
+/// Sets `scene.run` to a run of `duration` s that records the tail `record`,
+/// which must hold the analysis window `analysis`.
+pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, analysis: &WindowSpec, duration: f64, label: &str) -> Result<(), ConfigError> {
+    let w = crate::analysis::steady::window(duration, f, record)
+        .map_err(|e| ctx.err(&["scene", "time"], "time.duration", duration, &format!("at {label}: {e}")))?;
+    let a = crate::analysis::steady::window(duration, f, analysis)
+        .map_err(|e| ctx.err(&["analysis", "window"], "analysis.window", duration, &format!("at {label}: {e}")))?;
+    if a.t0 < w.t0 - 1e-9 {
+        return Err(ctx.err(
+            &["record"],
+            "record.fraction",
+            record.fraction,
+            &format!(
+                "at {label} the analysis window ({:.4}–{:.4} s, {} periods) starts before the recorded tail ({:.4} s); raise record.fraction or lower analysis.window.min_periods/skip",
+                a.t0, a.t1, a.n_periods, w.t0
+            ),
+        ));
+    }
+    // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
+    let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
+    scene.run = RunSpec { duration, window: (t0, duration), snapshot: false, ..scene.run };
+    Ok(())
+}
+
+/// The points and curves of one experiment (one comparison setting, tagged
+/// `setting`; one regime, tagged `regime`), appended to `points` and
+/// `curves`; returns its axes and its record and analysis windows.
+fn points_of(
+    ctx: &Ctx,
+    raw: &RawExperiment,
+    setting: Option<&str>,
+    regime: Option<&str>,
+    points: &mut Vec<Point>,
+    curves: &mut Vec<Curve>,
+) -> Result<(Vec<Axis>, WindowSpec, WindowSpec), ConfigError> {
+    // axes in path order: the file's key order plays no part
+    let mut axes = Vec::new();
+    for (path, v) in &raw.sweep {
+        axes.push(Axis { path: path.clone(), values: axis_values(ctx, path, v)? });
+    }
+    // the product, each point resolved
+    let mut coords_list: Vec<Coords> = vec![Vec::new()];
+    for a in &axes {
+        coords_list = coords_list
+            .into_iter()
+            .flat_map(|c| a.values.iter().map(move |v| {
+                let mut c = c.clone();
+                c.push((a.path.clone(), v.clone()));
+                c
+            }))
+            .collect();
+    }
+    if let Some(s) = setting {
+        for c in &mut coords_list {
+            let at = c.iter().position(|(p, _)| p.as_str() > SETTING).unwrap_or(c.len());
+            c.insert(at, (SETTING.to_string(), AxisValue::Text(s.to_string())));
+        }
+    }
+    coords_list.sort_by(cmp_coords);
+    let an = &raw.analysis;
+    let dw = WindowSpec::default();
+    let window = WindowSpec {
+        fraction: an.window.fraction.unwrap_or(dw.fraction),
+        min_periods: an.window.min_periods.unwrap_or(dw.min_periods),
+        skip: an.window.skip.unwrap_or(0.0),
+    };
+    if !(window.skip >= 0.0 && window.skip + window.fraction <= 1.0) {
+        return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", window.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
+    }
+    // the recorded tail is part of every DEM key: by default the last half
+    // of the run (two periods at least), or more where the analysis window
+    // needs more, so an analysis change reruns DEM only when the runs do
+    // not hold the data it asks for
+    let record = WindowSpec::last(
+        raw.record.fraction.unwrap_or((window.fraction + window.skip).max(DEFAULT_RECORD.0)),
+        raw.record.min_periods.unwrap_or(window.min_periods.max(DEFAULT_RECORD.1)),
+    );
+    if record.fraction < window.fraction + window.skip || record.min_periods < window.min_periods {
+        return Err(ctx.err(
+            &["record"],
+            "record",
+            format!("{{fraction: {}, min_periods: {}}}", record.fraction, record.min_periods),
+            &format!(
+                "the runs must record at least the analysis window ({{fraction: {}, min_periods: {}, skip: {}}}); raise record.fraction/min_periods",
+                window.fraction, window.min_periods, window.skip
+            ),
+        ));
+    }
+    let below = raw.shortcuts.rigid_below_g;
+    if let Some(b) = below {
+        if !(b.is_finite() && b > 0.0 && b <= 1.0) {
+            return Err(ctx.err(&["shortcuts", "rigid_below_g"], "shortcuts.rigid_below_g", b, "use a fraction of g in (0, 1], e.g. 0.8, or remove it"));
+        }
+    }
+    let neighbour = match raw.shortcuts.neighbour_start {
+        None => None,
+        Some(nb) => {
+            let key = "shortcuts.neighbour_start.duration";
+            if !(nb.duration.is_finite() && nb.duration > 0.0) {
+                return Err(ctx.err(&["shortcuts", "neighbour_start", "duration"], key, nb.duration, "the length of a continued run must be > 0 s, e.g. 1.0"));
+            }
+            Some(NeighbourStart { duration: nb.duration, order: nb.order.unwrap_or_default(), record })
+        }
+    };
+    for coords in coords_list {
+        let mut scene = scene_of(ctx, &raw.scene, &coords)?;
+        if neighbour.is_some() && scene.run.steady_stop.is_some() {
+            return Err(ctx.err(
+                &["shortcuts", "neighbour_start"],
+                "shortcuts.neighbour_start",
+                "(set)",
+                "a continued run has a fixed length; remove time.steady_stop or the neighbour start",
+            ));
+        }
+        let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+        let Some(f) = drive_f(&scene.params.drive) else {
+            return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
+        };
+        let rigid = below.and_then(|b| {
+            let p = &scene.params;
+            let s = rigid_system(p)?;
+            (p.n > 0 && s.u > 0.0 && s.peak_acceleration(f) < b * p.gravity).then(|| rigid_point(&s, f))
+        });
+        // a rigid point has no run, so no window to fit in it
+        if rigid.is_none() {
+            let d = scene.run.duration;
+            set_run_length(ctx, &mut scene, f, &record, &window, d, &label)?;
+        }
+        let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
+        let ci = match curves.iter().position(|c| c.coords == curve_coords) {
+            Some(i) => i,
+            None => {
+                let p = &scene.params;
+                let model = match p.drive {
+                    Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
+                    _ => None,
+                };
+                curves.push(Curve {
+                    label: curve_coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(","),
+                    coords: curve_coords,
+                    points: Vec::new(),
+                    c: p.sdof.c,
+                    lz: p.geom.lz,
+                    seed: scene.deposition.seed,
+                    model,
+                    neighbour: neighbour.filter(|_| p.n > 0),
+                    regime: None,
+                });
+                curves.len() - 1
+            }
+        };
+        curves[ci].points.push(points.len());
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), regime: regime.map(str::to_string), window, rigid, after: None });
+    }
+    Ok((axes, record, window))
+}
