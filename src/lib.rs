@@ -11,9 +11,12 @@
 //!   shared by `cargo test` and `pdlab validate`.
 //! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
 //! - [`machine`]: which CPU and build a timing was measured on.
+//! - [`calibration`]: this machine's DEM speed against the one the cost
+//!   prior of `pdlab status` was fitted on, measured in about 0.1 s.
 
 pub mod analysis;
 pub mod bench;
+pub mod calibration;
 pub mod dem;
 pub mod experiment;
 pub mod figures;

@@ -500,6 +500,29 @@ fn status_says_why_entries_must_run() {
 }
 
 #[test]
+fn status_calibrates_its_estimate_on_this_machine() {
+    // an empty cache: the estimate is scaled by a calibration run here, not
+    // left at the prior; with this CPU's runs cached, by those runs
+    let d = tmp("status-calibration");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let out = |d: &Path| {
+        let o = pdlab(d, &["status", exp.to_str().unwrap()]).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let empty = out(&d);
+    let line = empty.lines().find(|l| l.starts_with("estimate:")).unwrap_or_else(|| panic!("{empty}"));
+    assert!(line.contains("calibration run") && !line.contains("the prior,"), "{line}");
+    let factor: f64 = line.split("the prior × ").nth(1).and_then(|r| r.split(',').next()).unwrap().parse().unwrap();
+    assert!(factor > 0.05 && factor < 20.0, "{line}");
+    let s = seeded("status-calibration-seeded");
+    let seeded_exp = write(&s, "tiny.yaml", &TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
+    let o = pdlab(&s, &["status", seeded_exp.to_str().unwrap()]).output().unwrap();
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("cached runs of this CPU") && !text.contains("calibration run"), "{text}");
+}
+
+#[test]
 fn every_shipped_experiment_resolves() {
     // the experiment files (scene-*.yaml are `pdlab sim` scenes)
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));

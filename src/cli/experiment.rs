@@ -136,13 +136,21 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     if s.rigid > 0 {
         println!("rigid    {:>7} points skip the DEM: the box stays below shortcuts.rigid_below_g × g, so the bed rests on the floor", s.rigid);
     }
-    let calib = if s.calibrated_on > 0 {
-        let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
-        format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs {whose}", s.s_per_step * 1e6, s.scale, s.calibrated_on)
-    } else {
-        format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)
+    // with no run of this CPU cached, time the calibration scene here
+    // (about 0.5 s) rather than trust another machine's speed or the prior's
+    let measured = if s.calibrated_here || s.steps == 0 { None } else { pdlab::calibration::factor().ok() };
+    let (scale, calib) = match measured {
+        Some(f) => {
+            let other = if s.calibrated_on > 0 { format!("; {} cached runs of another machine would say × {:.2}", s.calibrated_on, s.scale) } else { String::new() };
+            (f, format!("{:.2} µs/step on average: the prior × {f:.2}, this CPU's speed on a 0.5 s calibration run against the prior's machine{other}", s.s_per_step / s.scale * f * 1e6))
+        }
+        None if s.calibrated_on > 0 => {
+            let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
+            (s.scale, format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs {whose}", s.s_per_step * 1e6, s.scale, s.calibrated_on))
+        }
+        None => (s.scale, format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)),
     };
-    let cs = s.core_seconds();
+    let cs = s.core_seconds() / s.scale * scale;
     println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));
 }
 
