@@ -8,9 +8,10 @@
 //! The scene: the paper's 250 spheres and δt in a fixed box, stacked as a
 //! lattice (square layers of 6 × 6 alternating with 5 × 5 layers in their
 //! hollows, each sphere touching the four below it: a bed 0.04 m high, as
-//! the deposited one), settling under gravity with about 700 active
-//! contacts, the work of the benchmark's bed at rest. No deposition is
-//! needed, so the whole measurement takes about half a second. Timing is read from
+//! the deposited one), loaded by gravity: it rings as it settles, with
+//! 600–940 active contacts a step (the same sequence on every machine),
+//! about the work of the benchmark's bed at rest. No deposition is needed,
+//! so the whole measurement takes about half a second. Timing is read from
 //! the clock, so nothing it returns may enter a key or a written result; it
 //! only scales a printed estimate.
 
@@ -19,7 +20,7 @@ use std::time::Instant;
 use crate::dem::{Drive, Params, Simulation};
 
 /// Seconds per step of the calibration scene on machine A, as [`factor`]
-/// measures it. Machine A is no longer available: this is machine B's
+/// measures it. Machine A is not at hand: this is machine B's
 /// (19.6 µs: the fastest of three [`measure`] calls, whose single values on
 /// 2026-12-14 were 19.3–21.4 µs with bursts to 27.6 in 45 calls) divided by
 /// B's speed relative to A on the whole default study (3286 core-seconds
