@@ -15,6 +15,9 @@
 
 use std::time::Instant;
 
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
 use crate::dem::neighbor::NeighborLists;
 use crate::dem::params::{Adaptive, BoxGeom};
@@ -150,10 +153,17 @@ pub struct ScaleRow {
     pub step: BenchRow,
     /// Wall time per step per sphere (mean over the segments), ns.
     pub ns_per_sphere_step: f64,
-    /// Median wall time of one neighbour-list build, µs.
+    /// Median wall time of one neighbour-list build, µs, the same positions
+    /// built again and again (the branch predictor learns a small bed's
+    /// build: optimistic below a few thousand spheres).
     pub build_us: f64,
     /// The same per sphere, ns.
     pub build_ns_per_sphere: f64,
+    /// Median wall time of one build, µs, the spheres renumbered at random
+    /// (seeded) before each: the same pairs and distance tests in an order
+    /// the predictor has not seen, as in a run, where the spheres move
+    /// between builds and the contact loop runs in between.
+    pub build_fresh_us: f64,
     /// Distance tests of one build (all pairs would be N(N−1)/2).
     pub pair_tests: u64,
 }
@@ -192,12 +202,25 @@ pub fn scaling(bed: &Bed, quick: bool) -> anyhow::Result<Vec<ScaleRow>> {
             t.push(t0.elapsed().as_secs_f64() * 1e6);
         }
         let build_us = median(t);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut order: Vec<usize> = (0..n).collect();
+        let mut t = Vec::new();
+        for _ in 0..builds {
+            order.shuffle(&mut rng);
+            let pick = |a: usize| order.iter().map(|&i| pos[i][a]).collect::<Vec<f64>>();
+            let (x, y, z) = (pick(0), pick(1), pick(2));
+            let t0 = Instant::now();
+            nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, &geom);
+            t.push(t0.elapsed().as_secs_f64() * 1e6);
+        }
+        let build_fresh_us = median(t);
         rows.push(ScaleRow {
             n,
             ns_per_sphere_step: step.us_per_step * 1e3 / n as f64,
             step,
             build_us,
             build_ns_per_sphere: build_us * 1e3 / n as f64,
+            build_fresh_us,
             pair_tests: nl.pair_tests,
         });
     }

@@ -52,13 +52,14 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
     println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
     println!();
     println!("growth with N: the bed tiled over k x k times the cross-section (it relaxes where the side walls were)");
+    println!("build: the same positions built again and again; fresh: renumbered at random before each build (the predictor cannot learn it)");
     println!(
-        "{:>6} {:>10} {:>14} {:>12} {:>12} {:>12} {:>14} {:>12}",
-        "N", "us/step", "ns/sphere-step", "contacts", "ns/contact", "build us", "build ns/sph", "pair tests"
+        "{:>6} {:>10} {:>14} {:>12} {:>12} {:>12} {:>14} {:>16} {:>12}",
+        "N", "us/step", "ns/sphere-step", "contacts", "ns/contact", "build us", "build ns/sph", "fresh ns/sph", "pair tests"
     );
     for r in pdlab::bench::scaling(&bed, a.quick)? {
         println!(
-            "{:>6} {:>10.2} {:>14.1} {:>12.1} {:>12.2} {:>12.1} {:>14.1} {:>12}",
+            "{:>6} {:>10.2} {:>14.1} {:>12.1} {:>12.2} {:>12.1} {:>14.1} {:>16.1} {:>12}",
             r.n,
             r.step.us_per_step,
             r.ns_per_sphere_step,
@@ -66,6 +67,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
             r.step.ns_per_contact,
             r.build_us,
             r.build_ns_per_sphere,
+            r.build_fresh_us * 1e3 / r.n as f64,
             r.pair_tests
         );
     }
