@@ -5,10 +5,11 @@
 #   make figures   the whole study (experiments/paper.yaml at its default fidelity):
 #                  results/paper/ and figures/paper/; cached, so a rerun takes seconds
 #   make quick     a small preview study (experiments/quick.yaml): results/quick/, figures/quick/
+#   make lint      clippy over every target, warnings as errors (needs the clippy component)
 
 CARGO ?= cargo
 
-.PHONY: build test bench validate figures quick clean
+.PHONY: build test bench validate figures quick lint clean
 
 build:
 	$(CARGO) build --release
@@ -27,6 +28,9 @@ figures: build
 
 quick: build
 	./target/release/pdlab run experiments/quick.yaml
+
+lint:
+	$(CARGO) clippy --release --all-targets -- -D warnings
 
 clean:
 	$(CARGO) clean

@@ -14,6 +14,13 @@
 //! - [`calibration`]: this machine's DEM speed against the one the cost
 //!   prior of `pdlab status` was fitted on, measured in about 0.1 s.
 
+// Deliberate patterns the default clippy set flags:
+// - `!(x > 0.0)` rejects NaN with the value, which `x <= 0.0` would let pass;
+// - `map_or(true, …)` and `x % n == 0` stay for toolchains older than the
+//   `is_none_or` (1.82) and `is_multiple_of` (1.87) that clippy suggests;
+// - the runner's result tuples are spelled out where they are built.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::unnecessary_map_or, clippy::manual_is_multiple_of, clippy::type_complexity)]
+
 pub mod analysis;
 pub mod bench;
 pub mod calibration;

@@ -2,6 +2,9 @@
 //! orientations that change nothing else, bed reuse across box heights, and
 //! clear errors for bad input and unstable runs.
 
+// `.err().expect(…)`: the Ok types (Simulation, Bed, Report) are not Debug
+#![allow(clippy::err_expect)]
+
 use std::sync::OnceLock;
 
 use pdlab::dem::deposit::Bed;
@@ -92,8 +95,8 @@ fn orientations_change_no_other_output_bit() {
     assert!(so.q.is_none());
     let q = sn.q.clone().unwrap();
     // quaternions stay unit
-    for k in 0..q[0].len() {
-        let n2 = q[0][k].powi(2) + q[1][k].powi(2) + q[2][k].powi(2) + q[3][k].powi(2);
+    for (((a, b), c), d) in q[0].iter().zip(&q[1]).zip(&q[2]).zip(&q[3]) {
+        let n2 = a.powi(2) + b.powi(2) + c.powi(2) + d.powi(2);
         assert!((n2 - 1.0).abs() < 1e-12);
     }
     let strip = |mut s: pdlab::dem::record::Snapshot| {
@@ -207,7 +210,7 @@ fn bad_deposition_settings_name_their_field() {
         // a settling step too large for the contacts is deposition.dt's, not time.dt's
         (pdlab::dem::deposit::DepositionParams { dt: Some(1e-4), ..dp }, "deposition.dt <="),
     ] {
-        let e = pdlab::dem::deposit::deposit(&p, &dp).err().expect("refused");
+        let e = pdlab::dem::deposit::deposit(p, &dp).err().expect("refused");
         assert!(e.to_string().contains(field), "{field}: {e}");
     }
 }

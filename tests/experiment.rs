@@ -3,6 +3,9 @@
 //! concurrency safety of the cache, and clear errors for bad experiments.
 //! All on `tests/fixtures/tiny.yaml` (45 soft spheres, 0.5 s runs).
 
+// `.err().expect(…)`: the Ok types (Simulation, Bed, Report) are not Debug
+#![allow(clippy::err_expect)]
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::AtomicBool;
@@ -297,7 +300,7 @@ fn kill_9_mid_sweep_leaves_no_corrupt_entry_and_the_rerun_computes_only_the_rest
     let v = maintenance::verify(&store).unwrap();
     assert!(v.corrupt.is_empty(), "{v:?}");
     let done = v.ok - 1; // minus the deposition
-    assert!(done >= 2 && done < 8 + 8, "{v:?}");
+    assert!((2..8 + 8).contains(&done), "{v:?}");
     let cached_dem = store.entries().unwrap().iter().filter(|(s, _)| s == "dem").count();
     let r = run_in(&d, TINY, Versions::default(), 2);
     assert_eq!(r.ran("deposit"), 0);
@@ -369,7 +372,7 @@ fn ctrl_c_finishes_cleanly_and_keeps_finished_runs() {
     assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
     assert!(!d.join("results/tiny/manifest.json").exists(), "an interrupted run publishes nothing");
     let cached_dem = store.entries().unwrap().iter().filter(|(s, _)| s == "dem").count();
-    assert!(cached_dem >= 1 && cached_dem < 8);
+    assert!((1..8).contains(&cached_dem));
     assert_eq!(run_in(&d, TINY, Versions::default(), 2).ran("dem"), 8 - cached_dem);
 }
 

@@ -62,6 +62,7 @@ pub struct NeighborLists {
 
 impl NeighborLists {
     /// Rebuild from box-frame coordinates (x, y, z − z_box). `radius` R, `skin` in m.
+    #[allow(clippy::too_many_arguments)] // explicit inputs: the build reads nothing else
     pub fn build(&mut self, x: &[f64], y: &[f64], z: &[f64], z_box: f64, radius: f64, skin: f64, geom: &BoxGeom) {
         let n = x.len();
         let cut = 2.0 * radius + skin;

@@ -185,6 +185,7 @@ fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunErr
 /// starts from and puts in its key.
 type End = (Hash, EndState);
 
+#[allow(clippy::large_enum_variant)] // one per sweep point, moved once
 enum PointResult {
     /// The steady entry's content hash and point, and the run's end state
     /// where it keeps one.

@@ -37,7 +37,9 @@ impl AxisValue {
             AxisValue::Text(s) => Value::String(s.clone()),
         }
     }
-    /// A total order: numbers, then booleans, then text.
+    /// A total order: numbers, then booleans, then text. (Not `Ord`: the
+    /// numbers are f64, ordered here by `total_cmp`.)
+    #[allow(clippy::should_implement_trait)]
     pub fn cmp(&self, o: &Self) -> std::cmp::Ordering {
         use AxisValue::*;
         match (self, o) {

@@ -20,7 +20,7 @@ pub const PANELS: [(&str, f64, f64); 7] =
 /// Periods shown per panel.
 const PERIODS: f64 = 3.0;
 
-fn find<'a>(d: &'a FigureData, lz: f64, f: f64) -> Option<&'a Series> {
+fn find(d: &FigureData, lz: f64, f: f64) -> Option<&Series> {
     d.series.iter().find(|s| (s.lz - lz).abs() <= 5e-3 * lz && s.f == f)
 }
 
