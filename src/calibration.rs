@@ -71,13 +71,21 @@ pub fn measure() -> Result<(f64, f64), crate::dem::DemError> {
 }
 
 /// This machine's time over machine A's on the calibration scene (about
-/// 0.62 on machine B): the fastest of three [`measure`] calls, about 0.5 s
-/// in all, so that a burst of another process's load is not read as the
-/// machine's speed.
+/// 0.62 on machine B): the fastest of at least three [`measure`] calls
+/// (about 0.5 s), so that a burst of another process's load is not read as
+/// the machine's speed, and more, up to eight, while the fastest still
+/// improves by more than 3%: a CPU woken from idle runs the first calls
+/// slower (on machine B the first `pdlab status` after a pause read 0.90
+/// with three calls alone, the following ones 0.61–0.64).
 pub fn factor() -> Result<f64, crate::dem::DemError> {
     let mut best = f64::INFINITY;
-    for _ in 0..3 {
-        best = best.min(measure()?.0);
+    for call in 0..8 {
+        let t = measure()?.0;
+        let improved = t < 0.97 * best;
+        best = best.min(t);
+        if call >= 2 && !improved {
+            break;
+        }
     }
     Ok(best / MACHINE_A_S_PER_STEP)
 }
