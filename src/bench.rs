@@ -168,16 +168,40 @@ pub struct ScaleRow {
     pub pair_tests: u64,
 }
 
-/// The bed tiled over a k × k wider box: k² times N in the same packing
-/// (which relaxes where the side walls were, README "Growth with N").
-fn tiled(bed: &Bed, geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> {
-    let mut pos = Vec::with_capacity(bed.positions.len() * k * k);
+/// The bed `positions` tiled over a k × k wider box: k² times N in the
+/// same packing (which relaxes where the side walls were, README "Growth
+/// with N").
+pub fn tiled(positions: &[[f64; 3]], geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> {
+    let mut pos = Vec::with_capacity(positions.len() * k * k);
     for a in 0..k {
         for b in 0..k {
-            pos.extend(bed.positions.iter().map(|p| [p[0] + a as f64 * geom.lx, p[1] + b as f64 * geom.ly, p[2]]));
+            pos.extend(positions.iter().map(|p| [p[0] + a as f64 * geom.lx, p[1] + b as f64 * geom.ly, p[2]]));
         }
     }
     pos
+}
+
+/// The median wall time of `builds` neighbour-list builds of `pos` in the
+/// box `geom`, µs, and the lists of the last. With `fresh`, the spheres are
+/// renumbered by another seeded random permutation before each build: the
+/// same pairs and distance tests, in an order the branch predictor has not
+/// seen; without it the same positions are built again and again.
+pub fn time_builds(pos: &[[f64; 3]], geom: &BoxGeom, params: &Params, builds: usize, fresh: bool) -> (f64, NeighborLists) {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let mut order: Vec<usize> = (0..pos.len()).collect();
+    let mut nl = NeighborLists::default();
+    let mut t = Vec::with_capacity(builds);
+    for _ in 0..builds {
+        if fresh {
+            order.shuffle(&mut rng);
+        }
+        let pick = |a: usize| order.iter().map(|&i| pos[i][a]).collect::<Vec<f64>>();
+        let (x, y, z) = (pick(0), pick(1), pick(2));
+        let t0 = Instant::now();
+        nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, geom);
+        t.push(t0.elapsed().as_secs_f64() * 1e6);
+    }
+    (median(t), nl)
 }
 
 /// Times the bed at rest and the list build at N = 250, 1000 and 4000.
@@ -187,33 +211,13 @@ pub fn scaling(bed: &Bed, quick: bool) -> anyhow::Result<Vec<ScaleRow>> {
     let (segments, steps, builds) = if quick { (3, 2_000, 5) } else { (5, 20_000, 21) };
     let mut rows = Vec::new();
     for k in [1usize, 2, 4] {
-        let pos = tiled(bed, &base.geom, k);
+        let pos = tiled(&bed.positions, &base.geom, k);
         let n = pos.len();
         let geom = BoxGeom { lx: base.geom.lx * k as f64, ly: base.geom.ly * k as f64, lz: base.geom.lz };
         let params = Params { n, geom, ..base.clone() };
         let step = time_case(&format!("bed at rest, N = {n}"), params.clone(), &pos, 0.0, segments, (steps / (k * k)) as u64)?;
-        let (x, y, z): (Vec<f64>, Vec<f64>, Vec<f64>) =
-            (pos.iter().map(|p| p[0]).collect(), pos.iter().map(|p| p[1]).collect(), pos.iter().map(|p| p[2]).collect());
-        let mut nl = NeighborLists::default();
-        let mut t = Vec::new();
-        for _ in 0..builds {
-            let t0 = Instant::now();
-            nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, &geom);
-            t.push(t0.elapsed().as_secs_f64() * 1e6);
-        }
-        let build_us = median(t);
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let mut order: Vec<usize> = (0..n).collect();
-        let mut t = Vec::new();
-        for _ in 0..builds {
-            order.shuffle(&mut rng);
-            let pick = |a: usize| order.iter().map(|&i| pos[i][a]).collect::<Vec<f64>>();
-            let (x, y, z) = (pick(0), pick(1), pick(2));
-            let t0 = Instant::now();
-            nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, &geom);
-            t.push(t0.elapsed().as_secs_f64() * 1e6);
-        }
-        let build_fresh_us = median(t);
+        let (build_us, nl) = time_builds(&pos, &geom, &params, builds, false);
+        let (build_fresh_us, _) = time_builds(&pos, &geom, &params, builds, true);
         rows.push(ScaleRow {
             n,
             ns_per_sphere_step: step.us_per_step * 1e3 / n as f64,

@@ -12,7 +12,7 @@
 //! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
 //! - [`machine`]: which CPU and build a timing was measured on.
 //! - [`calibration`]: this machine's DEM speed against the one the cost
-//!   prior of `pdlab status` was fitted on, measured in about 0.1 s.
+//!   prior of `pdlab status` was fitted on, measured in about half a second.
 
 // Deliberate patterns the default clippy set flags:
 // - `!(x > 0.0)` rejects NaN with the value, which `x <= 0.0` would let pass;

@@ -142,7 +142,7 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     let (scale, calib) = match measured {
         Some(f) => {
             let other = if s.calibrated_on > 0 { format!("; {} cached runs of another machine would say × {:.2}", s.calibrated_on, s.scale) } else { String::new() };
-            (f, format!("{:.2} µs/step on average: the prior × {f:.2}, this CPU's speed on a 0.5 s calibration run against the prior's machine{other}", s.s_per_step / s.scale * f * 1e6))
+            (f, format!("{:.2} µs/step on average: the prior × {f:.2}, this CPU's speed on a 0.5 s calibration run against the prior's machine{other}", s.s_per_step_at(f) * 1e6))
         }
         None if s.calibrated_on > 0 => {
             let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
@@ -150,7 +150,7 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         }
         None => (s.scale, format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)),
     };
-    let cs = s.core_seconds() / s.scale * scale;
+    let cs = s.steps as f64 * s.s_per_step_at(scale);
     println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));
 }
 

@@ -50,6 +50,12 @@ impl Status {
     pub fn core_seconds(&self) -> f64 {
         self.steps as f64 * self.s_per_step
     }
+
+    /// Mean seconds per step with the prior scaled by `scale` instead of
+    /// [`Status::scale`] (a machine factor measured elsewhere).
+    pub fn s_per_step_at(&self, scale: f64) -> f64 {
+        self.s_per_step / self.scale * scale
+    }
 }
 
 /// The prior cost of one DEM step of `p`, s, before any run is measured,
