@@ -5,11 +5,13 @@
 #   make figures   the whole study (experiments/paper.yaml at its default fidelity):
 #                  results/paper/ and figures/paper/; cached, so a rerun takes seconds
 #   make quick     a small preview study (experiments/quick.yaml): results/quick/, figures/quick/
+#   make interop   the published results read by pyarrow, pandas and DuckDB and re-fitted
+#                  by scipy (tests/interop/; Python 3 and PyPI, skipped without them)
 #   make lint      clippy over every target, warnings as errors (needs the clippy component)
 
 CARGO ?= cargo
 
-.PHONY: build test bench validate figures quick lint clean
+.PHONY: build test bench validate figures quick interop lint clean
 
 build:
 	$(CARGO) build --release
@@ -28,6 +30,9 @@ figures: build
 
 quick: build
 	./target/release/pdlab run experiments/quick.yaml
+
+interop:
+	tests/interop/run.sh
 
 lint:
 	$(CARGO) clippy --release --all-targets -- -D warnings
