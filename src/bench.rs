@@ -15,13 +15,11 @@
 
 use std::time::Instant;
 
-use rand::seq::SliceRandom;
-use rand::SeedableRng;
 
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
 use crate::dem::neighbor::NeighborLists;
 use crate::dem::params::{Adaptive, BoxGeom};
-use crate::dem::{Drive, Params, Simulation};
+use crate::dem::{DemError, Drive, Params, Simulation};
 
 /// One benchmark case.
 #[derive(Debug, Clone)]
@@ -59,7 +57,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Times `segments` × `steps` steps after `warmup` s of simulated time
 /// (for a driven case, `steps` is one drive period).
-pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segments: usize, steps: u64) -> anyhow::Result<BenchRow> {
+pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segments: usize, steps: u64) -> Result<BenchRow, DemError> {
     let mut sim = Simulation::new(params.clone(), bed)?;
     let w = (warmup / params.dt) as u64;
     sim.run(w, u64::MAX, |_| {})?;
@@ -97,7 +95,7 @@ pub fn time_case(case: &str, params: Params, bed: &[[f64; 3]], warmup: f64, segm
 }
 
 /// Runs the benchmark; `quick` shortens the warm-up and the segments.
-pub fn run(quick: bool) -> anyhow::Result<(Bed, f64, Vec<BenchRow>)> {
+pub fn run(quick: bool) -> Result<(Bed, f64, Vec<BenchRow>), DemError> {
     let base = Params::paper(0.1225, 7.6, Drive::Fixed);
     let t0 = Instant::now();
     // the bed is a static equilibrium: settle it at a coarser step, time at the paper's
@@ -187,13 +185,13 @@ pub fn tiled(positions: &[[f64; 3]], geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> 
 /// same pairs and distance tests, in an order the branch predictor has not
 /// seen; without it the same positions are built again and again.
 pub fn time_builds(pos: &[[f64; 3]], geom: &BoxGeom, params: &Params, builds: usize, fresh: bool) -> (f64, NeighborLists) {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let mut rng = crate::random::Stream::seeded(3);
     let mut order: Vec<usize> = (0..pos.len()).collect();
     let mut nl = NeighborLists::default();
     let mut t = Vec::with_capacity(builds);
     for _ in 0..builds {
         if fresh {
-            order.shuffle(&mut rng);
+            rng.shuffle(&mut order);
         }
         let pick = |a: usize| order.iter().map(|&i| pos[i][a]).collect::<Vec<f64>>();
         let (x, y, z) = (pick(0), pick(1), pick(2));
@@ -205,7 +203,7 @@ pub fn time_builds(pos: &[[f64; 3]], geom: &BoxGeom, params: &Params, builds: us
 }
 
 /// Times the bed at rest and the list build at N = 250, 1000 and 4000.
-pub fn scaling(bed: &Bed, quick: bool) -> anyhow::Result<Vec<ScaleRow>> {
+pub fn scaling(bed: &Bed, quick: bool) -> Result<Vec<ScaleRow>, DemError> {
     let base = Params::paper(0.1225, 7.6, Drive::Fixed);
     // segments of equal work: 250 × steps sphere-steps each
     let (segments, steps, builds) = if quick { (3, 2_000, 5) } else { (5, 20_000, 21) };

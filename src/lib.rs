@@ -11,6 +11,7 @@
 //!   shared by `cargo test` and `pdlab validate`.
 //! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
 //! - [`machine`]: which CPU and build a timing was measured on.
+//! - [`random`]: seeded random streams (the one module that uses rand).
 //! - [`calibration`]: this machine's DEM speed against the one the cost
 //!   prior of `pdlab status` was fitted on, measured in about half a second.
 
@@ -29,6 +30,7 @@ pub mod experiment;
 pub mod figures;
 pub mod io;
 pub mod machine;
+pub mod random;
 pub mod suggest;
 pub mod validation;
 

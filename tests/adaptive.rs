@@ -11,7 +11,6 @@ use pdlab::dem::params::Adaptive;
 use pdlab::dem::record::{run_scene, RunSpec};
 use pdlab::dem::scene::parse_scene;
 use pdlab::dem::{Drive, Params, Simulation};
-use rand::{Rng, SeedableRng};
 
 fn adaptive(p: &Params, max_factor: u32) -> Params {
     Params { adaptive: Some(Adaptive { max_factor, margin: 0.5 }), ..p.clone() }
@@ -122,8 +121,8 @@ fn gas(adapt: Option<u32>) -> GasRun {
         None => base,
     };
     let pos = dilute_arrangement(&p, 0.3, 3).unwrap();
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
-    let vel: Vec<[f64; 3]> = (0..p.n).map(|_| [rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5)]).collect();
+    let mut rng = pdlab::random::Stream::seeded(5);
+    let vel: Vec<[f64; 3]> = (0..p.n).map(|_| [rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)]).collect();
     let mut sim = Simulation::with_velocities(p.clone(), &pos, Some(&vel)).unwrap();
     let e0 = sim.energy().total();
     sim.run((0.03 / p.dt) as u64, u64::MAX, |_| {}).unwrap();

@@ -10,7 +10,7 @@ use pdlab::analysis::steady::{steady_point, window, Amplitude, SteadyOptions, Wi
 use pdlab::analysis::AnalysisError;
 use pdlab::dem::record::{run_scene, RunSpec, TimeSeries};
 use pdlab::dem::{Drive, Params};
-use rand::{Rng, SeedableRng};
+use pdlab::random::Stream;
 
 const K: f64 = 21500.0;
 const U: f64 = 0.0045;
@@ -44,11 +44,6 @@ fn exact_frf_is_recovered_to_1e_8() {
     }
 }
 
-fn normal(rng: &mut impl Rng) -> f64 {
-    let (u1, u2): (f64, f64) = (rng.gen_range(f64::EPSILON..1.0), rng.gen());
-    (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
-}
-
 #[test]
 fn standard_errors_cover_the_truth_90_to_99_percent() {
     // 200 noisy draws (σ = 0.2 mm, 0.2% of the peak, 5σ below the smallest X):
@@ -56,12 +51,12 @@ fn standard_errors_cover_the_truth_90_to_99_percent() {
     // 90–99% is what a correct SE gives with 200 draws.
     let m = model(Numerator::Effective);
     let clean = synthetic(&m, 2.6, 12.0, &grid());
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let mut rng = Stream::seeded(11);
     let (mut hit_m, mut hit_c) = (0, 0);
     for _ in 0..200 {
         let mut d = clean.clone();
         for x in &mut d.x {
-            *x = (*x + 2e-4 * normal(&mut rng)).abs();
+            *x = (*x + 2e-4 * rng.normal()).abs();
         }
         let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
         assert!(r.converged);
@@ -84,14 +79,14 @@ fn weighted_standard_errors_mean_what_they_say() {
     // s²(JᵀWJ)⁻¹, s² = Σwr²/(n − 2), gives 1.43 (M) and 1.65 (C) here.
     let m = model(Numerator::Effective);
     let clean = synthetic(&m, 2.6, 12.0, &sparse_grid());
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+    let mut rng = Stream::seeded(12);
     let (mut hit_m, mut hit_c) = (0, 0);
     let (mut est_m, mut est_c, mut se_m, mut se_c) = (Vec::new(), Vec::new(), 0.0, 0.0);
     let draws = 400;
     for _ in 0..draws {
         let mut d = clean.clone();
         for x in &mut d.x {
-            *x = (*x + 2e-4 * normal(&mut rng)).abs();
+            *x = (*x + 2e-4 * rng.normal()).abs();
         }
         let r = fit_frf(&d, &FitOptions { weights: Weights::Spacing, ..FitOptions::new(m) }).unwrap();
         assert!(r.converged, "{}", r.termination);
@@ -218,9 +213,9 @@ fn a_two_peaked_frf_converges_with_a_larger_residual() {
 fn a_far_start_finds_the_same_minimum() {
     let m = model(Numerator::Effective);
     let mut d = synthetic(&m, 2.8, 20.0, &grid());
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut rng = Stream::seeded(5);
     for x in &mut d.x {
-        *x *= 1.0 + 0.02 * normal(&mut rng);
+        *x *= 1.0 + 0.02 * rng.normal();
     }
     let good = fit_frf(&d, &FitOptions::new(m)).unwrap();
     for start in [(28.0, 0.2), (0.3, 2000.0), (2.0, 1.0)] {

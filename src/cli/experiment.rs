@@ -8,11 +8,10 @@ use std::sync::Arc;
 
 use anyhow::{bail, Context};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use pdlab::experiment::cache::Store;
 use pdlab::experiment::plan::{load_at, Plan};
-use pdlab::experiment::runner::{self, Progress, RunOptions};
+use pdlab::experiment::runner::{self, RunOptions};
 use pdlab::experiment::stages::Versions;
 use pdlab::experiment::{archive, maintenance, status};
 
@@ -111,21 +110,6 @@ fn plan_at(path: &Path, fidelity: Option<&str>) -> anyhow::Result<Plan> {
     Ok(load_at(path, fidelity)?)
 }
 
-struct Bar(ProgressBar);
-
-impl Progress for Bar {
-    fn start(&self, total: u64, runs: usize) {
-        self.0.set_length(total.max(1));
-        self.0.set_message(format!("{runs} DEM runs"));
-    }
-    fn advance(&self, steps: u64) {
-        self.0.inc(steps);
-    }
-    fn finish(&self) {
-        self.0.finish_and_clear();
-    }
-}
-
 fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     println!("experiment {} (fidelity {}): {} points, {} curves", plan.name, plan.fidelity, plan.points.len(), plan.curves.len());
     println!("{:8} {:>7} {:>7}  why", "stage", "cached", "to run");
@@ -183,9 +167,8 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
         eprintln!("\ninterrupt: stopping the runs in flight; finished entries are kept (Ctrl-C again to exit at once)");
     })
     .context("cannot install the Ctrl-C handler")?;
-    let pb = if a.quiet || std::env::var_os("CI").is_some() { ProgressBar::hidden() } else { ProgressBar::new(1) };
-    pb.set_style(ProgressStyle::with_template("{msg:14} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}").unwrap().progress_chars("=> "));
-    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(Bar(pb)), results: a.dirs.results.clone(), figures: Some(a.dirs.figures.clone()) };
+    let pb = super::progress::Bar::new(a.quiet, 1, "DEM runs");
+    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(pb), results: a.dirs.results.clone(), figures: Some(a.dirs.figures.clone()) };
     let t = std::time::Instant::now();
     let report = runner::run(&plan, &store, &opts).with_context(|| format!("running {}", a.experiment.display()))?;
     for w in &report.warnings {

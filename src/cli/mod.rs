@@ -1,8 +1,9 @@
 //! Command implementations of the `pdlab` binary (the only place that uses
-//! clap, indicatif and anyhow).
+//! clap and anyhow; indicatif is behind [`progress`]).
 
 pub mod bench;
 pub mod experiment;
+pub mod progress;
 pub mod show;
 pub mod sim;
 pub mod validate;

@@ -6,7 +6,6 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use pdlab::dem::deposit::deposit;
 use pdlab::dem::record::run_scene;
@@ -23,20 +22,6 @@ pub struct SimArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
-}
-
-fn bar(quiet: bool, msg: &str) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
-    }
-    let b = ProgressBar::new(1000);
-    b.set_style(
-        ProgressStyle::with_template("{msg:12} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}")
-            .unwrap()
-            .progress_chars("=> "),
-    );
-    b.set_message(msg.to_string());
-    b
 }
 
 pub fn run(a: SimArgs) -> anyhow::Result<()> {
@@ -61,10 +46,10 @@ pub fn run(a: SimArgs) -> anyhow::Result<()> {
             bed.positions
         }
     };
-    let pb = bar(a.quiet, "simulating");
+    let pb = super::progress::Bar::new(a.quiet, 1000, "simulating");
     let out = run_scene(&scene.params, &positions, &scene.run, |f| pb.set_position((f * 1000.0) as u64))
         .context("simulation stopped")?;
-    pb.finish_and_clear();
+    pb.clear();
     let mut df = io::timeseries_frame(&out.series)?;
     io::write_parquet(&a.out, &mut df)?;
     if let Some(s) = &out.snapshot {

@@ -7,7 +7,6 @@
 //! Rest criterion: the largest particle speed stays below `v_rest` at
 //! `hold` consecutive checks `check_interval` apart.
 
-use rand::{Rng, SeedableRng};
 
 use super::engine::Simulation;
 use super::error::DemError;
@@ -63,7 +62,7 @@ pub struct Bed {
 /// Places `n` spheres at random without overlap (gap 5% of the diameter)
 /// in Lx × Ly × height.
 pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64; 3]>, DemError> {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = crate::random::Stream::seeded(seed);
     let r = p.radius;
     let m = 1.05 * r;
     let dmin2 = (2.1 * r).powi(2);
@@ -76,9 +75,9 @@ pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64
             return Err(DemError::PlacementFailed { n: p.n, attempts });
         }
         let q = [
-            rng.gen_range(m..p.geom.lx - m),
-            rng.gen_range(m..p.geom.ly - m),
-            rng.gen_range(m..height - m),
+            rng.uniform(m, p.geom.lx - m),
+            rng.uniform(m, p.geom.ly - m),
+            rng.uniform(m, height - m),
         ];
         let free = pos.iter().all(|o| (o[0] - q[0]).powi(2) + (o[1] - q[1]).powi(2) + (o[2] - q[2]).powi(2) >= dmin2);
         if free {

@@ -224,19 +224,18 @@ impl NeighborLists {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand::{Rng, SeedableRng};
 
     /// The cell-list pairs equal the brute-force pairs within the cutoff.
     #[test]
     fn cell_list_matches_brute_force() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut rng = crate::random::Stream::seeded(7);
         // boxes of one, two and many cells along each axis
         for &(lx, ly, lz) in &[(0.03675, 0.03675, 0.013), (0.03675, 0.03675, 0.05), (0.03675, 0.03675, 0.372), (0.0065, 0.0127, 0.05)] {
             let geom = BoxGeom { lx, ly, lz };
             let n = 300;
-            let x: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.lx)).collect();
-            let y: Vec<f64> = (0..n).map(|_| rng.gen_range(0.0..geom.ly)).collect();
-            let z: Vec<f64> = (0..n).map(|_| 0.2 + rng.gen_range(0.0..lz)).collect();
+            let x: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.lx)).collect();
+            let y: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.ly)).collect();
+            let z: Vec<f64> = (0..n).map(|_| 0.2 + rng.uniform(0.0, lz)).collect();
             let mut nl = NeighborLists::default();
             nl.build(&x, &y, &z, 0.2, 0.003, 0.0003, &geom);
             let cut2 = 0.0063f64.powi(2);
@@ -262,15 +261,15 @@ mod tests {
     /// from k = 1 to 8), and so in a tall box with the spheres in flight.
     #[test]
     fn build_work_is_linear_in_n() {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut rng = crate::random::Stream::seeded(11);
         let mut per_sphere = Vec::new();
         for k in [1usize, 2, 4, 8] {
             let geom = BoxGeom { lx: 0.03675 * k as f64, ly: 0.03675 * k as f64, lz: 0.0612 };
             let n = 250 * k * k;
             // the bed's density: 250 spheres in 0.03675² × 0.04 m
-            let x: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..geom.lx - 0.003)).collect();
-            let y: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..geom.ly - 0.003)).collect();
-            let z: Vec<f64> = (0..n).map(|_| rng.gen_range(0.003..0.037)).collect();
+            let x: Vec<f64> = (0..n).map(|_| rng.uniform(0.003, geom.lx - 0.003)).collect();
+            let y: Vec<f64> = (0..n).map(|_| rng.uniform(0.003, geom.ly - 0.003)).collect();
+            let z: Vec<f64> = (0..n).map(|_| rng.uniform(0.003, 0.037)).collect();
             let mut nl = NeighborLists::default();
             nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
             assert!(nl.pi.windows(2).zip(nl.pj.windows(2)).all(|(a, b)| (a[0], b[0]) < (a[1], b[1])), "sorted (i, j)");
@@ -284,9 +283,9 @@ mod tests {
         assert!((per_sphere[3] / per_sphere[2] - 1.0).abs() < 0.1, "tests per sphere {per_sphere:?}");
         // 300 spheres spread through the paper's tallest box
         let geom = BoxGeom { lx: 0.03675, ly: 0.03675, lz: 0.372 };
-        let x: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.lx)).collect();
-        let y: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.ly)).collect();
-        let z: Vec<f64> = (0..300).map(|_| rng.gen_range(0.0..geom.lz)).collect();
+        let x: Vec<f64> = (0..300).map(|_| rng.uniform(0.0, geom.lx)).collect();
+        let y: Vec<f64> = (0..300).map(|_| rng.uniform(0.0, geom.ly)).collect();
+        let z: Vec<f64> = (0..300).map(|_| rng.uniform(0.0, geom.lz)).collect();
         let mut nl = NeighborLists::default();
         nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
         assert!(nl.pair_tests < 300 * 299 / 2 / 20, "{} of {} pairs tested", nl.pair_tests, 300 * 299 / 2);

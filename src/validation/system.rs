@@ -3,7 +3,6 @@
 //! bed, the energy balance of the driven dissipative system at the paper's δt,
 //! and the weight of a deposited bed at rest.
 
-use rand::{Rng, SeedableRng};
 
 use super::{bed, Check, Resolution};
 use crate::dem::checks::sdof_transmissibility;
@@ -50,9 +49,9 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
     p.sdof.c = 0.0;
     p.drive = Drive::Coupled { f: 15.0, u: 0.0 };
     p.guards.max_impact_speed = Some(1.0);
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let mut rng = crate::random::Stream::seeded(3);
     let vel: Vec<[f64; 3]> =
-        (0..p.n).map(|_| [rng.gen_range(-0.2..0.2), rng.gen_range(-0.2..0.2), rng.gen_range(-0.2..0.2)]).collect();
+        (0..p.n).map(|_| [rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)]).collect();
     let mut sim = Simulation::with_velocities(p, &b.positions, Some(&vel))?;
     let e0 = sim.energy();
     let scale = e0.kinetic + e0.elastic + e0.box_kinetic + e0.spring;

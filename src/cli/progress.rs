@@ -1,0 +1,48 @@
+//! The progress bars of `pdlab sim` and `pdlab run`: the one module that uses
+//! indicatif. A bar is drawn on stderr, never into a table, and is hidden
+//! with `--quiet` or when `CI` is set (a log file is no terminal).
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use pdlab::experiment::runner::Progress;
+
+/// A bar with a label, a length and an ETA.
+pub struct Bar(ProgressBar);
+
+impl Bar {
+    /// A bar of `len` units labelled `msg`, hidden when `quiet` or under CI.
+    pub fn new(quiet: bool, len: u64, msg: &str) -> Bar {
+        let b = if quiet || std::env::var_os("CI").is_some() { ProgressBar::hidden() } else { ProgressBar::new(len.max(1)) };
+        b.set_style(
+            ProgressStyle::with_template("{msg:14} [{bar:40}] {percent:>3}% elapsed {elapsed} eta {eta}")
+                .expect("a valid indicatif template")
+                .progress_chars("=> "),
+        );
+        b.set_message(msg.to_string());
+        Bar(b)
+    }
+
+    /// Moves the bar to `pos` units.
+    pub fn set_position(&self, pos: u64) {
+        self.0.set_position(pos);
+    }
+
+    /// Removes the bar.
+    pub fn clear(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+/// The runner's DEM progress, in steps.
+impl Progress for Bar {
+    fn start(&self, total: u64, runs: usize) {
+        self.0.set_length(total.max(1));
+        self.0.set_message(format!("{runs} DEM runs"));
+    }
+    fn advance(&self, steps: u64) {
+        self.0.inc(steps);
+    }
+    fn finish(&self) {
+        self.clear();
+    }
+}
