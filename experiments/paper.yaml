@@ -10,7 +10,7 @@ name: paper
 description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
   mechanical systems with a particle damper: FRFs of the SDoF system with a
-  particle damper for 22 box heights as written (10 at C = 7.6 and 11 at
+  particle damper for 22 box heights as written (13 at C = 7.6 and 11 at
   C = 26.3 in the default preset `fast`) and C = 7.6 and 26.3 N s/m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
@@ -57,9 +57,10 @@ fidelity:
     fast:
       description: >
         The default, chosen by the speed-against-error study
-        (experiments/speed-vs-error.yaml, results/speed-vs-error/): 10 box
-        heights (11 at C = 26.3, whose optimum is bracketed by 0.087 and
-        0.095 m) and 25 frequencies over 0.5-30 Hz (fitted with spacing
+        (experiments/speed-vs-error.yaml, results/speed-vs-error/): 13 box
+        heights at C = 7.6 (three of them where C_eff falls between 0.222 and
+        0.372 m) and 11 at C = 26.3 (whose optimum is bracketed by 0.087 and
+        0.095 m), and 25 frequencies over 0.5-30 Hz (fitted with spacing
         weights, so they fit as the paper's uniform grid would); below 6 Hz the box stays
         under 0.8 g, the bed rests on the floor, and those 12 points are the
         rigid added mass (shortcuts.rigid_below_g) with no DEM run. The box
@@ -156,3 +157,11 @@ fidelity:
             at C = 26.3 within 0.004 m_p and 0.06% of the 2 s reference there
             (soft1000-dt2-c26-gas against paper-c26-gas).
           sweep: {sdof.c: [7.6, 26.3], box.lz: [0.185, 0.222, 0.372]}
+        gas-tall:
+          description: >
+            The gas regime's setting at C = 7.6 N s/m between 0.222 and 0.372
+            m, where C_eff falls from 2.0 C to 1.1 C (Fig. 4): with 0.222 and
+            0.372 m alone that fall was one straight line. At C = 26.3 M_eff
+            and C_eff are flat there (2.363 and 2.364 kg, 27.94 N s/m at
+            both ends), so it is not run.
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}

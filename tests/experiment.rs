@@ -560,11 +560,13 @@ fn the_paper_experiment_declares_the_whole_study() {
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
         (7.6, 0.1225, "chaotic", 2.03e10, 2.0),
         (26.3, 0.372, "gas", 2.03e8, 2.0),
+        (7.6, 0.30, "gas-tall", 2.03e8, 2.0),
     ] {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
-    assert_eq!(d.curves.len(), 21);
+    assert_eq!(d.curves.len(), 24);
+    assert!(d.points.iter().all(|p| p.regime.as_deref() != Some("gas-tall") || p.scene.params.sdof.c == 7.6));
     assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
