@@ -180,6 +180,9 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     let stages = ["deposit", "dem", "steady", "fit"];
     let summary: Vec<String> = stages.iter().map(|s| format!("{s} {} run / {} cached", report.ran(s), report.reused.get(*s).copied().unwrap_or(0))).collect();
     println!("{} in {:.1} s", summary.join(", "), t.elapsed().as_secs_f64());
+    if report.lid_free > 0 {
+        println!("lid-free {:>6} of the dem runs stored from a taller box's run: the bed never came within reach of their lid", report.lid_free);
+    }
     if report.cancelled {
         println!("interrupted: the finished entries are cached; run the same command to continue");
         std::process::exit(130);

@@ -139,6 +139,12 @@ impl Simulation {
         self.lists.builds
     }
 
+    /// The highest sphere centre above the floor at any list build, m
+    /// ([`super::neighbor::lid_never_within_reach`]).
+    pub fn top_at_builds(&self) -> f64 {
+        self.lists.top_at_builds
+    }
+
     /// Energy of the current state (whole-step velocities).
     pub fn energy(&self) -> Energy {
         let mut e = Energy::default();

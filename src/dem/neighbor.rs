@@ -49,6 +49,10 @@ pub struct NeighborLists {
     pub half_skin: f64,
     /// Number of builds so far.
     pub builds: u64,
+    /// The highest sphere centre above the floor at any build so far, m
+    /// (z − z_box as the lid's list computes it; 0 before the first build).
+    /// See [`lid_never_within_reach`].
+    pub top_at_builds: f64,
     /// Sphere pairs whose distance the last build computed: about half of
     /// 27 × the spheres per cell × N (each pair once), so linear in N at a
     /// given density (all pairs would be N(N−1)/2).
@@ -189,7 +193,7 @@ impl NeighborLists {
         }
         self.cand = cand;
 
-        let reach = radius + skin;
+        let reach = Self::wall_reach(radius, skin);
         for (w, wall) in WALLS.iter().enumerate() {
             let (list, gaps) = (&mut self.walls[w], &mut self.wrecheck[w]);
             list.clear();
@@ -203,6 +207,9 @@ impl NeighborLists {
             let off = if wall.axis == 2 { z_box } else { 0.0 };
             for (i, &c) in coord.iter().enumerate() {
                 let p = c - off;
+                if wall.axis == 2 && wall.upper {
+                    self.top_at_builds = self.top_at_builds.max(p);
+                }
                 let d = if wall.upper { l - p } else { p };
                 if d < reach {
                     list.push(i as u32);
@@ -215,10 +222,34 @@ impl NeighborLists {
         self.builds += 1;
     }
 
+    /// The reach of a wall's list: a sphere is listed for a wall when the
+    /// distance of its centre is below it, m.
+    pub fn wall_reach(radius: f64, skin: f64) -> f64 {
+        radius + skin
+    }
+
     /// Number of candidate sphere–wall entries.
     pub fn wall_candidates(&self) -> usize {
         self.walls.iter().map(|w| w.len()).sum()
     }
+}
+
+/// Whether a box of height `lz` (m) would have had an empty lid list at every
+/// build of a run whose spheres' centres reached at most `top_at_builds`
+/// above the floor at its builds, for lists of `radius` R and `skin` (m).
+///
+/// The lid is the only part of a run that depends on the box height: pairs
+/// are listed and summed in (i, j) order whatever the cell grid, the other
+/// walls do not move, and a sphere touches the lid only through its list.
+/// So a lower box for which this holds runs, step for step and bit for bit,
+/// the taller box's run: from the same start, each build finds the same
+/// spheres with an empty lid list (the build's `lz − p < reach` is false for
+/// every p ≤ top, floating-point subtraction being monotone), and so the same
+/// forces follow. [`crate::experiment`] uses it to store a taller box's run
+/// for the lower boxes its bed never came within reach of
+/// (`tests/lid_free.rs` runs both and compares the bytes).
+pub fn lid_never_within_reach(lz: f64, top_at_builds: f64, radius: f64, skin: f64) -> bool {
+    !(lz - top_at_builds < NeighborLists::wall_reach(radius, skin))
 }
 
 #[cfg(test)]

@@ -195,6 +195,10 @@ pub struct RunOutput {
     pub summary: Summary,
     /// The end state, when [`RunSpec::keep_end`].
     pub end: Option<EndState>,
+    /// The highest sphere centre above the floor at any list build, m: which
+    /// lower boxes would have run the same (kept out of the summary, whose
+    /// bytes it would change; [`super::neighbor::lid_never_within_reach`]).
+    pub top_at_builds: f64,
 }
 
 /// Where a run starts.
@@ -379,5 +383,5 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
     };
     let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
     let end = if spec.keep_end { Some(end_state(&sim)) } else { None };
-    Ok(RunOutput { series: rec.series, snapshot: snap, summary, end })
+    Ok(RunOutput { series: rec.series, snapshot: snap, summary, end, top_at_builds: sim.top_at_builds() })
 }

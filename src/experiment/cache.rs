@@ -40,6 +40,24 @@ pub struct Meta {
     #[serde(default)]
     pub cpu: String,
     pub pdlab: String,
+    /// A DEM run's reach beyond its files (absent elsewhere, and in records
+    /// written before it).
+    #[serde(default, flatten)]
+    pub extent: Extent,
+}
+
+/// What a DEM entry records of its run's reach: which lower boxes it stands
+/// for ([`crate::dem::neighbor::lid_never_within_reach`]). Not content: never
+/// hashed into a key or published.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Extent {
+    /// The highest sphere centre above the floor at any list build, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub top_at_builds: Option<f64>,
+    /// For an entry stored from a taller box's run (its files, unchanged):
+    /// that run's key.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub same_as: Option<Hash>,
 }
 
 /// One loaded entry.
@@ -184,6 +202,7 @@ impl Store {
         files: &[(&str, Vec<u8>)],
         wall_s: f64,
         work: f64,
+        extent: Extent,
     ) -> Result<Meta, CacheError> {
         let mut listed = Vec::new();
         for (suffix, bytes) in files {
@@ -204,6 +223,7 @@ impl Store {
             host: host(),
             cpu: crate::machine::describe(),
             pdlab: crate::CODE_VERSION.into(),
+            extent,
         };
         let p = self.meta_path(stage, key);
         let text = serde_json::to_string_pretty(&meta).expect("metadata serialises");

@@ -18,6 +18,7 @@ pub mod canon;
 pub mod config;
 pub mod figures_stage;
 pub mod keys;
+pub mod lid;
 pub mod maintenance;
 pub mod plan;
 pub mod publish;

@@ -70,6 +70,9 @@ pub struct Report {
     pub published: Option<Published>,
     /// The figures were drawn (false: up to date, or not asked for).
     pub drew_figures: bool,
+    /// DEM entries stored from a taller box's run, the bed never having come
+    /// within reach of their lid ([`super::lid`]); also in `executed`.
+    pub lid_free: usize,
 }
 
 impl Report {
@@ -132,7 +135,7 @@ impl Ctx<'_> {
 
     fn put(&self, stage: &str, key: &str, label: &str, input: &impl serde::Serialize, out: Output, wall: f64) -> Result<(Hash, Vec<Vec<u8>>), RunError> {
         let version = self.opts.versions.chain(stage).last().expect("a stage").1;
-        let meta = self.store.store(stage, key, version, super::canon::value(input), &out.files, wall, out.work)?;
+        let meta = self.store.store(stage, key, version, super::canon::value(input), &out.files, wall, out.work, out.extent)?;
         self.log.lock().unwrap().executed.push(Executed { stage: stage.into(), label: label.into(), key: key.into() });
         Ok((meta.content_hash, out.files.into_iter().map(|(_, b)| b).collect()))
     }
@@ -181,6 +184,14 @@ fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunErr
     done.into_iter().collect()
 }
 
+/// One job of the worker pool.
+enum Job<'a> {
+    /// A chain of runs, in order (most are one point).
+    Chain(&'a [usize]),
+    /// A family of box heights, tallest first.
+    Family(&'a [usize]),
+}
+
 /// A run's end state with its content hash: what the next run of a chain
 /// starts from and puts in its key.
 type End = (Hash, EndState);
@@ -217,7 +228,7 @@ fn chain(cx: &Ctx, plan: &Plan, chain: &[usize], beds: &BTreeMap<Hash, (Hash, Be
             continue;
         }
         let start = if plan.points[i].after.is_some() { prev.take() } else { None };
-        let r = point(cx, plan, i, beds, start.as_ref());
+        let r = point(cx, plan, i, beds, start.as_ref(), None);
         match &r {
             Ok(PointResult::Done(_, _, end)) => prev = end.clone(),
             Ok(PointResult::Cancelled) => stop = Some(PointResult::Cancelled),
@@ -228,9 +239,30 @@ fn chain(cx: &Ctx, plan: &Plan, chain: &[usize], beds: &BTreeMap<Hash, (Hash, Be
     out
 }
 
+/// A family of box heights ([`super::lid::families`]): the tallest first,
+/// then the others, each stored from the tallest's run where its bed never
+/// came within reach of their lid, else run.
+fn family(cx: &Ctx, plan: &Plan, members: &[usize], beds: &BTreeMap<Hash, (Hash, Bed)>) -> Vec<(usize, Result<PointResult, RunError>)> {
+    let tall = members[0];
+    let first = point(cx, plan, tall, beds, None, None);
+    let tall_key = match &first {
+        Ok(PointResult::Done(..)) => {
+            let p = &plan.points[tall];
+            let bed = &beds[&key(&cx.opts.versions, "deposit", &DepositInput::of(&p.scene), &[])].0;
+            Some(super::keys::dem_key(&cx.opts.versions, p, bed, None))
+        }
+        _ => None,
+    };
+    let rest: Vec<(usize, Result<PointResult, RunError>)> =
+        members[1..].par_iter().with_max_len(1).map(|&i| (i, point(cx, plan, i, beds, None, tall_key.as_deref()))).collect();
+    std::iter::once((tall, first)).chain(rest).collect()
+}
+
 /// One point: its DEM run (if missing or needed) and its steady analysis.
-/// `start`: the end state it continues from (a chained point after the first).
-fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, start: Option<&End>) -> Result<PointResult, RunError> {
+/// `start`: the end state it continues from (a chained point after the
+/// first). `taller`: the key of a taller box's run of the same scene, which
+/// this point's entry is stored from where its bed never reached this lid.
+fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, start: Option<&End>, taller: Option<&str>) -> Result<PointResult, RunError> {
     let v = &cx.opts.versions;
     let p = &plan.points[i];
     if let (Some(sp), Some(h)) = (p.rigid, super::keys::rigid_hash(plan, i)) {
@@ -269,41 +301,33 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
             return Ok(PointResult::Done(h, sp, stored));
         }
     }
-    let (_, dem_files) = match cx.get("dem", &dem_key) {
+    let dem_files: Option<(Hash, Vec<Vec<u8>>)> = match cx.get("dem", &dem_key) {
         Got::Data(h, f) => {
             if !checked {
                 check_guards()?; // written by another process since
             }
             cx.reused("dem");
-            (h, f)
+            Some((h, f))
         }
         Got::Missing => {
             if cx.cancelled() {
                 return Ok(PointResult::Cancelled);
             }
-            let steps = dem_input.steps();
-            let mut last = 0u64;
-            let progress = |frac: f64| {
-                let now = (frac * steps as f64) as u64;
-                cx.opts.progress.advance(now.saturating_sub(last));
-                last = now;
+            // a taller box's run, where this bed never came within reach of the lid
+            let params = crate::dem::Params { guards, ..dem_input.params.clone() };
+            let copy = match taller.filter(|&t| t != dem_key) {
+                Some(t) => super::lid::copy_if_lid_free(cx.store, t, &params, &bed.positions, &p.label)?,
+                None => None,
             };
-            let trace = std::env::var_os("PDLAB_TRACE").is_some();
-            if trace {
-                eprintln!("dem start {}", p.label);
+            if let Some(out) = copy {
+                cx.log.lock().unwrap().lid_free += 1;
+                Some(cx.put("dem", &dem_key, &p.label, &dem_input, out, 0.0)?)
+            } else {
+                run_dem_entry(cx, p, &dem_key, &dem_input, guards, bed, start)?
             }
-            let from = start.map(|s| &s.1);
-            let (res, wall) = timed(|| stages::run_dem(&dem_input, guards, &bed.positions, from, &p.label, progress, &cx.opts.cancel));
-            if trace {
-                eprintln!("dem end   {} {wall:.1} s {}", p.label, if res.is_ok() { "ok" } else { "error" });
-            }
-            let out = match res {
-                Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(PointResult::Cancelled),
-                r => r?.0,
-            };
-            cx.put("dem", &dem_key, &p.label, &dem_input, out, wall)?
         }
     };
+    let Some((_, dem_files)) = dem_files else { return Ok(PointResult::Cancelled) };
     let sk = key(v, "steady", &sin, &[&super::canon::hash_bytes(&dem_files[0])]);
     let (h, files) = match cx.get("steady", &sk) {
         Got::Data(h, f) => {
@@ -322,6 +346,40 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
         true => Some(stored_end(cx, &dem_key).ok_or(RunError::NoEndState { key: dem_key })?),
     };
     Ok(PointResult::Done(h, sp, end))
+}
+
+/// Runs the DEM of point `p` into the cache under `dem_key`; None when
+/// cancelled.
+fn run_dem_entry(
+    cx: &Ctx,
+    p: &super::plan::Point,
+    dem_key: &str,
+    dem_input: &DemInput,
+    guards: crate::dem::params::Guards,
+    bed: &Bed,
+    start: Option<&End>,
+) -> Result<Option<(Hash, Vec<Vec<u8>>)>, RunError> {
+    let steps = dem_input.steps();
+    let mut last = 0u64;
+    let progress = |frac: f64| {
+        let now = (frac * steps as f64) as u64;
+        cx.opts.progress.advance(now.saturating_sub(last));
+        last = now;
+    };
+    let trace = std::env::var_os("PDLAB_TRACE").is_some();
+    if trace {
+        eprintln!("dem start {}", p.label);
+    }
+    let from = start.map(|s| &s.1);
+    let (res, wall) = timed(|| stages::run_dem(dem_input, guards, &bed.positions, from, &p.label, progress, &cx.opts.cancel));
+    if trace {
+        eprintln!("dem end   {} {wall:.1} s {}", p.label, if res.is_ok() { "ok" } else { "error" });
+    }
+    let out = match res {
+        Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(None),
+        r => r?.0,
+    };
+    Ok(Some(cx.put("dem", dem_key, &p.label, dem_input, out, wall)?))
 }
 
 /// The fitted curves: (curve, numerator) → result.
@@ -382,8 +440,35 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     opts.progress.start(total, missing.len());
     // one job per point: runs differ in cost by 10× (a jammed bed against a
     // gas), and rayon does not split a chunk once a thread is working on it
-    let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> =
-        plan.chains.par_iter().with_max_len(1).map(|c| chain(&cx, plan, c, &beds)).collect();
+    // the lone points of a family of box heights run as one job, the
+    // tallest first (super::lid); the rest as their chains
+    let families = super::lid::families(plan, &opts.versions);
+    let mut in_family = vec![usize::MAX; plan.points.len()];
+    for (f, m) in families.iter().enumerate() {
+        for &i in m {
+            in_family[i] = f;
+        }
+    }
+    let mut jobs: Vec<Job> = Vec::with_capacity(plan.chains.len());
+    let mut placed = vec![false; families.len()];
+    for c in &plan.chains {
+        match in_family[c[0]] {
+            f if f != usize::MAX && c.len() == 1 => {
+                if !std::mem::replace(&mut placed[f], true) {
+                    jobs.push(Job::Family(&families[f]));
+                }
+            }
+            _ => jobs.push(Job::Chain(c)),
+        }
+    }
+    let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
+        .par_iter()
+        .with_max_len(1)
+        .map(|j| match j {
+            Job::Chain(c) => chain(&cx, plan, c, &beds),
+            Job::Family(m) => family(&cx, plan, m, &beds),
+        })
+        .collect();
     opts.progress.finish();
     let mut results: Vec<Option<Result<PointResult, RunError>>> = (0..plan.points.len()).map(|_| None).collect();
     for (i, r) in done.into_iter().flatten() {

@@ -71,6 +71,8 @@ pub enum StageError {
 pub struct Output {
     pub files: Vec<(&'static str, Vec<u8>)>,
     pub work: f64,
+    /// A DEM run's reach, recorded in its metadata.
+    pub extent: super::cache::Extent,
 }
 
 fn table<'a>(stage: &'static str, label: &'a str) -> impl Fn(polars::error::PolarsError) -> StageError + 'a {
@@ -117,7 +119,7 @@ pub fn run_deposit(input: &DepositInput, guards: Guards, label: &str) -> Result<
     let params = Params { guards, ..input.params.clone() };
     let bed = deposit(&params, &input.deposition).map_err(|e| StageError::Dem { stage: "deposit", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::bed_frame(&bed.positions).map_err(table("deposit", label))?).map_err(table("deposit", label))?;
-    Ok(Output { files: vec![("bed.parquet", bytes)], work: bed.steps as f64 })
+    Ok(Output { files: vec![("bed.parquet", bytes)], work: bed.steps as f64, extent: Default::default() })
 }
 
 /// The bed of a stored deposit entry.
@@ -179,7 +181,8 @@ pub fn run_dem(
     if let Some(e) = &out.end {
         files.push((END_FILE, io::parquet_bytes(&mut io::end_state_frame(e).map_err(&t)?).map_err(&t)?));
     }
-    Ok((Output { files, work: out.summary.steps as f64 }, out.summary))
+    let extent = super::cache::Extent { top_at_builds: Some(out.top_at_builds), same_as: None };
+    Ok((Output { files, work: out.summary.steps as f64, extent }, out.summary))
 }
 
 /// Whether a cached run passes `guards`: the time-step check before the run
@@ -250,7 +253,7 @@ pub fn run_steady(input: &SteadyInput, series_parquet: &[u8], label: &str) -> Re
     let p = steady_point_in(&series, span, input.f, &input.options)
         .map_err(|e| StageError::Analysis { stage: "steady", label: label.into(), error: e })?;
     let bytes = io::parquet_bytes(&mut io::analysis::steady_frame(&[p]).map_err(&t)?).map_err(&t)?;
-    Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0 }, p))
+    Ok((Output { files: vec![("point.parquet", bytes)], work: 1.0, extent: Default::default() }, p))
 }
 
 pub fn read_steady(files: &[Vec<u8>]) -> Result<SteadyPoint, polars::error::PolarsError> {
@@ -286,7 +289,7 @@ pub fn run_fit(input: &FitInput, points: &[SteadyPoint], label: &str) -> Result<
     let r = fit_frf(&d, &opts).map_err(|e| StageError::Analysis { stage: "fit", label: label.into(), error: e })?;
     let t = table("fit", label);
     let bytes = io::parquet_bytes(&mut io::analysis::fit_frame(std::slice::from_ref(&r)).map_err(&t)?).map_err(&t)?;
-    Ok((Output { files: vec![("fit.parquet", bytes)], work: 1.0 }, r))
+    Ok((Output { files: vec![("fit.parquet", bytes)], work: 1.0, extent: Default::default() }, r))
 }
 
 pub fn read_fit(files: &[Vec<u8>]) -> Result<FitResult, polars::error::PolarsError> {
