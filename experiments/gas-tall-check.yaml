@@ -1,0 +1,59 @@
+# The regime gas-tall of experiments/paper.yaml checked (README "Speed
+# against error", "The default"): its setting is the gas regime's (E/1000 at
+# 2.774e-6 s, 2 s runs, the last 1 s analysed), validated at Lz = 0.372 m,
+# where the bed never reaches the lid. At 0.26 and 0.30 m it does, near the
+# resonance, at up to 7 m/s, and the E/1000 grains overlap by up to 0.44 R
+# there: Hertz is stretched, so the setting is checked against the paper's
+# model and time step at both heights, 12-18 Hz.
+#
+# The base scene, record window and analysis are those of
+# speed-vs-error.yaml and regime-check.yaml (the same bed).
+name: gas-tall-check
+description: >
+  The default's gas setting (E/1000, 2 s) against the paper's model and time
+  step at C = 7.6 N s/m, Lz = 0.26 and 0.30 m (the regime gas-tall), 12-18 Hz.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500, c: 7.6}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 8.75e-8, duration: 2.0}
+  deposition: {seed: 1}
+  output: {sample_rate: 4000}
+sweep:
+  box.lz: [0.26, 0.30]
+  drive.f: [12, 14, 15, 16, 18]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+publish:
+  # the reference runs' recorded tails (their last 1 s): a dataset at the
+  # paper's model and time step
+  timeseries:
+    - {c: 7.6, lz: 0.26, f: 12}
+    - {c: 7.6, lz: 0.26, f: 14}
+    - {c: 7.6, lz: 0.26, f: 15}
+    - {c: 7.6, lz: 0.26, f: 16}
+    - {c: 7.6, lz: 0.26, f: 18}
+    - {c: 7.6, lz: 0.30, f: 12}
+    - {c: 7.6, lz: 0.30, f: 14}
+    - {c: 7.6, lz: 0.30, f: 15}
+    - {c: 7.6, lz: 0.30, f: 16}
+    - {c: 7.6, lz: 0.30, f: 18}
+figures: [speed-error]
+compare:
+  reference: paper
+  settings:
+    paper:
+      description: the paper's model and time step (8.75e-8 s), 2 s runs, last 1 s analysed
+    soft1000-dt2-gas-tall:
+      description: the default's gas and gas-tall setting (E/1000 at its step, 2 s runs, last 1 s analysed)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6}
+        checks: {max_overlap: 0.45}
