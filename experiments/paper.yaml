@@ -70,7 +70,8 @@ fidelity:
         softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
         except dense beds (3 s runs, the last 1.5 s analysed) and the chaotic
         beds near the optimal height (grains 10 times softer, at the step
-        that softening allows, 2.198e-7 s).
+        that softening allows, 2.198e-7 s) and the tall boxes of C = 7.6
+        (grains 100 times softer, at 5.521e-7 s).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -159,9 +160,19 @@ fidelity:
           sweep: {sdof.c: [7.6, 26.3], box.lz: [0.185, 0.222, 0.372]}
         gas-tall:
           description: >
-            The gas regime's setting at C = 7.6 N s/m between 0.222 and 0.372
-            m, where C_eff falls from 2.0 C to 1.1 C (Fig. 4): with 0.222 and
-            0.372 m alone that fall was one straight line. At C = 26.3 M_eff
-            and C_eff are flat there (2.363 and 2.364 kg, 27.94 N s/m at
-            both ends), so it is not run.
+            Tall boxes at C = 7.6 N s/m between 0.222 and 0.372 m, where C_eff
+            falls from 2.0 C to 1.1 C (Fig. 4): with 0.222 and 0.372 m alone
+            that fall was one straight line. Here the bed reaches the lid at
+            resonance, at up to 7 m/s, and the gas setting's E/1000 grains
+            overlap by 0.44-0.45 R; against the paper's model (2 s runs) it
+            reads C_eff 21.8% high at 0.26 m and M_eff 0.057 m_p low, just
+            outside twice the paper model's own bed-to-bed scatter (three
+            beds: 14% and 0.028 m_p). Grains 100 times softer at their scaled
+            step are within 0.014 m_p and 10.1% at 0.26 and 0.30 m, inside
+            twice that scatter (28% and 20%; experiments/gas-tall-check.yaml),
+            at 2.4 times the cost. At C = 26.3 M_eff and C_eff are flat there
+            (2.363 and 2.364 kg, 27.94 N s/m at both ends), so it is not run.
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}

@@ -560,7 +560,7 @@ fn the_paper_experiment_declares_the_whole_study() {
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
         (7.6, 0.1225, "chaotic", 2.03e10, 2.0),
         (26.3, 0.372, "gas", 2.03e8, 2.0),
-        (7.6, 0.30, "gas-tall", 2.03e8, 2.0),
+        (7.6, 0.30, "gas-tall", 2.03e9, 2.0),
     ] {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
