@@ -5,15 +5,13 @@
 //! the bed did reach the lower lid the runs differ, so the criterion is not
 //! idle.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 
 use pdlab::dem::neighbor::lid_never_within_reach;
 use pdlab::experiment::cache::Store;
-use pdlab::experiment::plan::from_text;
-use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
-use pdlab::experiment::stages::Versions;
+use pdlab::experiment::runner::Report;
 
 /// 45 soft spheres (a bed two layers deep, its top near 0.011 m), 0.7 s runs.
 /// The start (u = U at t = 0) rings the system at its natural frequency and
@@ -26,15 +24,11 @@ fn experiment(lz: &str) -> String {
 }
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-lid-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::tmp("lid", tag)
 }
 
 fn run_in(root: &Path, text: &str) -> Report {
-    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
-    run(&from_text(text, "lid.yaml").unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap()
+    common::run_text(root, text, "lid.yaml")
 }
 
 #[test]

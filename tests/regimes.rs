@@ -5,14 +5,12 @@
 //! point's regime; overlapping or malformed regimes are clear errors.
 //! On `tests/fixtures/tiny.yaml` (45 soft spheres, 0.5 s runs).
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
+mod common;
 
-use pdlab::experiment::cache::Store;
+use std::path::{Path, PathBuf};
+
 use pdlab::experiment::plan::{from_text, Plan};
-use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
-use pdlab::experiment::stages::Versions;
+use pdlab::experiment::runner::Report;
 
 const TINY: &str = include_str!("fixtures/tiny.yaml");
 
@@ -28,15 +26,11 @@ const SPLIT: &str = "regimes:
 ";
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-regimes-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::tmp("regimes", tag)
 }
 
 fn run_text(root: &Path, text: &str) -> Report {
-    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
-    run(&from_text(text, "tiny.yaml").unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap()
+    common::run_text(root, text, "tiny.yaml")
 }
 
 fn err(text: &str) -> String {
