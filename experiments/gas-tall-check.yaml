@@ -10,8 +10,9 @@
 # speed-vs-error.yaml and regime-check.yaml (the same bed).
 name: gas-tall-check
 description: >
-  The default's gas setting (E/1000, 2 s) against the paper's model and time
-  step at C = 7.6 N s/m, Lz = 0.26 and 0.30 m (the regime gas-tall), 12-18 Hz.
+  The default's tall-box settings (E/1000 and E/100, 2 s) against the paper's
+  model and time step from three beds at C = 7.6 N s/m, Lz = 0.185 and
+  0.222 m (the regime gas) and 0.26 and 0.30 m (the regime gas-tall), 12-18 Hz.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}
@@ -24,7 +25,9 @@ scene:
   deposition: {seed: 1}
   output: {sample_rate: 4000}
 sweep:
-  box.lz: [0.26, 0.30]
+  # 0.185 and 0.222 m: the gas regime's own tall boxes, where the bed
+  # reaches the lid at resonance too (E/1000 overlaps 0.42 R at 0.222 m)
+  box.lz: [0.185, 0.222, 0.26, 0.30]
   drive.f: [12, 14, 15, 16, 18]
 record: {fraction: 0.5, min_periods: 2}
 analysis:
