@@ -15,7 +15,6 @@
 
 use std::time::Instant;
 
-
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
 use crate::dem::neighbor::NeighborLists;
 use crate::dem::params::{Adaptive, BoxGeom};

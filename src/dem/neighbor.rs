@@ -205,9 +205,10 @@ impl NeighborLists {
                 _ => z,
             };
             let off = if wall.axis == 2 { z_box } else { 0.0 };
+            let lid = wall.axis == 2 && wall.upper;
             for (i, &c) in coord.iter().enumerate() {
                 let p = c - off;
-                if wall.axis == 2 && wall.upper {
+                if lid {
                     self.top_at_builds = self.top_at_builds.max(p);
                 }
                 let d = if wall.upper { l - p } else { p };

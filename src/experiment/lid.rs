@@ -23,25 +23,16 @@ use crate::dem::neighbor::lid_never_within_reach;
 use crate::dem::{Params, Simulation};
 
 /// The families of points that run the same unless the bed reaches the lid:
-/// DEM inputs equal but for `box.lz`, the same bed, each point alone in its
-/// chain (not continued from a neighbour, keeping no end state) and at a
-/// fixed time step (`time.adaptive` looks at the gap to the lid). Each family
+/// DEM inputs equal but for `box.lz`, the same bed, keeping no end state (so
+/// alone in its chain: [`super::chain`] keeps the end of every chained run)
+/// and at a fixed time step (`time.adaptive` looks at the gap to the lid). Each family
 /// has at least two box heights and is listed tallest first (ties in index
 /// order); families in the order of their first point.
 pub(super) fn families(plan: &Plan, v: &Versions) -> Vec<Vec<usize>> {
-    let chained: Vec<bool> = {
-        let mut c = vec![false; plan.points.len()];
-        for ch in plan.chains.iter().filter(|ch| ch.len() > 1) {
-            for &i in ch {
-                c[i] = true;
-            }
-        }
-        c
-    };
     let mut by: BTreeMap<Hash, Vec<usize>> = BTreeMap::new();
     for (i, p) in plan.points.iter().enumerate() {
         let s = &p.scene;
-        if p.rigid.is_some() || p.after.is_some() || chained[i] || s.run.keep_end || s.params.adaptive.is_some() {
+        if p.rigid.is_some() || s.run.keep_end || s.params.adaptive.is_some() {
             continue;
         }
         let mut input = DemInput::of(s);

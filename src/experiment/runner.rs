@@ -246,16 +246,19 @@ fn family(cx: &Ctx, plan: &Plan, members: &[usize], beds: &BTreeMap<Hash, (Hash,
     let tall = members[0];
     let first = point(cx, plan, tall, beds, None, None);
     let tall_key = match &first {
-        Ok(PointResult::Done(..)) => {
-            let p = &plan.points[tall];
-            let bed = &beds[&key(&cx.opts.versions, "deposit", &DepositInput::of(&p.scene), &[])].0;
-            Some(super::keys::dem_key(&cx.opts.versions, p, bed, None))
-        }
+        Ok(PointResult::Done(..)) => Some(dem_key_of(cx, &plan.points[tall], beds, None).0),
         _ => None,
     };
     let rest: Vec<(usize, Result<PointResult, RunError>)> =
         members[1..].par_iter().with_max_len(1).map(|&i| (i, point(cx, plan, i, beds, None, tall_key.as_deref()))).collect();
     std::iter::once((tall, first)).chain(rest).collect()
+}
+
+/// The DEM key of point `p` and its bed, continuing from `start`.
+fn dem_key_of<'b>(cx: &Ctx, p: &super::plan::Point, beds: &'b BTreeMap<Hash, (Hash, Bed)>, start: Option<&End>) -> (Hash, &'b Bed) {
+    let v = &cx.opts.versions;
+    let (bed_hash, bed) = &beds[&key(v, "deposit", &DepositInput::of(&p.scene), &[])];
+    (super::keys::dem_key(v, p, bed_hash, start.map(|s| s.0.as_str())), bed)
 }
 
 /// One point: its DEM run (if missing or needed) and its steady analysis.
@@ -269,9 +272,8 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
         cx.reused("rigid");
         return Ok(PointResult::Done(h, sp, None));
     }
-    let (bed_hash, bed) = &beds[&key(v, "deposit", &DepositInput::of(&p.scene), &[])];
+    let (dem_key, bed) = dem_key_of(cx, p, beds, start);
     let dem_input = DemInput::of(&p.scene);
-    let dem_key = super::keys::dem_key(v, p, bed_hash, start.map(|s| s.0.as_str()));
     let lock = cx.key_lock(&dem_key);
     let _held = lock.lock().unwrap_or_else(|e| e.into_inner());
     let keeps_end = p.scene.run.keep_end;
@@ -314,9 +316,11 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
                 return Ok(PointResult::Cancelled);
             }
             // a taller box's run, where this bed never came within reach of the lid
-            let params = crate::dem::Params { guards, ..dem_input.params.clone() };
             let copy = match taller.filter(|&t| t != dem_key) {
-                Some(t) => super::lid::copy_if_lid_free(cx.store, t, &params, &bed.positions, &p.label)?,
+                Some(t) => {
+                    let params = crate::dem::Params { guards, ..dem_input.params.clone() };
+                    super::lid::copy_if_lid_free(cx.store, t, &params, &bed.positions, &p.label)?
+                }
                 None => None,
             };
             if let Some(out) = copy {
@@ -443,22 +447,19 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     // the lone points of a family of box heights run as one job, the
     // tallest first (super::lid); the rest as their chains
     let families = super::lid::families(plan, &opts.versions);
-    let mut in_family = vec![usize::MAX; plan.points.len()];
+    let mut in_family: Vec<Option<usize>> = vec![None; plan.points.len()];
     for (f, m) in families.iter().enumerate() {
         for &i in m {
-            in_family[i] = f;
+            in_family[i] = Some(f);
         }
     }
+    // a family's job where its first point's chain was (chains are in index order)
     let mut jobs: Vec<Job> = Vec::with_capacity(plan.chains.len());
-    let mut placed = vec![false; families.len()];
     for c in &plan.chains {
         match in_family[c[0]] {
-            f if f != usize::MAX && c.len() == 1 => {
-                if !std::mem::replace(&mut placed[f], true) {
-                    jobs.push(Job::Family(&families[f]));
-                }
-            }
-            _ => jobs.push(Job::Chain(c)),
+            Some(f) if families[f].iter().min() == Some(&c[0]) => jobs.push(Job::Family(&families[f])),
+            Some(_) => {}
+            None => jobs.push(Job::Chain(c)),
         }
     }
     let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
