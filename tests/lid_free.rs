@@ -11,7 +11,10 @@ use std::path::{Path, PathBuf};
 
 use pdlab::dem::neighbor::lid_never_within_reach;
 use pdlab::experiment::cache::Store;
+use pdlab::experiment::plan::from_text;
 use pdlab::experiment::runner::Report;
+use pdlab::experiment::stages::Versions;
+use pdlab::experiment::status::status;
 
 /// 45 soft spheres (a bed two layers deep, its top near 0.011 m), 0.7 s runs.
 /// The start (u = U at t = 0) rings the system at its natural frequency and
@@ -38,9 +41,25 @@ fn a_lower_box_stored_from_a_taller_run_is_the_run_it_would_have_made() {
     let r = run_in(&together, &experiment(&heights.join(", ")));
     assert_eq!(r.ran("dem"), 9, "{r:?}");
     let alone = tmp("alone");
+    let all = from_text(&experiment(&heights.join(", ")), "lid.yaml").unwrap();
+    let v = Versions::default();
+    // on an empty cache status cannot know which runs will be stored: the
+    // six lower-box runs may be, and are counted as runs
+    let empty = status(&all, &Store::new(alone.join("results/cache")), &v, &alone.join("results"));
+    assert_eq!((empty.lid_free, empty.lid_free_maybe, empty.stages[1].to_run), (0, 6, 9), "{empty:?}");
+    assert!((empty.maybe_share - 6.0 / 9.0).abs() < 1e-12 && empty.maybe_steps * 9 == empty.steps * 6, "{empty:?}");
+    let mut foreseen = None;
     for h in heights {
         let a = run_in(&alone, &experiment(h));
         assert_eq!(a.lid_free, 0, "one box height: no family");
+        if foreseen.is_none() {
+            // the tallest box is cached: status foresees exactly which
+            // lower runs the combined run stores (checked against it below)
+            let s = status(&all, &Store::new(alone.join("results/cache")), &v, &alone.join("results"));
+            assert_eq!((s.lid_free_maybe, s.stages[1].cached, s.stages[1].to_run), (0, 3, 6), "{s:?}");
+            assert_eq!(s.steps * 9, empty.steps * (6 - s.lid_free as u64), "only the runs not stored count: {s:?}");
+            foreseen = Some(s.lid_free);
+        }
     }
     let (st, sa) = (Store::new(together.join("results/cache")), Store::new(alone.join("results/cache")));
     let entries = st.entries().unwrap();
@@ -82,6 +101,7 @@ fn a_lower_box_stored_from_a_taller_run_is_the_run_it_would_have_made() {
         }
     }
     assert_eq!(stored, r.lid_free);
+    assert_eq!(foreseen, Some(stored), "status foresaw the stored runs");
     assert!(stored >= 2, "off resonance (6, 30 Hz) the bed never reaches 0.15 or 0.1 m: {stored} stored");
     assert!(ran_lower >= 1 && differ >= 1, "near resonance the bed reaches a lower lid and changes the run: {ran_lower} run, {differ} differ");
     // published tables: the same from both caches

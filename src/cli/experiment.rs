@@ -134,8 +134,20 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         }
         None => (s.scale, format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)),
     };
+    if s.lid_free > 0 {
+        println!("lid-free {:>6} dem runs will be stored from their family's tallest box's cached run (its bed never came within reach of their lid): no compute", s.lid_free);
+    }
     let cs = s.steps as f64 * s.s_per_step_at(scale);
     println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));
+    if s.lid_free_maybe > 0 {
+        let saved = cs * s.maybe_share;
+        println!(
+            "         an upper bound: {} of these runs ({:.0}% of it, ~{} with -j {jobs}) share their scene with a taller box not yet run, and those whose lid its bed never comes within reach of will be stored from its run, not run",
+            s.lid_free_maybe,
+            100.0 * s.maybe_share,
+            human(saved / jobs.max(1) as f64)
+        );
+    }
 }
 
 /// Seconds as s, min, h or days.

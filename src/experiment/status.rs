@@ -43,6 +43,19 @@ pub struct Status {
     pub scale: f64,
     /// Points that skip the DEM (rigid bed, `shortcuts.rigid_below_g`).
     pub rigid: usize,
+    /// Missing DEM runs that will be stored from their family's tallest
+    /// box's cached run ([`super::lid`]): its bed never came within reach of
+    /// their lid. Counted in the dem stage's `to_run`, not in `steps`.
+    pub lid_free: usize,
+    /// Missing DEM runs that may be stored so once their family's tallest
+    /// box has run (it is not cached yet, so whether its bed reaches their
+    /// lid is not known): counted in `steps`, as runs.
+    pub lid_free_maybe: usize,
+    /// The steps of those `lid_free_maybe` runs (part of `steps`).
+    pub maybe_steps: u64,
+    /// Their share of the estimated cost (0 to 1): how much the estimate
+    /// may overstate.
+    pub maybe_share: f64,
 }
 
 impl Status {
@@ -56,6 +69,39 @@ impl Status {
     pub fn s_per_step_at(&self, scale: f64) -> f64 {
         self.s_per_step / self.scale * scale
     }
+}
+
+/// What [`super::lid`] will do with each missing run of a lid family, by
+/// point index: `true` stored from the tallest box's cached run, `false`
+/// may be stored once the tallest box (not cached) has run. Points absent
+/// run as usual.
+fn lid_outlook(plan: &Plan, store: &Store, v: &Versions, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
+    use crate::dem::neighbor::lid_never_within_reach;
+    let mut out = BTreeMap::new();
+    for fam in super::lid::families(plan, v) {
+        let tall = fam[0];
+        let top = dem_keys[tall].as_ref().and_then(|k| store.meta("dem", k)).map(|m| m.extent.top_at_builds);
+        for &i in &fam[1..] {
+            if dem_keys[i].as_ref().is_some_and(|k| store.has("dem", k)) {
+                continue;
+            }
+            let p = &plan.points[i].scene.params;
+            match top {
+                // cached: the runner copies exactly where this holds
+                Some(Some(t)) => {
+                    if lid_never_within_reach(p.geom.lz, t, p.radius, p.skin * p.radius) {
+                        out.insert(i, true);
+                    }
+                }
+                // cached without a recorded reach: never copied
+                Some(None) => {}
+                None => {
+                    out.insert(i, false);
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The prior cost of one DEM step of `p`, s, before any run is measured,
@@ -168,6 +214,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     // the missing runs' steps weighted by their prior cost, s
     let mut prior = 0.0;
     let mut rigid = 0;
+    let outlook = lid_outlook(plan, store, v, &keys.dem);
+    let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
     for (i, p) in plan.points.iter().enumerate() {
         if p.rigid.is_some() {
             rigid += 1;
@@ -189,14 +237,23 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             (None, Some(_)) => None,
         };
         let first = id.map_or(true, |k| seen_dem.insert(k));
+        let copied = outlook.get(&i).copied();
         let r = match &keys.dem[i] {
+            _ if copied == Some(true) => Some("stored from the tallest box's cached run: its bed never came within reach of this lid (no compute)".to_string()),
             None if p.after.is_some() && store.has("deposit", dk) => Some("waits on the run before it in its chain".to_string()),
             None => Some("waits on its deposition".to_string()),
             Some(k) if !store.has("dem", k) => Some(why(store, "dem", k, &canon::value(&dem_input), old.and_then(|o| o.get(1)), v.dem)),
             Some(_) => None,
         };
         if first {
-            if r.is_some() {
+            if copied == Some(true) {
+                lid_free += 1;
+            } else if r.is_some() {
+                if copied == Some(false) {
+                    lid_free_maybe += 1;
+                    maybe_steps += dem_input.steps();
+                    maybe_prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                }
                 steps += dem_input.steps();
                 prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
             }
@@ -232,7 +289,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         .collect();
     let (scale, calibrated_on, calibrated_here) = calibration(&ratios);
     let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
-    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, calibrated_here, scale, rigid }
+    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, calibrated_here, scale, rigid, lid_free, lid_free_maybe, maybe_steps, maybe_share: if prior > 0.0 { maybe_prior / prior } else { 0.0 } }
 }
 
 /// The machine's factor on the prior from the cached runs' (measured ÷
