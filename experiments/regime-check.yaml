@@ -73,6 +73,13 @@ compare:
         material: {softening: 10}
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
+    lin-2s-dense:
+      description: the dense setting since 2026-12-14 (E/1000 at its step, started on the linear orbit of M + m_p, time.linear_start 1, 2 s runs, last 1 s analysed) at Lz = 0.072 m (experiments/linear-start.yaml)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 2.0, linear_start: 1.0}
+        checks: {max_overlap: 0.45}
+      sweep: {box.lz: [0.072]}
     soft1000-dt2-3s-dense-vs-3s:
       description: the dense setting against the 3 s reference, window for window (no new runs)
       against: paper-3s

@@ -3,7 +3,8 @@
 //! (`material.softening`) in the tightest box (a jammed bed), the tallest (a
 //! gas) and at the resonance where impacts are fastest, with the energy
 //! balance and the impact-speed bound checked; and a time step
-//! (`time.steps_per_contact`) just under and just over the stability limit.
+//! (`time.steps_per_contact`) just under and just over the stability limit;
+//! the linear start (`time.linear_start`) on the linear system it assumes.
 
 use std::sync::OnceLock;
 
@@ -175,4 +176,32 @@ fn steady_stop_ends_the_run_at_the_steady_state() {
     assert!((x / want - 1.0).abs() < 5e-3, "X {x} vs {want}");
     let e = parse_scene("time: {steady_stop: {periods: 0}}\n").unwrap_err().to_string();
     assert!(e.contains("time.steady_stop.periods"), "{e}");
+}
+
+/// `time.linear_start` on the empty box (the linear system itself): started
+/// on the orbit the run stays on it from the first step, within 1e-6 of the
+/// amplitude at 14.5 Hz near the resonance, where from rest the transient is
+/// of the order of the response itself. The orbit is the analysis module's
+/// rigid steady point (`RigidSystem` with m_p = 0: X and the phase lag),
+/// not the start's own formula.
+#[test]
+fn linear_start_puts_the_empty_box_on_its_steady_orbit() {
+    let f = 14.5;
+    let w = 2.0 * std::f64::consts::PI * f;
+    let sp = rigid_point(&RigidSystem { m: 2.37, m_p: 0.0, k: 21500.0, c: 7.6, u: 0.0045 }, f);
+    let worst = |extra: &str| {
+        let s = parse_scene(&format!("drive: {{mode: empty, f: {f}}}\nsdof: {{c: 7.6}}\ntime: {{dt: 1.0e-6, duration: 0.5{extra}}}\noutput: {{sample_rate: 8000}}\n")).unwrap();
+        let out = run_scene(&s.params, &[], &RunSpec { window: (0.0, 0.5), ..s.run }, |_| {}).unwrap();
+        let ser = &out.series;
+        (0..ser.t.len()).map(|i| (ser.z[i] - sp.x * (w * ser.t[i] - sp.phase).cos()).abs()).fold(0.0f64, f64::max) / sp.x
+    };
+    let on = worst(", linear_start: 1.0");
+    let rest = worst("");
+    assert!(on < 1e-6, "linear start: max |z − orbit| = {on:e} X");
+    assert!(rest > 0.3, "from rest the transient is of the order of X: {rest}");
+    // bad values and drives name the key
+    for bad in ["time: {linear_start: -0.5}\n", "time: {linear_start: .nan}\n", "drive: {mode: shaker}\ntime: {linear_start: 1.0}\n"] {
+        let e = parse_scene(bad).unwrap_err().to_string();
+        assert!(e.contains("time.linear_start"), "{bad}: {e}");
+    }
 }

@@ -131,6 +131,7 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     q.drive = Drive::Fixed;
     q.orientations = false;
     q.adaptive = None;
+    q.linear_start = None;
     q.dt = match dp.dt {
         Some(dt) => dt,
         None => auto_step(&q, height),

@@ -168,6 +168,15 @@ pub struct Params {
     /// serialisation when unset, so runs without it keep their cache keys.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub adaptive: Option<Adaptive>,
+    /// Start on the linear steady orbit (`time.linear_start`, issue 6): the
+    /// primary mass at t = 0 where the steady response of the linear system
+    /// of mass M + φ m_p, dashpot C and spring K puts it, the bed moving
+    /// with the box; φ (dimensionless, 0 ≤ φ ≤ 2) is the value. None: from
+    /// rest at the static equilibrium (the paper's start). Coupled drive
+    /// only; left out of the serialisation when unset, so runs without it
+    /// keep their cache keys.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linear_start: Option<f64>,
 }
 
 impl Params {
@@ -189,6 +198,7 @@ impl Params {
             orientations: false,
             guards: Guards::default(),
             adaptive: None,
+            linear_start: None,
         }
     }
 
@@ -268,6 +278,14 @@ impl Params {
             }
             if !(a.margin > 0.0 && a.margin <= 1.0) {
                 return Err(DemError::invalid("time.adaptive.margin", a.margin, "use a fraction in (0, 1], e.g. 0.5"));
+            }
+        }
+        if let Some(phi) = self.linear_start {
+            if !(phi.is_finite() && (0.0..=2.0).contains(&phi)) {
+                return Err(DemError::invalid("time.linear_start", phi, "use the share of the bed's mass that moves with the box, in [0, 2]: 1 for a bed that rides the floor (a dense bed), 0 for one that flies free (a gas)"));
+            }
+            if !matches!(self.drive, Drive::Coupled { .. }) {
+                return Err(DemError::invalid("time.linear_start", phi, "applies to the coupled drive (drive.mode coupled or empty) only; remove it for a shaker or a fixed box"));
             }
         }
         match self.drive {

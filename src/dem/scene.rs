@@ -39,6 +39,12 @@
 //!     contact is active, steps of up to `max_factor` δt, as long as no
 //!     contact can begin within `margin` of the guaranteed contact-free
 //!     displacement (see `adaptive`); time stays on the δt grid.
+//!   - `time.linear_start` φ (unset) — start the primary mass on the steady
+//!     orbit of the linear system of mass M + φ m_p (C, K, the drive), the
+//!     bed moving with the box, instead of at rest: the spring–mass
+//!     transient, the slowest part of a run near resonance, starts from the
+//!     misfit of that guess instead of from the whole response. φ = 1 for a
+//!     bed that rides the floor, 0 for one that flies free. Coupled drive only.
 //! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
 //!   whole run); `output.snapshot` false; `output.orientations` false.
 //! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
@@ -141,6 +147,7 @@ pub struct RawTime {
     pub steps_per_contact: Option<f64>,
     pub steady_stop: Option<RawSteadyStop>,
     pub adaptive: Option<RawAdaptive>,
+    pub linear_start: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
@@ -314,6 +321,7 @@ impl RawScene {
                 max_impact_speed: self.time.max_impact_speed,
             },
             adaptive: self.time.adaptive.map(RawAdaptive::resolve),
+            linear_start: self.time.linear_start,
         };
         if let Some(steps) = self.time.steps_per_contact {
             if self.time.dt.is_some() {

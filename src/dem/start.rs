@@ -63,13 +63,27 @@ impl Simulation {
         let (z0, v0, t0) = match (params.drive, primary) {
             (Drive::Coupled { .. }, Some(b)) => b,
             (_, Some((_, _, t))) => (0.0, 0.0, t),
-            (Drive::Coupled { .. }, None) => (-params.total_particle_mass() * params.gravity / params.sdof.k, 0.0, 0.0),
+            (Drive::Coupled { f, u }, None) => {
+                let z_static = -params.total_particle_mass() * params.gravity / params.sdof.k;
+                let (z, v) = match params.linear_start {
+                    Some(phi) => {
+                        let s = params.sdof;
+                        linear_orbit(s.m + phi * params.total_particle_mass(), s.c, s.k, u, 2.0 * std::f64::consts::PI * f)
+                    }
+                    None => (0.0, 0.0),
+                };
+                (z_static + z, v, 0.0)
+            }
             _ => (0.0, 0.0, 0.0),
         };
         if !(t0.is_finite() && t0 >= 0.0 && z0.is_finite() && v0.is_finite()) {
             return Err(DemError::invalid("start state", format!("t = {t0}, z = {z0}, ż = {v0}"), "a continued run needs a finite end state of its neighbour"));
         }
         let mut particles = Particles::at_rest(pos, z0, params.orientations);
+        if primary.is_none() && vel.is_none() && params.linear_start.is_some() {
+            // the bed moves with the box: no relative speed, so none for the δt check
+            particles.hvz.iter_mut().for_each(|v| *v = v0);
+        }
         let mut vmax: f64 = 0.0;
         if let Some(v) = vel {
             for (i, vi) in v.iter().enumerate().take(params.n) {
@@ -141,6 +155,19 @@ impl Simulation {
         }
         Ok(sim)
     }
+}
+
+/// The state at t = 0, (z, ż) in m and m/s, of the steady response of the
+/// linear base-excited system m z̈ + c ż + k z = c u̇ + k u to u = U cos ωt
+/// (paper Eq. 3 without particles, `m` kg, `c` N s/m, `k` N/m, `u` = U m,
+/// `omega` rad/s): z = Re(H U e^(iωt)) with H = (k + iωc)/(k − mω² + iωc),
+/// so z(0) = U Re H and ż(0) = −ωU Im H.
+pub fn linear_orbit(m: f64, c: f64, k: f64, u: f64, omega: f64) -> (f64, f64) {
+    let (nr, ni) = (k, c * omega);
+    let (dr, di) = (k - m * omega * omega, c * omega);
+    let d2 = dr * dr + di * di;
+    let (re, im) = ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2);
+    (u * re, -omega * u * im)
 }
 
 /// Rejects positions outside the box and overlapping spheres (O(N²) once).

@@ -107,6 +107,7 @@ impl DepositInput {
         p.drive = Drive::Fixed;
         p.orientations = false;
         p.adaptive = None; // the deposition never takes long steps
+        p.linear_start = None; // nor starts on an orbit
         // the settling step is deposition.dt, or derived from the material
         // alone: the run's δt plays no part
         p.dt = scene.deposition.dt.unwrap_or(1.0);
