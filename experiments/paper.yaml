@@ -68,11 +68,12 @@ fidelity:
         1000 times softer (material.softening: 1000: E/1000, damping x
         1000^(-3/5), the same binary restitution) at twice the time step that
         softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
-        dense beds start on the steady orbit of the linear system of mass
-        M + m_p (time.linear_start), and the chaotic beds near the optimal
-        height (grains 10 times softer, at the step that softening allows,
-        2.198e-7 s) and the tall boxes of C = 7.6 (grains 100 times softer,
-        at 5.521e-7 s) run stiffer grains.
+        except dense beds (3 s runs, the last 1.5 s analysed; the tightest
+        box at C = 7.6 2 s from the steady orbit of the linear system of
+        mass M + m_p, time.linear_start) and the chaotic beds near the
+        optimal height (grains 10 times softer, at the step that softening
+        allows, 2.198e-7 s) and the tall boxes of C = 7.6 (grains 100 times
+        softer, at 5.521e-7 s).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -91,25 +92,40 @@ fidelity:
         # The regime moves with the dashpot: the bed turns chaotic where M_eff
         # falls from the overshoot through M, near 0.09 m for C = 26.3 and
         # near 0.12 m for C = 7.6 (Fig. 5), so the regimes split by (C, Lz).
+        dense-tight:
+          description: >
+            The tightest box at C = 7.6 N s/m, a jammed bed that adds almost
+            no damping (C_eff = 1.02 C): each run starts on the steady orbit
+            of the linear system of mass M + m_p (time.linear_start: 1), which
+            is then nearly the steady state itself, and runs 2 s (last 1 s
+            analysed). From rest even 3 s runs read C_eff 4.5% high here on
+            this grid against 8 s runs of the same grains
+            (experiments/dense-check.yaml) and 7.0% high on 12-18 Hz
+            (experiments/linear-start.yaml); started on the orbit, 2 s runs are
+            within 0.001 m_p and 0.9%, 0.001 m_p and 1.5%, and within 0.021
+            m_p and 2.1% of the paper's model started the same way.
+          scene: {time: {linear_start: 1.0}}
+          sweep: {sdof.c: [7.6], box.lz: [0.042]}
         dense:
           description: >
-            Beds that fill the box to near its lid (the M_eff overshoot). The
-            bed rides the floor, so each run starts on the steady orbit of the
-            linear system of mass M + m_p (time.linear_start: 1) instead of at
-            rest, and 2 s runs (last 1 s analysed) suffice: from rest the
-            spring-mass transient (time constant 2 M_eff / C_eff, about 0.6 s)
-            needed 3 s runs, and at 0.042 m even those missed C_eff by 7.0%
-            against 8 s runs of the same grains; started on the orbit, 2 s
-            runs are within 0.001 m_p and 1.5% of them, within 0.013 m_p and
-            2.8% of the paper's 13.12 s runs at 0.057 m, and within 0.021 m_p
-            and 0.9% of the paper's model at 0.072 m
-            (experiments/linear-start.yaml, regime-check.yaml).
+            Beds that fill the box to near its lid (the M_eff overshoot): near
+            resonance they relax over more than 2 s, so 3 s runs, last 1.5 s
+            analysed. Against the paper's 13.12 s runs at Lz = 0.057 m, 2 s
+            runs miss C_eff by 6.8%, 3 s runs come within 0.020 m_p and
+            0.04%, 4 s runs within 0.009 m_p and 0.5% at a third more cost
+            (settings soft1000-dt2-vs-long-dense, soft1000-dt2-3s-dense,
+            soft1000-dt2-4s-dense); on this grid against 8 s runs of the same
+            grains 3 s runs are within 0.009 m_p and 3.5% at 0.057 and
+            0.072 m (experiments/dense-check.yaml). The linear start does not
+            serve here: the bed damps (C_eff = 1.2-1.6 C), so the linear
+            orbit of M + m_p with C overshoots the steady response, and 2 s
+            runs from it read C_eff 4.7% and 8.4% low.
             It ends below 0.087 m: there, at the onset of the fall from the
             overshoot, E/1000 (3 s) reads M_eff 0.145 m_p high and C_eff 10.4%
             low against the 2 s reference, E/10 (2 s) 0.026 m_p and 3.3%
             (experiments/regime-check.yaml), so 0.087 m is in chaotic.
-          scene: {time: {linear_start: 1.0}}
-          sweep: {sdof.c: [7.6], box.lz: [0.042, 0.057, 0.072]}
+          scene: {time: {duration: 3.0}}
+          sweep: {sdof.c: [7.6], box.lz: [0.057, 0.072]}
         dense-c26:
           description: >
             The dense regime at C = 26.3 N s/m, whose overshoot ends below
@@ -119,11 +135,10 @@ fidelity:
             E/10 (2 s) 0.021 m_p and 0.9% (soft10-c26-dense): 0.072 m is in
             chaotic-c26. At 0.057 m E/1000 (3 s) is within 0.031 m_p and 1.5%
             of the 2 s reference (soft1000-dt2-3s-dense057-c26 against
-            paper-c26-dense057); started on the linear orbit, as dense is,
-            2 s runs are within 0.039 m_p and 1.0% of it there, and within
-            0.0003 m_p and 0.15% of 3 s runs from rest at 0.042 m
-            (experiments/linear-start.yaml).
-          scene: {time: {linear_start: 1.0}}
+            paper-c26-dense057). The transient decays within 0.15 s at this
+            dashpot, so the linear start changes little (within 0.0003 m_p
+            and 0.15% at 0.042 m; experiments/linear-start.yaml) and is not used.
+          scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:
           description: >

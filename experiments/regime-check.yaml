@@ -74,7 +74,7 @@ compare:
         time: {dt: 2.198e-7}
         checks: {max_overlap: 0.4}
     lin-2s-dense:
-      description: the dense setting since 2026-12-14 (E/1000 at its step, started on the linear orbit of M + m_p, time.linear_start 1, 2 s runs, last 1 s analysed) at Lz = 0.072 m (experiments/linear-start.yaml)
+      description: E/1000 at its step started on the linear orbit of M + m_p (time.linear_start 1), 2 s runs, last 1 s analysed, at Lz = 0.072 m; the preset uses it only at 0.042 m (regime dense-tight), since on the published grid it reads C_eff 8.4% low here (experiments/dense-check.yaml)
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0, linear_start: 1.0}

@@ -531,7 +531,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
@@ -550,16 +550,18 @@ fn the_paper_experiment_declares_the_whole_study() {
     let rigid: Vec<f64> = d.curves[0].points.iter().filter(|&&i| d.points[i].rigid.is_some()).map(|&i| d.points[i].f).collect();
     assert_eq!(rigid.len(), 12);
     assert!(rigid.iter().all(|&f| f <= 6.0));
-    // regimes by (C, Lz): dense beds run 2 s at E/1000 from the linear
-    // orbit, the chaotic middle 2 s at E/10, gases 2 s at E/1000, all others from rest
+    // regimes by (C, Lz): dense beds run 3 s at E/1000 (the tightest box
+    // at C = 7.6 2 s from the linear orbit), the chaotic middle 2 s at E/10,
+    // gases 2 s at E/1000; all but the tightest box start from rest
     let at = |c: f64, lz: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
-    for (c, lz, start) in [(7.6, 0.042, Some(1.0)), (26.3, 0.057, Some(1.0)), (7.6, 0.087, None), (26.3, 0.072, None), (7.6, 0.372, None)] {
+    for (c, lz, start) in [(7.6, 0.042, Some(1.0)), (7.6, 0.057, None), (26.3, 0.042, None), (7.6, 0.087, None), (7.6, 0.372, None)] {
         assert_eq!(at(c, lz).scene.params.linear_start, start, "C = {c}, Lz = {lz}");
     }
     for (c, lz, regime, young, duration) in [
-        (7.6, 0.057, "dense", 2.03e8, 2.0),
-        (7.6, 0.072, "dense", 2.03e8, 2.0),
-        (26.3, 0.042, "dense-c26", 2.03e8, 2.0),
+        (7.6, 0.042, "dense-tight", 2.03e8, 2.0),
+        (7.6, 0.057, "dense", 2.03e8, 3.0),
+        (7.6, 0.072, "dense", 2.03e8, 3.0),
+        (26.3, 0.042, "dense-c26", 2.03e8, 3.0),
         // the dense setting misses the goal at 0.087 m (experiments/regime-check.yaml)
         (7.6, 0.087, "chaotic", 2.03e10, 2.0),
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),

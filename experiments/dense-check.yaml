@@ -1,0 +1,59 @@
+# The dense beds of the published default on its own grid (README, "The
+# linear start"): C = 7.6 N s/m, Lz = 0.042, 0.057 and 0.072 m, E/1000 grains
+# at 2.774e-6 s, run 3 s from rest (`rest-3s`: the published runs at 0.057
+# and 0.072 m, regime dense) and 2 s from the linear orbit of M + m_p
+# (`lin-2s`: the published runs at 0.042 m, regime dense-tight), against the
+# same grains, bed and grid run 8 s from rest and analysed over their last
+# 4 s (`rest-8s`), where the spring-mass transient (time constant about
+# 0.6 s) has decayed to e^(-7). This measures what the start and the run
+# length cost on the published fits; what the softening costs at 0.057 m,
+# E/1000 against the paper's grains, both run 13.12 s, is 0.011 m_p and 0.8%
+# (soft1000-dt2-long-dense in results/speed-vs-error/). The published runs
+# are cache hits here.
+#
+# The scene, grid, analysis and rigid points are those of
+# experiments/end-to-end.yaml (and so of the preset fast of paper.yaml).
+name: dense-check
+description: >
+  The dense-bed fits (C = 7.6 N s/m, Lz = 0.042-0.072 m, the default's
+  25-point grid) from rest (3 s) and from the linear orbit (2 s) against
+  8 s runs of the same grains from rest.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 1000}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 2.774e-6, duration: 2.0}
+  checks: {max_overlap: 0.45}
+  deposition: {seed: 1, fill_fraction: 0.3}
+  output: {sample_rate: 4000}
+sweep:
+  sdof.c: [7.6]
+  box.lz: [0.042, 0.057, 0.072]
+  drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+  weights: spacing          # as in experiments/paper.yaml
+shortcuts: {rigid_below_g: 0.8}
+figures: [speed-error]
+compare:
+  reference: rest-8s
+  settings:
+    rest-8s:
+      description: the default's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
+      scene:
+        time: {duration: 8.0}
+    lin-2s:
+      description: 2 s runs started on the linear orbit of M + m_p (time.linear_start 1), last 1 s analysed; the published runs at 0.042 m (regime dense-tight)
+      scene:
+        time: {linear_start: 1.0}
+    rest-3s:
+      description: 3 s runs from rest, last 1.5 s analysed; the published runs at 0.057 and 0.072 m (regime dense), and at 0.042 m until 2026-12-14
+      scene:
+        time: {duration: 3.0}
