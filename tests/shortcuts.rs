@@ -182,8 +182,9 @@ fn steady_stop_ends_the_run_at_the_steady_state() {
 /// on the orbit the run stays on it from the first step, within 1e-6 of the
 /// amplitude at 14.5 Hz near the resonance, where from rest the transient is
 /// of the order of the response itself. The orbit is the analysis module's
-/// rigid steady point (`RigidSystem` with m_p = 0: X and the phase lag),
-/// not the start's own formula.
+/// rigid steady point (`RigidSystem` with m_p = 0: X and the phase lag);
+/// it shares the response H with the start, and a wrong H would show as a
+/// transient, since the integrator solves Eq. 3 itself.
 #[test]
 fn linear_start_puts_the_empty_box_on_its_steady_orbit() {
     let f = 14.5;

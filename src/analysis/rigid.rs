@@ -27,10 +27,7 @@ pub struct RigidSystem {
 impl RigidSystem {
     /// Complex response Z/U = (K + iCω)/(K − (M + m_p)ω² + iCω) at ω rad/s, as (re, im).
     fn response(&self, omega: f64) -> (f64, f64) {
-        let (nr, ni) = (self.k, self.c * omega);
-        let (dr, di) = (self.k - (self.m + self.m_p) * omega * omega, self.c * omega);
-        let d2 = dr * dr + di * di;
-        ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2)
+        crate::dem::checks::base_response(self.m + self.m_p, self.c, self.k, omega)
     }
 
     /// Peak box acceleration ω²|Z| at `f` Hz, m/s².

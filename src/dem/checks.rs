@@ -17,6 +17,18 @@ pub fn hertz_peak_overlap(m_eff: f64, kn: f64, v: f64) -> f64 {
     (5.0 * m_eff * v * v / (4.0 * kn)).powf(0.4)
 }
 
+/// Complex steady response Z/U = (k + iωc)/(k − mω² + iωc) of a
+/// base-excited mass–spring–dashpot (paper Eq. 3 without particles) to
+/// u = U cos ωt, as (re, im); `m` kg, `c` N s/m, `k` N/m, `omega` rad/s.
+/// The rigid added mass ([`crate::analysis::rigid`]) and the linear start
+/// ([`super::start::linear_orbit`]) both read it.
+pub fn base_response(m: f64, c: f64, k: f64, omega: f64) -> (f64, f64) {
+    let (nr, ni) = (k, c * omega);
+    let (dr, di) = (k - m * omega * omega, c * omega);
+    let d2 = dr * dr + di * di;
+    ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2)
+}
+
 /// Steady amplitude ratio X/U of a base-excited mass–spring–dashpot (paper Eq. 5).
 pub fn sdof_transmissibility(m: f64, k: f64, c: f64, omega: f64) -> f64 {
     let cw = c * omega;

@@ -159,14 +159,10 @@ impl Simulation {
 
 /// The state at t = 0, (z, ż) in m and m/s, of the steady response of the
 /// linear base-excited system m z̈ + c ż + k z = c u̇ + k u to u = U cos ωt
-/// (paper Eq. 3 without particles, `m` kg, `c` N s/m, `k` N/m, `u` = U m,
-/// `omega` rad/s): z = Re(H U e^(iωt)) with H = (k + iωc)/(k − mω² + iωc),
-/// so z(0) = U Re H and ż(0) = −ωU Im H.
+/// (`u` = U m, `omega` rad/s): z = Re(H U e^(iωt)) with H of
+/// [`checks::base_response`], so z(0) = U Re H and ż(0) = −ωU Im H.
 pub fn linear_orbit(m: f64, c: f64, k: f64, u: f64, omega: f64) -> (f64, f64) {
-    let (nr, ni) = (k, c * omega);
-    let (dr, di) = (k - m * omega * omega, c * omega);
-    let d2 = dr * dr + di * di;
-    let (re, im) = ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2);
+    let (re, im) = checks::base_response(m, c, k, omega);
     (u * re, -omega * u * im)
 }
 

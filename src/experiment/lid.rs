@@ -67,7 +67,7 @@ pub(super) fn copy_if_lid_free(
 ) -> Result<Option<Output>, StageError> {
     let Some(meta) = store.meta("dem", tall) else { return Ok(None) };
     let Some(top) = meta.extent.top_at_builds else { return Ok(None) };
-    if !lid_never_within_reach(params.geom.lz, top, params.radius, params.skin * params.radius) {
+    if !reach_spares(top, params) {
         return Ok(None);
     }
     // what the run would check before its first step: parameters (the time
@@ -78,6 +78,14 @@ pub(super) fn copy_if_lid_free(
     let Some(files) = static_names(&entry.meta) else { return Ok(None) };
     let files = files.into_iter().zip(entry.files).collect();
     Ok(Some(Output { files, work: meta.work, extent: Extent { top_at_builds: Some(top), same_as: Some(tall.to_string()) } }))
+}
+
+/// Whether a taller box's run whose highest sphere centre at any list build
+/// was `top` (m above the floor) stands for the box of `params`: its bed
+/// never came within reach of this lid. The runner copies, and `pdlab
+/// status` foresees a copy, exactly where this holds.
+pub(super) fn reach_spares(top: f64, params: &Params) -> bool {
+    lid_never_within_reach(params.geom.lz, top, params.radius, params.skin * params.radius)
 }
 
 /// The DEM stage's file names of an entry, in its order (None for a name

@@ -76,7 +76,6 @@ impl Status {
 /// may be stored once the tallest box (not cached) has run. Points absent
 /// run as usual.
 fn lid_outlook(plan: &Plan, store: &Store, v: &Versions, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
-    use crate::dem::neighbor::lid_never_within_reach;
     let mut out = BTreeMap::new();
     for fam in super::lid::families(plan, v) {
         let tall = fam[0];
@@ -89,7 +88,7 @@ fn lid_outlook(plan: &Plan, store: &Store, v: &Versions, dem_keys: &[Option<Hash
             match top {
                 // cached: the runner copies exactly where this holds
                 Some(Some(t)) => {
-                    if lid_never_within_reach(p.geom.lz, t, p.radius, p.skin * p.radius) {
+                    if super::lid::reach_spares(t, p) {
                         out.insert(i, true);
                     }
                 }
