@@ -7,7 +7,8 @@
 #   make quick     a small preview study (experiments/quick.yaml): results/quick/, figures/quick/
 #   make interop   the published results read by pyarrow, pandas and DuckDB and re-fitted
 #                  by scipy (tests/interop/; Python 3 and PyPI, skipped without them)
-#   make lint      clippy over every target, warnings as errors (needs the clippy component)
+#   make lint      clippy over every target and rustdoc's link checks, warnings as errors
+#                  (needs the clippy component)
 
 CARGO ?= cargo
 
@@ -36,6 +37,7 @@ interop:
 
 lint:
 	$(CARGO) clippy --release --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps
 
 clean:
 	$(CARGO) clean

@@ -9,7 +9,7 @@
 //! - [`io`]: the one place that talks to polars/Parquet.
 //! - [`validation`]: physics checks against analytic or independent results,
 //!   shared by `cargo test` and `pdlab validate`.
-//! - [`bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
+//! - [`mod@bench`]: the speed benchmark behind `pdlab bench` / `make bench`.
 //! - [`machine`]: which CPU and build a timing was measured on.
 //! - [`random`]: seeded random streams (the one module that uses rand).
 //! - [`calibration`]: this machine's DEM speed against the one the cost

@@ -1,4 +1,4 @@
-//! The force evaluation of one step ([`Simulation::compute_forces`]): which
+//! The force evaluation of one step (`Simulation::compute_forces`): which
 //! candidate pairs and wall entries of [`super::neighbor`]'s lists touch,
 //! the contact law of [`super::contact`] on each touching one at the
 //! predicted velocities, and what the step needs next: the forces and

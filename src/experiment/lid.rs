@@ -5,9 +5,9 @@
 //! of 312 runs were byte-identical to a taller box's); those runs need not
 //! be simulated again.
 //!
-//! [`families`] groups the points whose DEM inputs differ only in `box.lz`;
+//! `families` groups the points whose DEM inputs differ only in `box.lz`;
 //! [`super::runner`] runs each family's tallest box first and then
-//! [`copy_if_lid_free`] stores its files under each lower box's own key where
+//! `copy_if_lid_free` stores its files under each lower box's own key where
 //! the criterion holds, after the lower box's own pre-run checks. Such an
 //! entry is what running it would have written (`tests/lid_free.rs` runs both
 //! and compares the bytes); its metadata names the run it came from

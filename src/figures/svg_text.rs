@@ -4,7 +4,7 @@
 //! [`OutlinedSvg`] wraps plotters' SVG backend: every call goes through
 //! unchanged except `draw_text`, which leaves a numbered placeholder `<text>`
 //! in the document (so the drawing order is kept) and the glyph outlines
-//! beside it; [`OutlinedSvg::finish`] swaps each placeholder for its `<path>`.
+//! beside it; [`finish`] swaps each placeholder for its `<path>`.
 //! The layout — advance widths, kerning, the anchor, the rotation, the
 //! baseline at half the font size below the anchor point — is that of the
 //! bitmap backend, so the PNG and the SVG of a figure put text in the same

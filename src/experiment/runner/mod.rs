@@ -2,7 +2,7 @@
 //! the [`Store`] are computed (rayon over independent entries, `jobs`
 //! threads) and stored as soon as each finishes, so a kill or Ctrl-C loses
 //! at most the runs in flight. Cached entries are reused; a corrupted one is
-//! reported and recomputed ([`points`] does each job's points). The results
+//! reported and recomputed (`points` does each job's points). The results
 //! go to [`super::publish`].
 
 use std::collections::BTreeMap;
