@@ -1,6 +1,6 @@
 //! The experiment runner: what reruns after which change (from the log of
 //! executed stages), determinism across thread counts, crash and
-//! concurrency safety of the cache, and clear errors for bad experiments.
+//! concurrency safety of the cache (bad experiment files: `tests/config_errors.rs`).
 //! All on `tests/fixtures/tiny.yaml` (45 soft spheres, 0.5 s runs).
 
 // `.err().expect(…)`: the Ok types (Simulation, Bed, Report) are not Debug
@@ -456,35 +456,6 @@ fn an_archive_is_self_describing_and_checked() {
     let edited = format!("# a comment\n{TINY}");
     let e = archive::archive(&plan(&edited), &d.join("results"), &d.join("figures"), &d.join("x.tar")).unwrap_err().to_string();
     assert!(e.contains("another version of the experiment file") && e.contains("pdlab run"), "{e}");
-}
-
-#[test]
-fn bad_experiments_get_clear_errors() {
-    let err = |t: &str| from_text(t, "e.yaml").unwrap_err().to_string();
-    let e = err("sweep:\n  box.lzz: [0.1]\n");
-    assert!(e.contains("box.lzz") && e.contains("did you mean `lz`") && e.contains("line 2"), "{e}");
-    let e = err("sweep:\n  box.lz: []\n");
-    assert!(e.contains("empty sweep") && e.contains("line 2"), "{e}");
-    let e = err("sweep:\n  drive.f: {from: 1, to: 5, stp: 1}\n");
-    assert!(e.contains("did you mean `step`"), "{e}");
-    let e = err("name: x\nanalysis: {numerator: effectiv}\n");
-    assert!(e.contains("did you mean `effective`") && e.contains("line 2"), "{e}");
-    let e = err("scene: {box: {lz: 0.1}\n");
-    assert!(e.contains("line"), "{e}");
-    let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
-    assert!(e.contains("appears twice"), "{e}");
-    // a typo in the base scene is the scene's, not the first swept value's,
-    // and points at its own line
-    let e = err("scene:\n  box: {lx: 0.03675}\n  particles:\n    radus: 0.003\nsweep:\n  box.lz: [0.03, 0.04]\n");
-    assert!(e.contains("scene.particles.radus") && e.contains("did you mean `radius`") && e.contains("line 4"), "{e}");
-    assert!(!e.contains("sweep.box.lz"), "{e}");
-    let e = pdlab::experiment::plan::resolve_at(pdlab::experiment::config::RawExperiment::parse("fidelity: {presets: {fast: {}}}\n", "e.yaml").unwrap(), "e.yaml", "", Some("fats")).unwrap_err().to_string();
-    assert!(e.contains("did you mean `fast`"), "{e}");
-    let e = err("figures: [fig7]\n");
-    assert!(e.contains("known figures"), "{e}");
-    let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();
-    let msg = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && msg.contains("does not exist") && msg.contains("experiments/"), "{msg}");
 }
 
 #[test]

@@ -139,12 +139,12 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     let pos = dilute_arrangement(&q, height, dp.seed)?;
     // the settling's step is deposition.dt, not time.dt: say so in its errors
     let mut sim = Simulation::new(q.clone(), &pos).map_err(|e| match e {
-        DemError::TimeStepTooLarge { suggested, .. } | DemError::FrictionStepTooLarge { suggested, .. } => DemError::invalid(
+        DemError::TimeStepTooLarge { .. } | DemError::FrictionStepTooLarge { .. } => DemError::invalid(
             "deposition.dt",
             format!("{:e} s", q.dt),
             &format!(
-                "too large for the settling's contacts ({}); use deposition.dt <= {suggested:e} s, or leave it out to choose one",
-                e.to_string().replace("time.dt", "the step")
+                "too large for the settling's contacts: {}; or leave deposition.dt out to choose one",
+                e.to_string().replace("time.dt = ", "the step ").replace("time.dt", "deposition.dt")
             ),
         ),
         other => other,

@@ -24,8 +24,9 @@ pub enum DemError {
 
     #[error(
         "time.dt = {dt:e} s is too large: the Hertz contact time at the largest expected impact speed \
-         {impact_speed:.3} m/s is {contact_time:e} s, only {steps:.1} steps per contact (need at least {min_steps}); \
-         use time.dt <= {suggested:e} s, or raise time.max_impact_speed only if you know impacts stay slower"
+         {impact_speed:.3} m/s is {contact_time:.4e} s, only {steps:.1} steps per contact (need at least {min_steps}); \
+         use time.dt <= {} s, or raise time.max_impact_speed only if you know impacts stay slower",
+        below3(*suggested)
     )]
     TimeStepTooLarge {
         dt: f64,
@@ -37,8 +38,8 @@ pub enum DemError {
     },
 
     #[error(
-        "time.dt = {dt:e} s is too large for the tangential damping: its relaxation time is {tau:e} s at the \
-         largest expected overlap; use time.dt <= {suggested:e} s"
+        "time.dt = {dt:e} s is too large for the tangential damping: its relaxation time is {tau:.4e} s at the \
+         largest expected overlap; use time.dt <= {} s", below3(*suggested)
     )]
     FrictionStepTooLarge { dt: f64, tau: f64, suggested: f64 },
 
@@ -86,5 +87,32 @@ pub enum DemError {
 impl DemError {
     pub fn invalid(field: &str, value: impl std::fmt::Display, fix: &str) -> Self {
         DemError::InvalidParameter { field: field.to_string(), value: value.to_string(), fix: fix.to_string() }
+    }
+}
+
+/// `x` > 0 rounded down to three significant digits, in scientific
+/// notation: a suggested limit that, copied into a file, still holds.
+fn below3(x: f64) -> String {
+    if !(x.is_finite() && x > 0.0) {
+        return format!("{x:e}");
+    }
+    let e = x.log10().floor() as i32;
+    let m = (x / 10f64.powi(e) * 100.0 * (1.0 + 1e-12)).floor() / 100.0;
+    // the mantissa can reach 10.00 only by rounding; it stays below x
+    let v = m * 10f64.powi(e);
+    if v > x { format!("{:.2e}", (m - 0.01) * 10f64.powi(e)) } else { format!("{v:.2e}") }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_suggested_limit_is_rounded_down() {
+        assert_eq!(super::below3(8.145076019682193e-6), "8.14e-6");
+        assert_eq!(super::below3(2.774e-6), "2.77e-6");
+        assert_eq!(super::below3(1e-4), "1.00e-4");
+        for x in [1.999999e-7, 3.33333e-5, 9.9999e-3, 1.2345e2] {
+            let s = super::below3(x);
+            assert!(s.parse::<f64>().unwrap() <= x, "{s} > {x}");
+        }
     }
 }

@@ -272,7 +272,9 @@ pub fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
             }
             search = at + comp.len();
         }
-        let at = from + pos?;
+        // a key the file does not spell out (a default): point at its parent
+        let Some(pos) = pos else { break };
+        let at = from + pos;
         found = Some(at);
         from = at + comp.len();
     }

@@ -1,7 +1,7 @@
 //! The experiment file, stage two, the work itself: a [`RawExperiment`]
 //! resolved into the validated [`Plan`] of [`super::plan`]. It applies the
 //! chosen fidelity preset, expands the sweep into points (each a resolved
-//! [`Scene`] with its run length and windows), groups them into FRF curves,
+//! [`Scene`](crate::dem::scene::Scene) with its run length and windows), groups them into FRF curves,
 //! marks the rigid points, lays the neighbour-start chains and resolves the
 //! published selections; every error names the key, its line and column, the
 //! value and the fix.
@@ -13,16 +13,17 @@ use serde_yaml::{Mapping, Value};
 use super::chain::chain_points;
 use super::config::{locate, ConfigError, RawExperiment, RawSelect};
 use super::plan::*;
-use super::sweep::{axis_values, set_path};
+use super::point_scene::scene_of;
+use super::run_windows::{check_window, set_run_length};
+use super::sweep::axis_values;
 use crate::analysis::rigid::{rigid_point, RigidSystem};
 use crate::analysis::{FrfModel, Numerator, SteadyOptions, WindowSpec};
-use crate::dem::record::RunSpec;
-use crate::dem::scene::{RawScene, Scene};
 use crate::dem::Drive;
 
+/// Where an error points: the file's name and text.
 pub(crate) struct Ctx<'a> {
-    file: &'a str,
-    text: &'a str,
+    pub(super) file: &'a str,
+    pub(super) text: &'a str,
 }
 
 impl Ctx<'_> {
@@ -34,90 +35,6 @@ impl Ctx<'_> {
             value: value.to_string(),
             fix: fix.into(),
         }
-    }
-}
-
-/// The name in serde's "unknown field `name`" message.
-fn unknown_field(msg: &str) -> Option<&str> {
-    let rest = &msg[msg.find("unknown field `")? + "unknown field `".len()..];
-    Some(&rest[..rest.find('`')?])
-}
-
-/// The path of the first key named `name` in `m`, depth first in key order.
-fn key_path(m: &Mapping, name: &str) -> Option<Vec<String>> {
-    for (k, v) in m {
-        let Some(k) = k.as_str() else { continue };
-        if k == name {
-            return Some(vec![k.to_string()]);
-        }
-        if let Value::Mapping(sub) = v {
-            if let Some(mut p) = key_path(sub, name) {
-                p.insert(0, k.to_string());
-                return Some(p);
-            }
-        }
-    }
-    None
-}
-
-fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Scene, ConfigError> {
-    let mut m = base.clone();
-    for (path, v) in coords.iter().filter(|(p, _)| p != SETTING) {
-        set_path(&mut m, path, v.to_yaml()).map_err(|e| ctx.err(&["sweep", path], &format!("sweep.{path}"), v, &e))?;
-    }
-    let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
-    let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
-        let msg = crate::suggest::improve(&e.to_string());
-        // the culprit: the base scene itself, else the first swept value
-        // that fails on the base alone
-        let base_ok = serde_yaml::from_value::<RawScene>(Value::Mapping(base.clone())).is_ok();
-        let swept = coords.iter().filter(|_| base_ok).find(|(p, v)| {
-            let mut one = base.clone();
-            set_path(&mut one, p, v.to_yaml()).is_err() || serde_yaml::from_value::<RawScene>(Value::Mapping(one)).is_err()
-        });
-        match swept {
-            Some((p, v)) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &format!("not a scene parameter or a bad value: {msg}")),
-            None => {
-                // an unknown key of the scene: point at it (its line and column)
-                let at = unknown_field(&msg).and_then(|k| key_path(base, k)).unwrap_or_default();
-                let mut path = vec!["scene"];
-                path.extend(at.iter().map(String::as_str));
-                let key = std::iter::once("scene").chain(at.iter().map(String::as_str)).collect::<Vec<_>>().join(".");
-                ctx.err(&path, &key, where_(&label), &msg)
-            }
-        }
-    })?;
-    if raw.output.window.is_some() || raw.output.snapshot.is_some() {
-        return Err(ctx.err(&["scene", "output"], "scene.output", "window/snapshot", "in an experiment these are set by `record` and `publish.snapshot`; remove them"));
-    }
-    if raw.particles.positions.is_some() {
-        return Err(ctx.err(&["scene", "particles"], "scene.particles.positions", "(given)", "experiments deposit their beds; remove positions"));
-    }
-    raw.resolve().map_err(|e| {
-        // point at the named field when there is one
-        let field = match &e {
-            crate::dem::scene::SceneError::Invalid(crate::dem::DemError::InvalidParameter { field, .. }) => Some(field.clone()),
-            _ => None,
-        };
-        let swept = field.as_ref().and_then(|f| coords.iter().find(|(p, _)| p == f));
-        match (swept, &field) {
-            (Some((p, v)), _) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &e.to_string()),
-            (None, Some(f)) => {
-                let mut path = vec!["scene"];
-                path.extend(f.split('.'));
-                ctx.err(&path, &format!("scene.{f}"), where_(&label), &e.to_string())
-            }
-            (None, None) => ctx.err(&["scene"], "scene", where_(&label), &e.to_string()),
-        }
-    })
-}
-
-/// The "value" slot of an error about the scene as a whole: which point it is.
-fn where_(label: &str) -> String {
-    if label.is_empty() {
-        "(the base scene)".into()
-    } else {
-        format!("(at the sweep point {label})")
     }
 }
 
@@ -339,30 +256,6 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     })
 }
 
-/// Sets `scene.run` to a run of `duration` s that records the tail `record`,
-/// which must hold the analysis window `analysis`.
-pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &WindowSpec, analysis: &WindowSpec, duration: f64, label: &str) -> Result<(), ConfigError> {
-    let w = crate::analysis::steady::window(duration, f, record)
-        .map_err(|e| ctx.err(&["scene", "time"], "time.duration", duration, &format!("at {label}: {e}")))?;
-    let a = crate::analysis::steady::window(duration, f, analysis)
-        .map_err(|e| ctx.err(&["analysis", "window"], "analysis.window", duration, &format!("at {label}: {e}")))?;
-    if a.t0 < w.t0 - 1e-9 {
-        return Err(ctx.err(
-            &["record"],
-            "record.fraction",
-            record.fraction,
-            &format!(
-                "at {label} the analysis window ({:.4}–{:.4} s, {} periods) starts before the recorded tail ({:.4} s); raise record.fraction or lower analysis.window.min_periods/skip",
-                a.t0, a.t1, a.n_periods, w.t0
-            ),
-        ));
-    }
-    // two samples early, so the first sample of the window is recorded whatever the phase of the sampling
-    let t0 = (w.t0 - 2.0 / scene.run.sample_rate).max(0.0);
-    scene.run = RunSpec { duration, window: (t0, duration), snapshot: false, ..scene.run };
-    Ok(())
-}
-
 /// The points and curves of one experiment (one comparison setting, tagged
 /// `setting`; one regime, tagged `regime`), appended to `points` and
 /// `curves`; returns its axes and its record and analysis windows.
@@ -405,9 +298,7 @@ fn points_of(
         min_periods: an.window.min_periods.unwrap_or(dw.min_periods),
         skip: an.window.skip.unwrap_or(0.0),
     };
-    if !(window.skip >= 0.0 && window.skip + window.fraction <= 1.0) {
-        return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", window.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
-    }
+    check_window(ctx, &["analysis", "window"], &window)?;
     // the recorded tail is part of every DEM key: by default the last half
     // of the run (two periods at least), or more where the analysis window
     // needs more, so an analysis change reruns DEM only when the runs do
@@ -416,6 +307,7 @@ fn points_of(
         raw.record.fraction.unwrap_or((window.fraction + window.skip).max(DEFAULT_RECORD.0)),
         raw.record.min_periods.unwrap_or(window.min_periods.max(DEFAULT_RECORD.1)),
     );
+    check_window(ctx, &["record"], &record)?;
     if record.fraction < window.fraction + window.skip || record.min_periods < window.min_periods {
         return Err(ctx.err(
             &["record"],
@@ -443,6 +335,8 @@ fn points_of(
             Some(NeighbourStart { duration: nb.duration, order: nb.order.unwrap_or_default(), record })
         }
     };
+    let mut worst_step: Option<(f64, String, crate::dem::DemError, f64)> = None;
+    let mut steps_too_large = 0;
     for coords in coords_list {
         let mut scene = scene_of(ctx, &raw.scene, &coords)?;
         if neighbour.is_some() && scene.run.steady_stop.is_some() {
@@ -466,6 +360,21 @@ fn points_of(
         if rigid.is_none() {
             let d = scene.run.duration;
             set_run_length(ctx, &mut scene, f, &record, &window, d, &label)?;
+            // the engine's own check before a run, here so that `status` and
+            // `run --dry-run` refuse a step too large for the contacts
+            // before any deposition or run is spent
+            if let Err(e) = crate::dem::checks::check_time_step(&scene.params, 0.0) {
+                use crate::dem::DemError::{FrictionStepTooLarge, TimeStepTooLarge};
+                let (TimeStepTooLarge { suggested, .. } | FrictionStepTooLarge { suggested, .. }) = e else {
+                    return Err(ctx.err(&["scene", "time", "dt"], "time.dt", scene.params.dt, &format!("at {label}: {e}")));
+                };
+                // the point that needs the smallest step, so that its
+                // suggestion serves every point
+                steps_too_large += 1;
+                if worst_step.as_ref().is_none_or(|(s, ..)| suggested < *s) {
+                    worst_step = Some((suggested, label.clone(), e, scene.params.dt));
+                }
+            }
         }
         let curve_coords: Coords = coords.iter().filter(|(p, _)| p != "drive.f").cloned().collect();
         let ci = match curves.iter().position(|c| c.coords == curve_coords) {
@@ -492,6 +401,10 @@ fn points_of(
         };
         curves[ci].points.push(points.len());
         points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), regime: regime.map(str::to_string), window, rigid, after: None });
+    }
+    if let Some((_, label, e, dt)) = worst_step {
+        let of = if steps_too_large > 1 { format!(" (the most demanding of {steps_too_large} points whose step is too large)") } else { String::new() };
+        return Err(ctx.err(&["scene", "time", "dt"], "time.dt", dt, &format!("at {label}{of}: {e}")));
     }
     Ok((axes, record, window))
 }

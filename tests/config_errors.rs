@@ -1,0 +1,114 @@
+//! Bad experiment files get errors that name the field, its value, its
+//! line and column, and the fix: unknown keys (with the nearest valid one),
+//! wrongly typed values, empty or duplicated sweeps, windows out of range,
+//! and a time step too large for the contacts, refused when the plan is
+//! resolved (so by `pdlab status` and `run --dry-run`), before any run.
+
+use std::process::Command;
+
+use pdlab::experiment::plan::from_text;
+
+const TINY: &str = include_str!("fixtures/tiny.yaml");
+const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
+
+fn err(t: &str) -> String {
+    from_text(t, "e.yaml").unwrap_err().to_string()
+}
+
+/// The tiny experiment with `from` replaced by `to` (which must occur).
+fn edited(from: &str, to: &str) -> String {
+    assert!(TINY.contains(from), "{from}");
+    TINY.replacen(from, to, 1)
+}
+
+/// The line of `needle` in `text`, 1-based.
+fn line_of(text: &str, needle: &str) -> usize {
+    text[..text.find(needle).unwrap()].matches('\n').count() + 1
+}
+
+#[test]
+fn bad_experiments_get_clear_errors() {
+    let e = err("sweep:\n  box.lzz: [0.1]\n");
+    assert!(e.contains("box.lzz") && e.contains("did you mean `lz`") && e.contains("line 2"), "{e}");
+    let e = err("sweep:\n  box.lz: []\n");
+    assert!(e.contains("empty sweep") && e.contains("line 2"), "{e}");
+    let e = err("sweep:\n  drive.f: {from: 1, to: 5, stp: 1}\n");
+    assert!(e.contains("did you mean `step`"), "{e}");
+    let e = err("name: x\nanalysis: {numerator: effectiv}\n");
+    assert!(e.contains("did you mean `effective`") && e.contains("line 2"), "{e}");
+    let e = err("scene: {box: {lz: 0.1}\n");
+    assert!(e.contains("line"), "{e}");
+    let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
+    assert!(e.contains("appears twice"), "{e}");
+    // a typo in the base scene is the scene's, not the first swept value's,
+    // and points at its own line
+    let e = err("scene:\n  box: {lx: 0.03675}\n  particles:\n    radus: 0.003\nsweep:\n  box.lz: [0.03, 0.04]\n");
+    assert!(e.contains("scene.particles.radus") && e.contains("did you mean `radius`") && e.contains("line 4"), "{e}");
+    assert!(!e.contains("sweep.box.lz"), "{e}");
+    let e = pdlab::experiment::plan::resolve_at(pdlab::experiment::config::RawExperiment::parse("fidelity: {presets: {fast: {}}}\n", "e.yaml").unwrap(), "e.yaml", "", Some("fats")).unwrap_err().to_string();
+    assert!(e.contains("did you mean `fast`"), "{e}");
+    let e = err("figures: [fig7]\n");
+    assert!(e.contains("known figures"), "{e}");
+    let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && msg.contains("does not exist") && msg.contains("experiments/"), "{msg}");
+}
+
+#[test]
+fn a_wrongly_typed_scene_value_is_named_at_its_line() {
+    // the merged scene of a sweep point has lost the file's positions; the
+    // error is read from the base scene itself
+    let t = edited("particles: {n: 45}", "particles: {n: 45, density: heavy}");
+    let e = err(&t);
+    let line = line_of(&t, "density: heavy");
+    assert!(e.contains("`scene.particles.density`") && e.contains("string \"heavy\", expected f64"), "{e}");
+    assert!(e.contains(&format!("line {line} ")) && e.contains("(the base scene)"), "{e}");
+    assert!(!e.contains("sweep."), "{e}");
+    let t = edited("time: {dt: 5.0e-7", "time: {dt: [5.0e-7]");
+    let e = err(&t);
+    assert!(e.contains("`scene.time.dt`") && e.contains("sequence") && e.contains(&format!("line {} ", line_of(&t, "dt: ["))), "{e}");
+    // an unknown key names the key itself, with the suggestion
+    let e = err(&edited("particles: {n: 45}", "particles: {n: 45, radiuss: 0.003}"));
+    assert!(e.contains("`scene.particles.radiuss`") && e.contains("did you mean `radius`"), "{e}");
+}
+
+#[test]
+fn window_errors_name_the_field_that_is_wrong() {
+    // each field of `record` and `analysis.window` on its own, at its line
+    let cases = [
+        ("record: {fraction: 0.5}", "record: {fraction: 1.5}", "`record.fraction` = 1.5", "(0, 1]"),
+        ("record: {fraction: 0.5}", "record: {fraction: 0.5, min_periods: 0}", "`record.min_periods` = 0", "at least 1"),
+        ("window: {fraction: 0.5}", "window: {fraction: 1.5}", "`analysis.window.fraction` = 1.5", "(0, 1]"),
+        ("window: {fraction: 0.5}", "window: {fraction: 0.5, skip: 0.6}", "`analysis.window.skip` = 0.6", "fraction is 0.5"),
+        ("window: {fraction: 0.5}", "window: {fraction: 0.5, min_periods: 0}", "`analysis.window.min_periods` = 0", "at least 1"),
+    ];
+    for (from, to, named, fix) in cases {
+        let t = edited(from, to);
+        let e = err(&t);
+        assert!(e.contains(named) && e.contains(fix), "{to}: {e}");
+        assert!(e.contains(&format!("line {} ", line_of(&t, to))), "{to}: {e}");
+    }
+    // the record must hold the analysis window
+    let e = err(&edited("record: {fraction: 0.5}", "record: {fraction: 0.2}"));
+    assert!(e.contains("`record`") && e.contains("raise record.fraction"), "{e}");
+}
+
+#[test]
+fn a_time_step_too_large_is_refused_before_any_run() {
+    // the engine's own check, applied when the plan is resolved
+    let t = edited("dt: 5.0e-7", "dt: 5.0e-5");
+    let e = err(&t);
+    assert!(e.contains("`time.dt` = 0.00005") && e.contains("steps per contact (need at least 30)"), "{e}");
+    assert!(e.contains(&format!("line {} ", line_of(&t, "dt: 5.0e-5"))) && e.contains("at box.lz="), "{e}");
+    // the suggested limit, copied into the file, resolves
+    let limit = e.split("use time.dt <= ").nth(1).and_then(|r| r.split(' ').next()).unwrap();
+    assert!(from_text(&edited("dt: 5.0e-7", &format!("dt: {limit}")), "e.yaml").is_ok(), "{limit}: {e}");
+    // and `pdlab status` says so with a non-zero exit
+    let d = std::env::temp_dir().join(format!("pdlab-config-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(d.join("e.yaml"), &t).unwrap();
+    let out = Command::new(BIN).current_dir(&d).args(["status", "e.yaml"]).output().unwrap();
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && msg.contains("time.dt") && !d.join("results/cache").exists(), "{msg}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
