@@ -46,7 +46,13 @@ fn bad_experiments_get_clear_errors() {
     assert!(e.contains("scene.particles.radus") && e.contains("did you mean `radius`") && e.contains("line 4"), "{e}");
     assert!(!e.contains("sweep.box.lz"), "{e}");
     let e = pdlab::experiment::plan::resolve_at(pdlab::experiment::config::RawExperiment::parse("fidelity: {presets: {fast: {}}}\n", "e.yaml").unwrap(), "e.yaml", "", Some("fats")).unwrap_err().to_string();
-    assert!(e.contains("did you mean `fast`"), "{e}");
+    assert!(e.contains("did you mean `fast`") && e.contains("`--fidelity` = fats") && !e.contains("line"), "{e}");
+    let e = err("fidelity: {default: fats, presets: {fast: {}}}\n");
+    assert!(e.contains("`fidelity.default` = fats") && e.contains("did you mean `fast`") && e.contains("line 1"), "{e}");
+    // -j 0 is refused by the command line, naming the default
+    let out = Command::new(BIN).args(["status", "experiments/quick.yaml", "-j", "0"]).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap();
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && msg.contains("workers ≥ 1"), "{msg}");
     let e = err("figures: [fig7]\n");
     assert!(e.contains("known figures"), "{e}");
     let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();

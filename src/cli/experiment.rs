@@ -37,7 +37,7 @@ pub struct RunArgs {
     /// Experiment file (see experiments/quick.yaml).
     pub experiment: PathBuf,
     /// Worker threads (each DEM run uses one).
-    #[arg(short, long, default_value_t = default_jobs())]
+    #[arg(short, long, default_value_t = default_jobs(), value_parser = parse_jobs)]
     pub jobs: usize,
     /// Print the plan (what is cached, what must run and why) and stop.
     #[arg(long)]
@@ -52,6 +52,14 @@ pub struct RunArgs {
     pub dirs: Dirs,
 }
 
+/// `-j N`: at least one worker.
+fn parse_jobs(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("use a whole number of workers ≥ 1 (this machine has {} cores, the default)", default_jobs())),
+    }
+}
+
 fn default_jobs() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
@@ -63,7 +71,7 @@ pub struct StatusArgs {
     #[arg(long)]
     pub fidelity: Option<String>,
     /// Threads the estimate assumes.
-    #[arg(short, long, default_value_t = default_jobs())]
+    #[arg(short, long, default_value_t = default_jobs(), value_parser = parse_jobs)]
     pub jobs: usize,
     #[command(flatten)]
     pub dirs: Dirs,

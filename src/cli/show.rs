@@ -17,6 +17,10 @@ pub struct ShowArgs {
 
 pub fn run(a: ShowArgs) -> Result<()> {
     let df = pdlab::io::read_parquet(&a.file).with_context(|| format!("reading {}", a.file.display()))?;
+    let names: Vec<String> = df.get_column_names().iter().map(|n| n.to_string()).collect();
+    if let Some(bad) = a.columns.iter().find(|c| !names.contains(c)) {
+        anyhow::bail!("--columns: {} has no column `{bad}`; its columns are {}", a.file.display(), names.join(", "));
+    }
     let df = if a.columns.is_empty() { df } else { df.select(a.columns.iter().map(String::as_str)).context("selecting --columns")? };
     std::env::set_var("POLARS_FMT_MAX_ROWS", "-1");
     std::env::set_var("POLARS_FMT_MAX_COLS", "-1");

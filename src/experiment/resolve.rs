@@ -96,7 +96,14 @@ fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> R
     let Some(p) = raw.fidelity.presets.get(&name).cloned() else {
         let known: Vec<&str> = raw.fidelity.presets.keys().map(String::as_str).chain(["as-written"]).collect();
         let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
-        return Err(ctx.err(&["fidelity"], "fidelity", &name, &format!("{hint}presets: {}", known.join(", "))));
+        // a name from the command line has no line in the file
+        let (from, at): (&str, &[&str]) = if choice.is_some() { ("--fidelity", &[]) } else { ("fidelity.default", &["fidelity", "default"]) };
+        return Err(ctx.err(
+            at,
+            from,
+            &name,
+            &format!("no such preset; {hint}this experiment's presets: {} (`as-written` runs the file as it stands)", known.join(", ")),
+        ));
     };
     if let Some(a) = &p.against {
         return Err(ctx.err(&["fidelity", "presets", &name, "against"], &format!("fidelity.presets.{name}.against"), a, "only comparison settings are measured against another; remove it"));
