@@ -210,7 +210,12 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     if let Some(p) = &report.published {
         println!("published {}: {}", p.dir.display(), p.files.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", "));
         let fig = a.dirs.figures.join(&plan.name);
-        println!("figures {}: {}", fig.display(), if report.drew_figures { "drawn" } else { "up to date" });
+        if plan.figures.is_empty() {
+            println!("figures: none asked (list them under `figures:` in the experiment, e.g. [fig2, fig5])");
+        } else {
+            let state = if report.drew_figures { "drawn" } else { "up to date" };
+            println!("figures {}: {} {state}", fig.display(), plan.figures.join(", "));
+        }
     }
     Ok(())
 }
