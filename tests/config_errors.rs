@@ -118,3 +118,22 @@ fn a_time_step_too_large_is_refused_before_any_run() {
     assert!(!out.status.success() && msg.contains("time.dt") && !d.join("results/cache").exists(), "{msg}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn a_bad_scene_file_is_reported_once() {
+    // `pdlab sim` prints the error chain; serde's message must not appear
+    // twice (once as the error, once as its source)
+    let d = std::env::temp_dir().join(format!("pdlab-scene-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    for (text, says) in [
+        ("box: {lz: 0.1225}\nparticles: {n: 250, radus: 0.003}\n", "did you mean `radius`"),
+        ("box: {lz: 0.1225}\nsdof: {c: fast}\n", "sdof.c: invalid type: string \"fast\""),
+    ] {
+        std::fs::write(d.join("s.yaml"), text).unwrap();
+        let out = Command::new(BIN).current_dir(&d).args(["sim", "s.yaml"]).output().unwrap();
+        let msg = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && msg.contains(says) && msg.contains("line 2"), "{msg}");
+        assert_eq!(msg.matches("line 2 column").count(), 1, "{msg}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

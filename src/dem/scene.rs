@@ -235,10 +235,19 @@ pub struct Scene {
 /// validation error naming the field.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{}", crate::suggest::improve(&.0.to_string()))]
-    Yaml(#[from] serde_yaml::Error),
+    /// serde's message (path, line and column) with the nearest valid key
+    /// suggested; kept as text, not as a source, so that an error chain
+    /// prints it once
+    #[error("{message}")]
+    Yaml { message: String },
     #[error(transparent)]
     Invalid(#[from] DemError),
+}
+
+impl From<serde_yaml::Error> for SceneError {
+    fn from(e: serde_yaml::Error) -> Self {
+        SceneError::Yaml { message: crate::suggest::improve(&e.to_string()) }
+    }
 }
 
 impl RawScene {

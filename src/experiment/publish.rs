@@ -42,14 +42,22 @@ pub struct Published {
 
 #[derive(Debug, thiserror::Error)]
 pub enum PublishError {
-    #[error("table: {0}")]
-    Table(#[from] PolarsError),
+    /// polars' message, kept as a field, not a source, so that an error
+    /// chain prints it once
+    #[error("table: {error}")]
+    Table { error: PolarsError },
     #[error("{path}: {error}")]
     Io { path: PathBuf, error: std::io::Error },
     #[error("the cached {stage} entry {key} is missing; run the experiment again")]
     Missing { stage: String, key: String },
     #[error("the cached {stage} entry {key} was corrupt ({why}) and has been removed; run the experiment again to recompute it")]
     Corrupt { stage: String, key: String, why: String },
+}
+
+impl From<PolarsError> for PublishError {
+    fn from(error: PolarsError) -> Self {
+        PublishError::Table { error }
+    }
 }
 
 #[derive(Serialize)]
