@@ -71,9 +71,9 @@ fidelity:
         except dense beds (3 s runs, the last 1.5 s analysed; the tightest
         box at C = 7.6 2 s from the steady orbit of the linear system of
         mass M + m_p, time.linear_start) and the chaotic beds near the
-        optimal height (grains 10 times softer, at the step that softening
-        allows, 2.198e-7 s) and the tall boxes of C = 7.6 (grains 100 times
-        softer, at 5.521e-7 s).
+        optimal height (grains 10 times softer, at three times the step
+        that softening allows, 6.594e-7 s) and the tall boxes of C = 7.6
+        (grains 100 times softer, at 5.521e-7 s).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -152,10 +152,16 @@ fidelity:
             goal of 0.05 m_p and inside twice the paper's own bed-to-bed
             scatter (0.036 m_p). 2 s runs suffice here:
             the paper's 2 s and 13.12 s runs agree within 0.001 m_p (C = 7.6,
-            0.1225 m) and 0.015 m_p (C = 26.3, 0.087 m).
+            0.1225 m) and 0.015 m_p (C = 26.3, 0.087 m). The step is three
+            times the scaled one (6.594e-7 s, 38 steps per contact at the
+            expected impact speed, about 100 at the speeds the runs meet):
+            against the paper's model on 12-18 Hz it is within 0.018 m_p and
+            2.1% at 0.087 m and 0.002 m_p and 0.5% at 0.1225 m, where the
+            scaled step is within 0.026 m_p and 3.3%, 0.017 m_p and 0.7%
+            (experiments/step-check.yaml), at 0.36-0.45 of its cost.
           scene:
             material: {softening: 10}
-            time: {dt: 2.198e-7}
+            time: {dt: 6.594e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095, 0.1225, 0.147]}
         chaotic-c26:
           description: >
@@ -164,14 +170,18 @@ fidelity:
             against the 13.12 s runs; soft100-c26, soft100-c26-vs-long), E/10
             at its scaled step (2.198e-7 s) is within 0.020 m_p and 0.4%
             (0.005 m_p and 0.2% against the 13.12 s runs; soft10-c26,
-            soft10-c26-vs-long), at 36 core-seconds a run. It starts at
+            soft10-c26-vs-long). At three times that step (6.594e-7 s) it is
+            within 0.010 m_p and 0.2% there (0.005 m_p and 0.05% against the
+            13.12 s runs) and within 0.036 m_p and 0.9% at 0.072 m
+            (soft10-dt3-c26, soft10-dt3-c26-dense of
+            experiments/step-check.yaml), at 0.41-0.43 of the cost. It starts at
             0.072 m, on the fall from the overshoot (see dense-c26). 0.095 m
             brackets the optimum at C = 26.3: with 0.087 and 0.1095 m alone
             M_eff crossed M within a fifth of a standard error of 0.087 m, and
             the crossing read 0.0902 ± 0.0149 m.
           scene:
             material: {softening: 10}
-            time: {dt: 2.198e-7}
+            time: {dt: 6.594e-7}
           sweep: {sdof.c: [26.3], box.lz: [0.072, 0.087, 0.095, 0.1095, 0.1225, 0.147]}
         gas:
           description: >

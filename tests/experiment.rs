@@ -502,7 +502,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
@@ -546,6 +546,10 @@ fn the_paper_experiment_declares_the_whole_study() {
     assert_eq!(d.curves.len(), 24);
     assert!(d.points.iter().all(|p| p.regime.as_deref() != Some("gas-tall") || p.scene.params.sdof.c == 7.6));
     assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
+    // the chaotic regimes at three times E/10's scaled step (experiments/step-check.yaml)
+    for (c, lz) in [(7.6, 0.087), (7.6, 0.147), (26.3, 0.072), (26.3, 0.147)] {
+        assert_eq!(at(c, lz).scene.params.dt, 6.594e-7, "C = {c}, Lz = {lz}");
+    }
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
     assert_eq!(p.name, "paper-as-written");

@@ -411,7 +411,7 @@ fn points_of(
     }
     if let Some((_, label, e, dt)) = worst_step {
         let of = if steps_too_large > 1 { format!(" (the most demanding of {steps_too_large} points whose step is too large)") } else { String::new() };
-        return Err(ctx.err(&["scene", "time", "dt"], "time.dt", dt, &format!("at {label}{of}: {e}")));
+        return Err(ctx.err(&["scene", "time", "dt"], "time.dt", format!("{dt:e} s"), &format!("at {label}{of}: {e}")));
     }
     Ok((axes, record, window))
 }
