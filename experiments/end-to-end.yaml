@@ -11,7 +11,10 @@
 # 0.1225 m both the reference and the default run from a second bed as well
 # (`paper-seed2`, `fast-seed2`), and the previous default's chaotic regime
 # (E/100 grains, `e100`, `e100-seed2`) is kept: it read M_eff 0.131 m_p low
-# here, which is why the default now runs E/10 grains in that regime. The dense
+# here, which is why the default now runs E/10 grains in that regime; and
+# `fast-scaled-step`, `fast-scaled-step-seed2`, the default until 2026-12-14,
+# whose chaotic regimes ran E/10 at its scaled step (2.198e-7 s), a third of
+# the step they run now (experiments/step-check.yaml). The dense
 # bed (0.057 m) is left out: there the 2 s reference misses the paper's
 # 13.12 s runs by 8.8% in C_eff, and 13.12 s runs at the paper's model cost
 # 10-55 core-minutes each (speed-vs-error's paper-long-dense).
@@ -82,6 +85,37 @@ compare:
         chaotic:
           scene:
             material: {softening: 10}
+            time: {dt: 6.594e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
+        chaotic-c26:
+          scene:
+            material: {softening: 10}
+            time: {dt: 6.594e-7}
+          sweep: {sdof.c: [26.3], box.lz: [0.087]}
+        gas:
+          sweep: {sdof.c: [7.6], box.lz: [0.372]}
+    fast-seed2:
+      description: the default from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m (its chaotic regime, E/10 at 6.594e-7 s)
+      scene:
+        material: {softening: 10}
+        time: {dt: 6.594e-7, duration: 2.0}
+        checks: {max_overlap: 0.45}
+        # this bed of E/10 grains is still creeping (2.3e-3 m/s) after 3 s
+        deposition: {seed: 2, fill_fraction: 0.3, max_time: 6.0}
+      regimes:
+        chaotic:
+          sweep: {sdof.c: [7.6], box.lz: [0.1225]}
+    fast-scaled-step:
+      description: the default until 2026-12-14 (its chaotic regimes at E/10's scaled step, 2.198e-7 s, instead of three times it)
+      scene:
+        material: {softening: 1000}
+        time: {dt: 2.774e-6, duration: 2.0}
+        checks: {max_overlap: 0.45}
+        deposition: {fill_fraction: 0.3}
+      regimes:
+        chaotic:
+          scene:
+            material: {softening: 10}
             time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.1225]}
         chaotic-c26:
@@ -91,8 +125,8 @@ compare:
           sweep: {sdof.c: [26.3], box.lz: [0.087]}
         gas:
           sweep: {sdof.c: [7.6], box.lz: [0.372]}
-    fast-seed2:
-      description: the default from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m (its E/10 chaotic regime)
+    fast-scaled-step-seed2:
+      description: fast-scaled-step from the bed of deposition seed 2, at C = 7.6, Lz = 0.1225 m
       scene:
         material: {softening: 10}
         time: {dt: 2.198e-7, duration: 2.0}
