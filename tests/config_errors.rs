@@ -104,7 +104,7 @@ fn a_time_step_too_large_is_refused_before_any_run() {
     // the engine's own check, applied when the plan is resolved
     let t = edited("dt: 5.0e-7", "dt: 5.0e-5");
     let e = err(&t);
-    assert!(e.contains("`time.dt` = 0.00005") && e.contains("steps per contact (need at least 30)"), "{e}");
+    assert!(e.contains("`time.dt` = 5e-5 s") && e.contains("steps per contact (need at least 30)"), "{e}");
     assert!(e.contains(&format!("line {} ", line_of(&t, "dt: 5.0e-5"))) && e.contains("at box.lz="), "{e}");
     // the suggested limit, copied into the file, resolves
     let limit = e.split("use time.dt <= ").nth(1).and_then(|r| r.split(' ').next()).unwrap();
