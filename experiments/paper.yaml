@@ -154,7 +154,8 @@ fidelity:
             the paper's 2 s and 13.12 s runs agree within 0.001 m_p (C = 7.6,
             0.1225 m) and 0.015 m_p (C = 26.3, 0.087 m). The step is three
             times the scaled one (6.594e-7 s, 38 steps per contact at the
-            expected impact speed, about 100 at the speeds the runs meet):
+            expected impact speed, 41 at the fastest impact the runs meet,
+            16 m/s):
             against the paper's model on 12-18 Hz it is within 0.018 m_p and
             2.1% at 0.087 m and 0.002 m_p and 0.5% at 0.1225 m, where the
             scaled step is within 0.026 m_p and 3.3%, 0.017 m_p and 0.7%
