@@ -59,6 +59,24 @@ impl Default for WindowSpec {
 }
 
 impl WindowSpec {
+    /// The first field that is out of range, as (its name, its value, the
+    /// fix), or None: the one rule for `analysis.window` here and for the
+    /// experiment's `record` and `analysis.window` keys.
+    pub fn invalid_field(&self) -> Option<(&'static str, String, String)> {
+        if !(self.fraction > 0.0 && self.fraction <= 1.0) {
+            return Some(("fraction", self.fraction.to_string(), "use a fraction of the run in (0, 1], e.g. 0.1".into()));
+        }
+        if self.min_periods == 0 {
+            return Some(("min_periods", "0".into(), "use at least 1 (2 allows the steadiness check)".into()));
+        }
+        if !(self.skip >= 0.0 && self.skip + self.fraction <= 1.0 + 1e-12) {
+            return Some(("skip", self.skip.to_string(), format!("use a fraction ≥ 0 with skip + fraction ≤ 1 (fraction is {})", self.fraction)));
+        }
+        None
+    }
+}
+
+impl WindowSpec {
     /// The last `fraction` of a run, at least `min_periods` periods.
     pub fn last(fraction: f64, min_periods: u32) -> Self {
         WindowSpec { fraction, min_periods, skip: 0.0 }
@@ -88,20 +106,14 @@ pub fn window(duration: f64, f: f64, spec: &WindowSpec) -> Result<Window, Analys
 /// neighbour's end state starts at its own time origin.
 pub fn window_in(span: (f64, f64), f: f64, spec: &WindowSpec) -> Result<Window, AnalysisError> {
     let duration = span.1 - span.0;
-    if !(spec.fraction > 0.0 && spec.fraction <= 1.0) {
-        return Err(AnalysisError::option("analysis.window.fraction", spec.fraction, "use a fraction in (0, 1], e.g. 0.1"));
-    }
-    if spec.min_periods == 0 {
-        return Err(AnalysisError::option("analysis.window.min_periods", 0, "use at least 1 (2 allows the steadiness check)"));
+    if let Some((field, value, fix)) = spec.invalid_field() {
+        return Err(AnalysisError::option(&format!("analysis.window.{field}"), value, &fix));
     }
     if !(f.is_finite() && f > 0.0) {
         return Err(AnalysisError::option("drive.f", f, "the drive frequency must be > 0 Hz"));
     }
     if !(duration.is_finite() && duration > 0.0) {
         return Err(AnalysisError::option("run.duration", duration, "must be > 0 s"));
-    }
-    if !(spec.skip >= 0.0 && spec.skip + spec.fraction <= 1.0 + 1e-12) {
-        return Err(AnalysisError::option("analysis.window.skip", spec.skip, "use a fraction ≥ 0 with skip + fraction ≤ 1"));
     }
     let end = span.1 - duration * spec.skip;
     let period = 1.0 / f;

@@ -373,7 +373,7 @@ fn points_of(
             if let Err(e) = crate::dem::checks::check_time_step(&scene.params, 0.0) {
                 use crate::dem::DemError::{FrictionStepTooLarge, TimeStepTooLarge};
                 let (TimeStepTooLarge { suggested, .. } | FrictionStepTooLarge { suggested, .. }) = e else {
-                    return Err(ctx.err(&["scene", "time", "dt"], "time.dt", scene.params.dt, &format!("at {label}: {e}")));
+                    return Err(ctx.err(&["scene", "time", "dt"], "time.dt", format!("{:e} s", scene.params.dt), &format!("at {label}: {e}")));
                 };
                 // the point that needs the smallest step, so that its
                 // suggestion serves every point

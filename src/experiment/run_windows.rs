@@ -10,25 +10,13 @@ use crate::dem::record::RunSpec;
 use crate::dem::scene::Scene;
 
 /// Each field of a window (`analysis.window` or `record`) on its own, so an
-/// error names the field that is wrong and points at its line.
+/// error names the field that is wrong and points at its line; the rule is
+/// [`WindowSpec::invalid_field`], the analysis's own.
 pub(super) fn check_window(ctx: &Ctx, at: &[&str], w: &WindowSpec) -> Result<(), ConfigError> {
-    let name = at.join(".");
-    let field = |f: &'static str| [at, &[f]].concat();
-    if !(w.fraction > 0.0 && w.fraction <= 1.0) {
-        return Err(ctx.err(&field("fraction"), &format!("{name}.fraction"), w.fraction, "use a fraction of the run in (0, 1], e.g. 0.1"));
+    match w.invalid_field() {
+        Some((field, value, fix)) => Err(ctx.err(&[at, &[field]].concat(), &format!("{}.{field}", at.join(".")), value, &fix)),
+        None => Ok(()),
     }
-    if w.min_periods == 0 {
-        return Err(ctx.err(&field("min_periods"), &format!("{name}.min_periods"), 0, "use at least 1 (2 allows the steadiness check)"));
-    }
-    if !(w.skip >= 0.0 && w.skip + w.fraction <= 1.0) {
-        return Err(ctx.err(
-            &field("skip"),
-            &format!("{name}.skip"),
-            w.skip,
-            &format!("use a fraction ≥ 0 with skip + fraction ≤ 1 (fraction is {})", w.fraction),
-        ));
-    }
-    Ok(())
 }
 
 /// Sets `scene.run` to a run of `duration` s that records the tail `record`,
