@@ -49,6 +49,12 @@ publish:
     - {c: 7.6, lz: 0.1225, f: 15.0}
     - {c: 7.6, lz: 0.147, f: 15.5}
     - {c: 7.6, lz: 0.372, f: 15.0}
+  # "over a few periods of excitation in the steady state regime" (paper §5):
+  # the FRF runs of the default (2-4 s) have not all settled at resonance, so
+  # each of these points is run again for 8 s, at its own fidelity and bed;
+  # the FRF tables keep their own runs. At paper fidelity (13.12 s) the FRF
+  # runs serve as they are.
+  timeseries_duration: 8.0
   # Fig. 1b
   snapshot: {c: 7.6, lz: 0.1225, f: 15.0}
 fidelity:
@@ -123,7 +129,7 @@ fidelity:
             It ends below 0.087 m: there, at the onset of the fall from the
             overshoot, E/1000 (3 s) reads M_eff 0.145 m_p high and C_eff 10.4%
             low against the 2 s reference, E/10 (2 s) 0.026 m_p and 3.3%
-            (experiments/regime-check.yaml), so 0.087 m is in chaotic.
+            (experiments/regime-check.yaml), so 0.087 m is in chaotic-onset (the chaotic grains, 4 s runs).
           scene: {time: {duration: 3.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.057, 0.072]}
         dense-c26:
@@ -163,7 +169,20 @@ fidelity:
           scene:
             material: {softening: 10}
             time: {dt: 6.594e-7}
-          sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095, 0.1225, 0.147]}
+          sweep: {sdof.c: [7.6], box.lz: [0.1095, 0.1225, 0.147]}
+        chaotic-onset:
+          description: >
+            The chaotic regime's grains and step at C = 7.6 N s/m and 0.087 m,
+            where M_eff falls from the overshoot: the bed damps less than near
+            the optimum (C_eff = 2.5 C against 4.0 C) and its resonance settles
+            more slowly, so 4 s runs, last 2 s analysed. Against 8 s runs of
+            the same grains and bed, 2 s runs read C_eff 5.6% high (X at
+            14.5 Hz 7.0% low), 3 s runs 1.9%, 4 s runs 0.8% and 0.001 m_p
+            (experiments/length-check.yaml).
+          scene:
+            material: {softening: 10}
+            time: {dt: 6.594e-7, duration: 4.0}
+          sweep: {sdof.c: [7.6], box.lz: [0.087]}
         chaotic-c26:
           description: >
             The chaotic regime at C = 26.3 N s/m, from its optimal height up.

@@ -53,6 +53,9 @@ fn bad_experiments_get_clear_errors() {
     let out = Command::new(BIN).args(["status", "experiments/quick.yaml", "-j", "0"]).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap();
     let msg = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && msg.contains("workers ≥ 1"), "{msg}");
+    // the run length of the published time series
+    let e = err(&format!("{TINY}  timeseries_duration: -1\n"));
+    assert!(e.contains("publish.timeseries_duration") && e.contains("-1") && e.contains("> 0") && e.contains(&format!("line {}", TINY.lines().count() + 1)), "{e}");
     let e = err("figures: [fig7]\n");
     assert!(e.contains("known figures"), "{e}");
     let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();

@@ -188,6 +188,44 @@ fn published_time_series_say_which_run_they_are() {
     assert!(seed.iter().all(|&s| s == 3), "{seed:?}");
 }
 
+#[test]
+fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
+    let d = seeded("series");
+    let read = |n: &str| std::fs::read(d.join("results/tiny").join(n)).unwrap();
+    let (frf, fits, series) = (read("frf.parquet"), read("fits.parquet"), read("timeseries.parquet"));
+    // as long as the FRF runs (0.5 s): they serve, nothing runs, nothing changes
+    let same = format!("{TINY}  timeseries_duration: 0.5\n");
+    assert_eq!(plan(&same).points.len(), 8);
+    assert_eq!(counts(&run_in(&d, &same, Versions::default(), 2)), (0, 0, 0, 0));
+    assert_eq!(read("timeseries.parquet"), series);
+    // longer: one more DEM run and its steady entry, no fit; the FRF tables are untouched
+    let longer = format!("{TINY}  timeseries_duration: 0.8\n");
+    let p = plan(&longer);
+    assert_eq!(p.points.len(), 9);
+    let s = &p.points[8];
+    let of = s.series_of.expect("a time-series run");
+    assert_eq!((p.points[of].f, p.points[of].scene.params.geom.lz, p.timeseries.as_slice()), (14.0, 0.03, &[8][..]));
+    assert_eq!((s.scene.run.duration, s.after), (0.8, None));
+    assert!(p.curves.iter().all(|c| !c.points.contains(&8)), "in no curve");
+    assert!(p.chains.contains(&vec![8]));
+    assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 1, 1, 0));
+    assert_eq!((read("frf.parquet"), read("fits.parquet")), (frf, fits));
+    let df = pdlab::io::read_parquet(&d.join("results/tiny/timeseries.parquet")).unwrap();
+    let dur = pdlab::io::f64_column(&df, "duration").unwrap();
+    let t = pdlab::io::f64_column(&df, "t").unwrap();
+    assert!(dur.iter().all(|&x| x == 0.8), "{:?}", &dur[..3]);
+    // the last 50% recorded (record.fraction), trimmed to whole periods (5 at 14 Hz), to the end of the 0.8 s run
+    assert!((0.44..0.445).contains(&t[0]) && *t.last().unwrap() > 0.79, "{} {}", t[0], t.last().unwrap());
+    assert_eq!(pdlab::io::bool_column(&df, "steady").unwrap().len(), t.len());
+    let manifest = String::from_utf8(read("manifest.json")).unwrap();
+    assert_eq!(manifest.matches("\"series_of\": ").count(), 1);
+    assert!(manifest.contains(&format!("\"series_of\": \"{}\"", p.points[of].label)), "{}", p.points[of].label);
+    // gc keeps the longer run: it is the experiment's
+    let (removed, _) = maintenance::gc(&[plan(&longer)], &Store::new(d.join("results/cache")), &Versions::default());
+    assert!(removed.is_empty(), "{removed:?}");
+    assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 0, 0, 0));
+}
+
 fn dem_series_files(root: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root.join("results/cache/dem"))
         .unwrap()
@@ -502,7 +540,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
@@ -533,8 +571,9 @@ fn the_paper_experiment_declares_the_whole_study() {
         (7.6, 0.057, "dense", 2.03e8, 3.0),
         (7.6, 0.072, "dense", 2.03e8, 3.0),
         (26.3, 0.042, "dense-c26", 2.03e8, 3.0),
-        // the dense setting misses the goal at 0.087 m (experiments/regime-check.yaml)
-        (7.6, 0.087, "chaotic", 2.03e10, 2.0),
+        // the dense setting misses the goal at 0.087 m (experiments/regime-check.yaml),
+        // and 2 s runs read C_eff 5.6% high there (experiments/length-check.yaml)
+        (7.6, 0.087, "chaotic-onset", 2.03e10, 4.0),
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
         (7.6, 0.1225, "chaotic", 2.03e10, 2.0),
         (26.3, 0.372, "gas", 2.03e8, 2.0),
@@ -550,8 +589,17 @@ fn the_paper_experiment_declares_the_whole_study() {
     for (c, lz) in [(7.6, 0.087), (7.6, 0.147), (26.3, 0.072), (26.3, 0.147)] {
         assert_eq!(at(c, lz).scene.params.dt, 6.594e-7, "C = {c}, Lz = {lz}");
     }
+    // Fig. 6: every time series from an 8 s run of its own, at its point's fidelity, in no curve
+    assert_eq!(d.timeseries.len(), 7);
+    for &i in &d.timeseries {
+        let (s, of) = (&d.points[i], &d.points[d.points[i].series_of.expect("a time-series run")]);
+        assert_eq!((s.scene.run.duration, s.scene.params.dt, s.regime.as_deref()), (8.0, of.scene.params.dt, of.regime.as_deref()), "{}", s.label);
+        assert!(d.curves.iter().all(|c| !c.points.contains(&i)));
+    }
     // the study as written
     let p = pdlab::experiment::plan::load_at(path, Some("as-written")).unwrap();
+    // its 13.12 s FRF runs serve Fig. 6 as they are
+    assert!(p.timeseries.iter().all(|&i| p.points[i].series_of.is_none()) && p.points.iter().all(|q| q.series_of.is_none()));
     assert_eq!(p.name, "paper-as-written");
     assert_eq!(p.points[0].scene.params.dt, 8.75e-8);
     let lz: Vec<f64> = p.curves.iter().filter(|c| c.c == 7.6).map(|c| c.lz).collect();

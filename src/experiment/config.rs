@@ -241,6 +241,13 @@ pub struct RawSelect {
 pub struct RawPublish {
     #[serde(default)]
     pub timeseries: Vec<RawSelect>,
+    /// The shortest run, s, a published time series comes from: a selected
+    /// point whose FRF run is shorter (or continues a neighbour's) is run
+    /// again for this long, started as its FRF run is but never from a
+    /// neighbour's end state (the paper's Fig. 6 shows steady
+    /// periods, which a short FRF run near resonance may not reach). Unset:
+    /// the time series are the FRF runs' own tails.
+    pub timeseries_duration: Option<f64>,
     pub snapshot: Option<RawSelect>,
 }
 

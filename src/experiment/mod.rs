@@ -27,6 +27,7 @@ pub mod regimes;
 pub mod resolve;
 pub mod runner;
 mod run_windows;
+mod series;
 pub mod stages;
 pub mod status;
 pub mod sweep;

@@ -45,6 +45,11 @@ pub struct Point {
     /// The point whose end state this run continues from
     /// (`shortcuts.neighbour_start`; None: from the bed at rest).
     pub after: Option<usize>,
+    /// A run for the published time series only
+    /// (`publish.timeseries_duration`): the FRF point it runs again for
+    /// longer. Such a point is in no curve and no FRF table; `None` for
+    /// every FRF point.
+    pub series_of: Option<usize>,
 }
 
 /// The points that differ only in `drive.f`.
@@ -85,7 +90,9 @@ pub struct Plan {
     pub max_iters: u64,
     /// How the fit weights its points.
     pub weights: crate::analysis::Weights,
-    /// Points whose time series are published.
+    /// Points whose time series are published: FRF points, or their
+    /// dedicated longer runs ([`Point::series_of`]) where
+    /// `publish.timeseries_duration` asks for them.
     pub timeseries: Vec<usize>,
     /// The point whose snapshot is published.
     pub snapshot: Option<usize>,

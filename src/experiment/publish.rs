@@ -73,6 +73,10 @@ struct PointRecord<'a> {
     scene: serde_json::Value,
     keys: [&'a str; 3],
     content: [String; 3],
+    /// For a dedicated time-series run (`publish.timeseries_duration`): the
+    /// label of the FRF point it runs again for longer; absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    series_of: Option<&'a str>,
 }
 
 #[derive(Serialize)]
@@ -116,14 +120,19 @@ fn tagged(df: DataFrame, c: f64, lz: f64, f: f64) -> PolarsResult<DataFrame> {
 /// so that a dataset that mixes settings says which run each row is:
 /// `young` (Pa, after any softening), `dt` (s), `duration` (s, the run's
 /// length) and `seed` (the deposition's).
-fn tagged_run(df: DataFrame, p: &super::plan::Point) -> PolarsResult<DataFrame> {
+/// A run's time series tagged with its point, its fidelity and the
+/// steadiness of its own analysis window (`steady`, `spread`: the frf
+/// table's columns, for this run, which is a dedicated longer one where
+/// `publish.timeseries_duration` asks for it).
+fn tagged_run(df: DataFrame, p: &super::plan::Point, sp: &SteadyPoint) -> PolarsResult<DataFrame> {
     let s = &p.scene;
     let mut df = tagged(df, s.params.sdof.c, s.params.geom.lz, p.f)?;
     let n = df.height();
-    for (name, v) in [("young", s.params.material.young), ("dt", s.params.dt), ("duration", s.run.duration)] {
+    for (name, v) in [("young", s.params.material.young), ("dt", s.params.dt), ("duration", s.run.duration), ("spread", sp.spread)] {
         df.with_column(Column::new(name.into(), vec![v; n]))?;
     }
     df.with_column(Column::new("seed".into(), vec![s.deposition.seed; n]))?;
+    df.with_column(Column::new("steady".into(), vec![sp.steady; n]))?;
     Ok(df)
 }
 
@@ -228,20 +237,22 @@ fn regime_points(plan: &Plan) -> serde_json::Value {
 pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, steady: &[(Hash, SteadyPoint)], fits: &Fits) -> Result<Published, PublishError> {
     let dir = root.join(&plan.name);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
-    // frf
+    // frf: the FRF points (not the dedicated time-series runs)
+    let frf_points: Vec<&super::plan::Point> = plan.points.iter().filter(|p| p.series_of.is_none()).collect();
     let rows: Vec<FrfRow> = plan
         .points
         .iter()
         .zip(steady)
+        .filter(|(p, _)| p.series_of.is_none())
         .map(|(p, (_, sp))| FrfRow { c: p.scene.params.sdof.c, lz: p.scene.params.geom.lz, point: *sp })
         .collect();
     let mut frf = frf_frame(&rows)?;
-    frf = with_str(frf, "curve", plan.points.iter().map(|p| plan.curves[p.curve].label.clone()).collect())?;
-    frf.with_column(Column::new("seed".into(), plan.points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;
+    frf = with_str(frf, "curve", frf_points.iter().map(|p| plan.curves[p.curve].label.clone()).collect())?;
+    frf.with_column(Column::new("seed".into(), frf_points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;
     // true where the point is the rigid added mass (shortcuts.rigid_below_g), not a DEM run
-    frf.with_column(Column::new("rigid".into(), plan.points.iter().map(|p| p.rigid.is_some()).collect::<Vec<bool>>()))?;
+    frf.with_column(Column::new("rigid".into(), frf_points.iter().map(|p| p.rigid.is_some()).collect::<Vec<bool>>()))?;
     // the fidelity regime the point ran at ("" without `regimes`)
-    frf = with_str(frf, "regime", plan.points.iter().map(|p| p.regime.clone().unwrap_or_default()).collect())?;
+    frf = with_str(frf, "regime", frf_points.iter().map(|p| p.regime.clone().unwrap_or_default()).collect())?;
     files.push(("frf.parquet".into(), io::parquet_bytes(&mut frf)?));
     // fits
     let fit_rows: Vec<FitRow> = fits
@@ -282,7 +293,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         let mut all: Option<DataFrame> = None;
         for &i in &plan.timeseries {
             let p = &plan.points[i];
-            let df = tagged_run(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p)?;
+            let df = tagged_run(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p, &steady[i].1)?;
             all = Some(match all {
                 None => df,
                 Some(mut a) => {
@@ -313,6 +324,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
             scene: scene_json(&p.scene),
             keys: [keys.deposit[i].as_str(), keys.dem[i].as_deref().unwrap_or(""), keys.steady[i].as_deref().unwrap_or("")],
             content: [content("deposit", &Some(keys.deposit[i].clone())), content("dem", &keys.dem[i]), content("steady", &keys.steady[i])],
+            series_of: p.series_of.map(|j| plan.points[j].label.as_str()),
         })
         .collect();
     let fit_records = keys

@@ -228,11 +228,17 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
         c.regime = super::regimes::of_curve(&points, &c.points);
     }
-    let chains = chain_points(&ctx, &mut points, &curves)?;
-    let timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
+    let mut chains = chain_points(&ctx, &mut points, &curves)?;
+    let mut timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
     let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
     if let Some(i) = snapshot {
         points[i].scene.run.snapshot = true;
+    }
+    if let Some(d) = raw.publish.timeseries_duration {
+        if compare.is_some() {
+            return Err(ctx.err(&["publish", "timeseries_duration"], "publish.timeseries_duration", d, "a speed-against-error study compares its own runs only; remove the key"));
+        }
+        super::series::add_series_runs(&ctx, &mut points, &mut chains, &mut timeseries, &record, d)?;
     }
     let figures = raw.figures.clone().unwrap_or_default();
     for f in &figures {
@@ -407,7 +413,7 @@ fn points_of(
             }
         };
         curves[ci].points.push(points.len());
-        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), regime: regime.map(str::to_string), window, rigid, after: None });
+        points.push(Point { label, coords, scene, curve: ci, f, setting: setting.map(str::to_string), regime: regime.map(str::to_string), window, rigid, after: None, series_of: None });
     }
     if let Some((_, label, e, dt)) = worst_step {
         let of = if steps_too_large > 1 { format!(" (the most demanding of {steps_too_large} points whose step is too large)") } else { String::new() };

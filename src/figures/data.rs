@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::analysis::{FrfModel, Numerator};
 use crate::io::analysis::{read_fits, read_frf, FitRow, FrfRow};
-use crate::io::{f64_column, read_parquet};
+use crate::io::{bool_column, f64_column, read_parquet};
 
 use super::FigureError;
 
@@ -44,6 +44,11 @@ pub struct Series {
     pub z_low: Vec<f64>,
     pub z_high: Vec<f64>,
     pub f_part: Vec<f64>,
+    /// The run's length, s, and the steadiness of its own analysis window
+    /// (steady, spread), where the table records them (`None` in a table
+    /// written before 2026-12-14, whose panels take the FRF point's).
+    pub duration: Option<f64>,
+    pub steady: Option<(bool, f64)>,
 }
 
 /// The final particles of one run (Fig. 1b), box frame.
@@ -85,10 +90,24 @@ impl FigureData {
             let df = read_parquet(&ts).map_err(|x| e(x.to_string()))?;
             let col = |n: &str| f64_column(&df, n).map_err(|x| e(x.to_string()));
             let (c, lz, f, t, z, lo, hi, fp) = (col("c")?, col("lz")?, col("f")?, col("t")?, col("z")?, col("z_low")?, col("z_high")?, col("f_part")?);
+            let has = |n: &str| df.column(n).is_ok();
+            let duration = if has("duration") { Some(col("duration")?) } else { None };
+            let steady = if has("steady") && has("spread") {
+                Some((bool_column(&df, "steady").map_err(|x| e(x.to_string()))?, col("spread")?))
+            } else {
+                None
+            };
             for i in 0..t.len() {
                 let new = series.last().map_or(true, |s: &Series| (s.c, s.lz, s.f) != (c[i], lz[i], f[i]));
                 if new {
-                    series.push(Series { c: c[i], lz: lz[i], f: f[i], ..Default::default() });
+                    series.push(Series {
+                        c: c[i],
+                        lz: lz[i],
+                        f: f[i],
+                        duration: duration.as_ref().map(|d| d[i]),
+                        steady: steady.as_ref().map(|(s, sp)| (s[i], sp[i])),
+                        ..Default::default()
+                    });
                 }
                 let s = series.last_mut().expect("a series");
                 s.t.push(t[i]);

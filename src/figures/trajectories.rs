@@ -24,9 +24,11 @@ fn find(d: &FigureData, lz: f64, f: f64) -> Option<&Series> {
     d.series.iter().find(|s| (s.lz - lz).abs() <= 5e-3 * lz && s.f == f)
 }
 
-/// The steadiness of the run behind `s` (its FRF point): (steady, spread).
+/// The steadiness of the run behind `s`: (steady, spread), as the series
+/// records it (its own run, a dedicated longer one where
+/// `publish.timeseries_duration` asks), else its FRF point's.
 fn steadiness(d: &FigureData, s: &Series) -> Option<(bool, f64)> {
-    d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread))
+    s.steady.or_else(|| d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread)))
 }
 
 fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>) -> DrawResult

@@ -80,7 +80,7 @@ fn f(df: &DataFrame, name: &str) -> PolarsResult<Vec<f64>> {
     super::f64_column(df, name)
 }
 fn b(df: &DataFrame, name: &str) -> PolarsResult<Vec<bool>> {
-    Ok(df.column(name)?.bool()?.into_no_null_iter().collect())
+    super::bool_column(df, name)
 }
 fn s(df: &DataFrame, name: &str) -> PolarsResult<Vec<String>> {
     Ok(df.column(name)?.str()?.into_no_null_iter().map(str::to_string).collect())

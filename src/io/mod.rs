@@ -211,3 +211,8 @@ pub fn read_parquet(path: &Path) -> Result<DataFrame, IoError> {
 pub fn f64_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<f64>> {
     Ok(df.column(name)?.f64()?.into_no_null_iter().collect())
 }
+
+/// A boolean column of a frame as a vector.
+pub fn bool_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<bool>> {
+    Ok(df.column(name)?.bool()?.into_no_null_iter().collect())
+}

@@ -1,0 +1,92 @@
+# The run length of the published default (`fast` preset of paper.yaml) where
+# it was not checked against long runs: C = 7.6 N s/m, the chaotic beds at
+# Lz = 0.087 m (M_eff falling from the overshoot) and 0.147 m (past the
+# optimum), the gas at 0.185 and 0.222 m and the tall boxes at 0.26, 0.30 and
+# 0.335 m, each at its regime's grains and step, run 2 s from rest and
+# analysed over their last 1 s (`rest-2s`: the published runs until
+# 2026-12-14, cache hits here), against the same grains, bed and grid run 8 s
+# from rest and analysed over their last 4 s (`rest-8s`).
+#
+# Why: the chaotic regime's run length had been checked against the paper's
+# 13.12 s runs only at 0.1225 m, where the bed damps most (C_eff = 4.0 C) and
+# settles fastest, and the gas's only at 0.372 m. A probe run of 8 s at
+# 0.087 m, 14.5 Hz (2026-12-14) found the resonant amplitude still growing by
+# 7% between the 1-2 s window and the steady state. At 0.087 m `rest-3s` and
+# `rest-4s` measure the longer runs that replace the 2 s ones there (regime
+# `chaotic-onset` of the preset, 4 s).
+#
+# The dense beds' run length is experiments/dense-check.yaml's; the scene,
+# grid, analysis and rigid points are those of the preset fast of paper.yaml.
+name: length-check
+description: >
+  The default's 2 s runs against 8 s runs of the same grains and bed at
+  C = 7.6 N s/m and the heights whose run length was unchecked: the chaotic
+  beds at 0.087 and 0.147 m, the gas at 0.185 and 0.222 m, the tall boxes at
+  0.26, 0.30 and 0.335 m; and 3 s and 4 s runs at 0.087 m.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 1000}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 2.774e-6, duration: 2.0}
+  checks: {max_overlap: 0.45}
+  deposition: {seed: 1, fill_fraction: 0.3}
+  output: {sample_rate: 4000}
+sweep:
+  sdof.c: [7.6]
+  box.lz: [0.087, 0.147, 0.185, 0.222, 0.26, 0.30, 0.335]
+  drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+  weights: spacing          # as in experiments/paper.yaml
+shortcuts: {rigid_below_g: 0.8}
+# the preset's regimes at these heights (paper.yaml, fidelity.presets.fast)
+regimes:
+  chaotic:
+    scene:
+      material: {softening: 10}
+      time: {dt: 6.594e-7}
+    sweep: {sdof.c: [7.6], box.lz: [0.087, 0.147]}
+  gas:
+    sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
+  gas-tall:
+    scene:
+      material: {softening: 100}
+      time: {dt: 5.521e-7}
+    sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
+figures: [speed-error]
+compare:
+  reference: rest-8s
+  settings:
+    rest-8s:
+      description: each regime's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
+      scene:
+        time: {duration: 8.0}
+    rest-2s:
+      description: 2 s runs from rest, last 1 s analysed; the published runs (regimes chaotic, gas and gas-tall; at 0.087 m until 2026-12-14)
+    rest-3s:
+      description: 3 s runs from rest, last 1.5 s analysed, at 0.087 m
+      scene:
+        time: {duration: 3.0}
+      regimes:
+        chaotic:
+          scene:
+            material: {softening: 10}
+            time: {dt: 6.594e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.087]}
+    rest-4s:
+      description: 4 s runs from rest, last 2 s analysed, at 0.087 m (the published runs there, regime chaotic-onset)
+      scene:
+        time: {duration: 4.0}
+      regimes:
+        chaotic:
+          scene:
+            material: {softening: 10}
+            time: {dt: 6.594e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.087]}
