@@ -2,7 +2,8 @@
 # it was not checked against long runs: C = 7.6 N s/m, the chaotic beds at
 # Lz = 0.087 m (M_eff falling from the overshoot) and 0.147 m (past the
 # optimum), the gas at 0.185 and 0.222 m and the tall boxes at 0.26, 0.30 and
-# 0.335 m, each at its regime's grains and step, run 2 s from rest and
+# 0.335 m, and at C = 26.3 N s/m the gas at 0.185 and 0.222 m, each at its
+# regime's grains and step, run 2 s from rest and
 # analysed over their last 1 s (`rest-2s`: the published runs until
 # 2026-12-14, cache hits here), against the same grains, bed and grid run 8 s
 # from rest and analysed over their last 4 s (`rest-8s`).
@@ -22,7 +23,8 @@ description: >
   The default's 2 s runs against 8 s runs of the same grains and bed at
   C = 7.6 N s/m and the heights whose run length was unchecked: the chaotic
   beds at 0.087 and 0.147 m, the gas at 0.185 and 0.222 m, the tall boxes at
-  0.26, 0.30 and 0.335 m; and 3 s and 4 s runs at 0.087 m.
+  0.26, 0.30 and 0.335 m; the gas at 0.185 and 0.222 m at C = 26.3 N s/m;
+  and 3 s and 4 s runs at 0.087 m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 1000}
@@ -55,6 +57,8 @@ regimes:
     sweep: {sdof.c: [7.6], box.lz: [0.087, 0.147]}
   gas:
     sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
+  gas-c26:
+    sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222]}
   gas-tall:
     scene:
       material: {softening: 100}
@@ -63,11 +67,25 @@ regimes:
 figures: [speed-error]
 compare:
   reference: rest-8s
+  # the reference's window-to-window scatter: its two halves analysed apart
+  scatter: [rest-8s-early, rest-8s-late]
   settings:
     rest-8s:
       description: each regime's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
       scene:
         time: {duration: 8.0}
+    rest-8s-early:
+      description: the reference's runs analysed over 4-6 s only (its window-to-window scatter)
+      scene:
+        time: {duration: 8.0}
+      analysis:
+        window: {fraction: 0.25, skip: 0.25}
+    rest-8s-late:
+      description: the reference's runs analysed over 6-8 s only (its window-to-window scatter)
+      scene:
+        time: {duration: 8.0}
+      analysis:
+        window: {fraction: 0.25}
     rest-2s:
       description: 2 s runs from rest, last 1 s analysed; the published runs (regimes chaotic, gas and gas-tall; at 0.087 m until 2026-12-14)
     rest-3s:

@@ -210,7 +210,23 @@ fidelity:
             m_p and 1.5% of the 13.12 s runs (soft1000-dt2, soft1000-dt2-vs-long);
             at C = 26.3 within 0.004 m_p and 0.06% of the 2 s reference there
             (soft1000-dt2-c26-gas against paper-c26-gas).
-          sweep: {sdof.c: [7.6, 26.3], box.lz: [0.185, 0.222, 0.372]}
+          sweep: {sdof.c: [7.6, 26.3], box.lz: [0.372]}
+        gas-c26:
+          description: >
+            The gas regime at C = 26.3 N s/m below 0.372 m: E/1000, 2 s runs,
+            within 0.005 m_p and 0.5% of 8 s runs of the same grains and bed
+            at 0.185 and 0.222 m (experiments/length-check.yaml): at this
+            dashpot the resonance settles within 2 s.
+          sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222]}
+        gas-long:
+          description: >
+            The gas at C = 7.6 N s/m below 0.26 m, E/1000 grains, 8 s runs
+            (last 4 s analysed): here the resonance settles slowly, and 2 s
+            runs read C_eff 5.3% high at 0.185 m against 8 s runs of the same
+            grains and bed (experiments/length-check.yaml), whose own two
+            halves differ by at most 0.028 m_p and 1.2%.
+          scene: {time: {duration: 8.0}}
+          sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
         gas-tall:
           description: >
             Tall boxes at C = 7.6 N s/m between 0.222 and 0.372 m, where C_eff
@@ -225,7 +241,13 @@ fidelity:
             twice that scatter (28% and 20%; experiments/gas-tall-check.yaml),
             at 2.4 times the cost. At C = 26.3 M_eff and C_eff are flat there
             (2.363 and 2.364 kg, 27.94 N s/m at both ends), so it is not run.
+            8 s runs, last 4 s analysed: 2 s runs, the default until
+            2026-12-14, read M_eff 0.136 and 0.114 m_p low at 0.26 and 0.30 m
+            and C_eff 8.7% low, 15.6% high and 6.4% low at 0.26, 0.30 and
+            0.335 m against 8 s runs of the same grains and bed, whose own two
+            halves differ by at most 0.015 m_p and 3.5%
+            (experiments/length-check.yaml).
           scene:
             material: {softening: 100}
-            time: {dt: 5.521e-7}
+            time: {dt: 5.521e-7, duration: 8.0}
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}

@@ -560,8 +560,9 @@ fn the_paper_experiment_declares_the_whole_study() {
     assert_eq!(rigid.len(), 12);
     assert!(rigid.iter().all(|&f| f <= 6.0));
     // regimes by (C, Lz): dense beds run 3 s at E/1000 (the tightest box
-    // at C = 7.6 2 s from the linear orbit), the chaotic middle 2 s at E/10,
-    // gases 2 s at E/1000; all but the tightest box start from rest
+    // at C = 7.6 2 s from the linear orbit), the chaotic middle 2 s at E/10
+    // (4 s at its onset), gases 2 s at E/1000 (8 s below 0.372 m at C = 7.6,
+    // E/100 in the tall boxes); all but the tightest box start from rest
     let at = |c: f64, lz: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
     for (c, lz, start) in [(7.6, 0.042, Some(1.0)), (7.6, 0.057, None), (26.3, 0.042, None), (7.6, 0.087, None), (7.6, 0.372, None)] {
         assert_eq!(at(c, lz).scene.params.linear_start, start, "C = {c}, Lz = {lz}");
@@ -577,7 +578,11 @@ fn the_paper_experiment_declares_the_whole_study() {
         (26.3, 0.087, "chaotic-c26", 2.03e10, 2.0),
         (7.6, 0.1225, "chaotic", 2.03e10, 2.0),
         (26.3, 0.372, "gas", 2.03e8, 2.0),
-        (7.6, 0.30, "gas-tall", 2.03e9, 2.0),
+        (7.6, 0.372, "gas", 2.03e8, 2.0),
+        // below 0.372 m at C = 7.6 the gas settles slowly: 8 s runs (experiments/length-check.yaml)
+        (7.6, 0.185, "gas-long", 2.03e8, 8.0),
+        (7.6, 0.30, "gas-tall", 2.03e9, 8.0),
+        (26.3, 0.222, "gas-c26", 2.03e8, 2.0),
     ] {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
