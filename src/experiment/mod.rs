@@ -4,7 +4,8 @@
 //!
 //! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
 //! and curves ([`regimes`] splits a sweep into parts at different fidelity,
-//! [`chain`] the chains of runs that start from their neighbour), [`stages`] defines each stage as a pure function of its keyed
+//! [`chain`] the chains of runs that start from their neighbour, `series`
+//! the longer runs of published time series), [`stages`] defines each stage as a pure function of its keyed
 //! input (keys from [`canon`]), [`runner`] executes the missing ones into the
 //! [`cache`] and [`publish`] writes `results/<name>/` ([`compare`] adds the
 //! speed-against-error tables of a comparison). [`status`] explains a
