@@ -14,7 +14,10 @@
 # 0.087 m, 14.5 Hz (2026-12-14) found the resonant amplitude still growing by
 # 7% between the 1-2 s window and the steady state. At 0.087 m `rest-3s` and
 # `rest-4s` measure the longer runs that replace the 2 s ones there (regime
-# `chaotic-onset` of the preset, 4 s).
+# `chaotic-onset` of the preset, 4 s). `rest-4s-gas` asks whether 4 s runs
+# would do in the gas and the tall boxes (they do not), `rest-16s` and
+# `rest-8s-vs-16s` whether 8 s runs do at 0.30 m, where the 2 s runs missed
+# most.
 #
 # The dense beds' run length is experiments/dense-check.yaml's; the scene,
 # grid, analysis and rigid points are those of the preset fast of paper.yaml.
@@ -108,3 +111,36 @@ compare:
             material: {softening: 10}
             time: {dt: 6.594e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.087]}
+    rest-4s-gas:
+      description: 4 s runs from rest, last 2 s analysed, in the gas and the tall boxes at C = 7.6 (0.185-0.335 m)
+      scene:
+        time: {duration: 4.0}
+      regimes:
+        gas:
+          sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
+    rest-16s:
+      description: 16 s runs from rest, last 8 s analysed, at 0.30 m (is 8 s long enough in the tall boxes?)
+      scene:
+        time: {duration: 16.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.30]}
+    rest-8s-vs-16s:
+      description: the reference's 8 s runs at 0.30 m measured against the 16 s runs
+      against: rest-16s
+      scene:
+        time: {duration: 8.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.30]}

@@ -246,7 +246,9 @@ fidelity:
             and C_eff 8.7% low, 15.6% high and 6.4% low at 0.26, 0.30 and
             0.335 m against 8 s runs of the same grains and bed, whose own two
             halves differ by at most 0.015 m_p and 3.5%
-            (experiments/length-check.yaml).
+            (experiments/length-check.yaml). 4 s runs miss by up to 0.093
+            m_p and 19.8%; at 0.30 m 8 s runs are within 0.0025 m_p and 0.4%
+            of 16 s runs.
           scene:
             material: {softening: 100}
             time: {dt: 5.521e-7, duration: 8.0}
