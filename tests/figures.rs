@@ -69,7 +69,6 @@ fn fixture() -> FigureData {
             z_high: t.iter().map(|t| 0.03 + 0.01 * (1.0 + (w * t).sin())).collect(),
             f_part: t.iter().map(|t| -2.2 + 100.0 * (w * t).sin().max(0.0).powi(8)).collect(),
             t,
-            duration: Some(1.3),
             steady: Some((lz > 0.1, 0.03)),
         });
     }

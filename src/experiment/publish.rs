@@ -119,11 +119,9 @@ fn tagged(df: DataFrame, c: f64, lz: f64, f: f64) -> PolarsResult<DataFrame> {
 /// A recorded tail tagged with its point and with what sets its fidelity,
 /// so that a dataset that mixes settings says which run each row is:
 /// `young` (Pa, after any softening), `dt` (s), `duration` (s, the run's
-/// length) and `seed` (the deposition's).
-/// A run's time series tagged with its point, its fidelity and the
-/// steadiness of its own analysis window (`steady`, `spread`: the frf
-/// table's columns, for this run, which is a dedicated longer one where
-/// `publish.timeseries_duration` asks for it).
+/// length) and `seed` (the deposition's); and with the steadiness of its
+/// own analysis window (`steady`, `spread`, as in the frf table: this run's,
+/// a dedicated longer one where `publish.timeseries_duration` asks).
 fn tagged_run(df: DataFrame, p: &super::plan::Point, sp: &SteadyPoint) -> PolarsResult<DataFrame> {
     let s = &p.scene;
     let mut df = tagged(df, s.params.sdof.c, s.params.geom.lz, p.f)?;
@@ -238,14 +236,13 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     let dir = root.join(&plan.name);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     // frf: the FRF points (not the dedicated time-series runs)
-    let frf_points: Vec<&super::plan::Point> = plan.points.iter().filter(|p| p.series_of.is_none()).collect();
-    let rows: Vec<FrfRow> = plan
+    let (frf_points, rows): (Vec<&super::plan::Point>, Vec<FrfRow>) = plan
         .points
         .iter()
         .zip(steady)
         .filter(|(p, _)| p.series_of.is_none())
-        .map(|(p, (_, sp))| FrfRow { c: p.scene.params.sdof.c, lz: p.scene.params.geom.lz, point: *sp })
-        .collect();
+        .map(|(p, (_, sp))| (p, FrfRow { c: p.scene.params.sdof.c, lz: p.scene.params.geom.lz, point: *sp }))
+        .unzip();
     let mut frf = frf_frame(&rows)?;
     frf = with_str(frf, "curve", frf_points.iter().map(|p| plan.curves[p.curve].label.clone()).collect())?;
     frf.with_column(Column::new("seed".into(), frf_points.iter().map(|p| p.scene.deposition.seed).collect::<Vec<u64>>()))?;

@@ -1,11 +1,11 @@
 //! Dedicated runs for the published time series
 //! (`publish.timeseries_duration`): the paper's Fig. 6 shows a few periods
-//! "in the steady state regime", and near resonance a short FRF run (2–3 s
+//! "in the steady state regime", and near resonance a short FRF run (2–4 s
 //! at the default fidelity) may end before its response has settled. Each
 //! selected point is then run again for the longer duration, started as
 //! its FRF run is (its bed, and `time.linear_start` where the point has it)
-//! but never continuing a neighbour's run, at its own fidelity and drive; [`super::resolve`] appends these runs to
-//! the plan's points (each alone in its chain, in no curve), the runner
+//! but never continuing a neighbour's run, at its own fidelity and drive;
+//! [`super::resolve`] appends these runs to the plan's points (each alone in its chain, in no curve), the runner
 //! caches them like any DEM run, [`super::publish`] writes their tails to
 //! `timeseries.parquet` with their own steadiness, and no FRF table or fit
 //! reads them.
@@ -14,11 +14,12 @@ use super::plan::{set_run_length, Ctx, Point};
 use super::config::ConfigError;
 use crate::analysis::WindowSpec;
 
-/// Appends to `points` a run of `duration` s, started as the FRF run is, for each published
-/// point of `timeseries` (indices into `points`) whose FRF run is shorter or
-/// continues another's, pushes each as its own chain and makes `timeseries`
-/// point at the new runs. An FRF run not continued from a neighbour and at least `duration` long
-/// serves as it is (the preset `as-written` of the paper: 13.12 s).
+/// Appends to `points` a run of `duration` s, started as the FRF run is,
+/// for each published point of `timeseries` (indices into `points`) whose
+/// FRF run is shorter or continues another's, pushes each as its own chain
+/// and makes `timeseries` point at the new runs. An FRF run not continued
+/// from a neighbour and at least `duration` long serves as it is (the
+/// preset `as-written` of the paper: 13.12 s).
 pub(super) fn add_series_runs(
     ctx: &Ctx,
     points: &mut Vec<Point>,

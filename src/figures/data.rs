@@ -44,10 +44,9 @@ pub struct Series {
     pub z_low: Vec<f64>,
     pub z_high: Vec<f64>,
     pub f_part: Vec<f64>,
-    /// The run's length, s, and the steadiness of its own analysis window
-    /// (steady, spread), where the table records them (`None` in a table
-    /// written before 2026-12-14, whose panels take the FRF point's).
-    pub duration: Option<f64>,
+    /// The steadiness of the run's own analysis window (steady, spread),
+    /// where the table records it (`None` in a table written before
+    /// 2026-12-14, whose panels take the FRF point's).
     pub steady: Option<(bool, f64)>,
 }
 
@@ -91,7 +90,6 @@ impl FigureData {
             let col = |n: &str| f64_column(&df, n).map_err(|x| e(x.to_string()));
             let (c, lz, f, t, z, lo, hi, fp) = (col("c")?, col("lz")?, col("f")?, col("t")?, col("z")?, col("z_low")?, col("z_high")?, col("f_part")?);
             let has = |n: &str| df.column(n).is_ok();
-            let duration = if has("duration") { Some(col("duration")?) } else { None };
             let steady = if has("steady") && has("spread") {
                 Some((bool_column(&df, "steady").map_err(|x| e(x.to_string()))?, col("spread")?))
             } else {
@@ -104,7 +102,6 @@ impl FigureData {
                         c: c[i],
                         lz: lz[i],
                         f: f[i],
-                        duration: duration.as_ref().map(|d| d[i]),
                         steady: steady.as_ref().map(|(s, sp)| (s[i], sp[i])),
                         ..Default::default()
                     });
