@@ -1,10 +1,13 @@
 # The regime gas-tall of experiments/paper.yaml checked (README "Speed
-# against error", "The default"): its setting is the gas regime's (E/1000 at
+# against error", "The default"). It ran the gas regime's setting (E/1000 at
 # 2.774e-6 s, 2 s runs, the last 1 s analysed), validated at Lz = 0.372 m,
 # where the bed never reaches the lid. At 0.26 and 0.30 m it does, near the
 # resonance, at up to 7 m/s, and the E/1000 grains overlap by up to 0.44 R
 # there: Hertz is stretched, so the setting is checked against the paper's
-# model and time step at both heights, 12-18 Hz.
+# model and time step at both heights, 12-18 Hz. This check chose E/100 for
+# the regime (soft100-gas-tall); its 2 s runs became 8 s runs later
+# (experiments/length-check.yaml), and the C = 26.3 N s/m tall boxes have
+# their own check (experiments/gas-tall-c26-check.yaml).
 #
 # The base scene, record window and analysis are those of
 # speed-vs-error.yaml and regime-check.yaml (the same bed).

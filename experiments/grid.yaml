@@ -11,10 +11,11 @@
 #
 # The fidelity here is the previous default's (4 s runs in the dense bed,
 # E/100 grains near the optimum at C = 7.6), at which this study was run; the
-# default has since moved to 3 s and E/10 there (experiments/paper.yaml,
-# experiments/end-to-end.yaml). The grid's error depends on the shape of the
-# FRF, which those changes move by a few per cent in X, so it is kept as
-# measured rather than rerun (145 more runs).
+# default has since moved to 3 s runs in the dense bed, E/10 at 6.594e-7 s
+# near the optimum and 8 s runs in the gas at C = 7.6 (experiments/paper.yaml,
+# experiments/end-to-end.yaml, experiments/length-check.yaml). The grid's
+# error depends on the shape of the FRF, which those changes move by a few
+# per cent in X, so it is kept as measured rather than rerun (145 more runs).
 name: grid
 description: >
   The default's frequency grid (25 points over 0.5-30 Hz, dense near the

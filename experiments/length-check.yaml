@@ -1,8 +1,10 @@
 # The run length of the published default (`fast` preset of paper.yaml) where
 # it was not checked against long runs: C = 7.6 N s/m, the chaotic beds at
-# Lz = 0.087 m (M_eff falling from the overshoot) and 0.147 m (past the
-# optimum), the gas at 0.185 and 0.222 m and the tall boxes at 0.26, 0.30 and
-# 0.335 m, and at C = 26.3 N s/m the gas at 0.185 and 0.222 m, each at its
+# Lz = 0.087 m (M_eff falling from the overshoot), 0.1095 m (below the
+# optimum) and 0.147 m (past it), the gas at 0.185 and 0.222 m and the tall
+# boxes at 0.26, 0.30 and 0.335 m, and at C = 26.3 N s/m the gas at 0.185,
+# 0.222, 0.26, 0.30 and 0.335 m (the last three run since 2026-12-14,
+# experiments/gas-tall-c26-check.yaml), each at its
 # regime's grains and step, run 2 s from rest and
 # analysed over their last 1 s (`rest-2s`: the published runs until
 # 2026-12-14, cache hits here), against the same grains, bed and grid run 8 s
@@ -25,9 +27,9 @@ name: length-check
 description: >
   The default's 2 s runs against 8 s runs of the same grains and bed at
   C = 7.6 N s/m and the heights whose run length was unchecked: the chaotic
-  beds at 0.087 and 0.147 m, the gas at 0.185 and 0.222 m, the tall boxes at
-  0.26, 0.30 and 0.335 m; the gas at 0.185 and 0.222 m at C = 26.3 N s/m;
-  and 3 s and 4 s runs at 0.087 m.
+  beds at 0.087, 0.1095 and 0.147 m, the gas at 0.185 and 0.222 m, the tall
+  boxes at 0.26, 0.30 and 0.335 m; the gas at 0.185-0.335 m at
+  C = 26.3 N s/m; and 3 s and 4 s runs at 0.087 m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 1000}
@@ -42,7 +44,7 @@ scene:
   output: {sample_rate: 4000}
 sweep:
   sdof.c: [7.6]
-  box.lz: [0.087, 0.147, 0.185, 0.222, 0.26, 0.30, 0.335]
+  box.lz: [0.087, 0.1095, 0.147, 0.185, 0.222, 0.26, 0.30, 0.335]
   drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
 record: {fraction: 0.5, min_periods: 2}
 analysis:
@@ -57,11 +59,11 @@ regimes:
     scene:
       material: {softening: 10}
       time: {dt: 6.594e-7}
-    sweep: {sdof.c: [7.6], box.lz: [0.087, 0.147]}
+    sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095, 0.147]}
   gas:
     sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
   gas-c26:
-    sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222]}
+    sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222, 0.26, 0.30, 0.335]}
   gas-tall:
     scene:
       material: {softening: 100}
@@ -90,7 +92,7 @@ compare:
       analysis:
         window: {fraction: 0.25}
     rest-2s:
-      description: 2 s runs from rest, last 1 s analysed; the published runs (regimes chaotic, gas and gas-tall; at 0.087 m until 2026-12-14)
+      description: 2 s runs from rest, last 1 s analysed; the published runs at 0.1095 and 0.147 m (chaotic) and at C = 26.3 (gas-c26), and elsewhere until 2026-12-14
     rest-3s:
       description: 3 s runs from rest, last 1.5 s analysed, at 0.087 m
       scene:

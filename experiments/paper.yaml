@@ -10,7 +10,7 @@ name: paper
 description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
   mechanical systems with a particle damper: FRFs of the SDoF system with a
-  particle damper for 22 box heights as written (13 at C = 7.6 and 11 at
+  particle damper for 22 box heights as written (13 at C = 7.6 and 14 at
   C = 26.3 in the default preset `fast`) and C = 7.6 and 26.3 N s/m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
@@ -65,7 +65,7 @@ fidelity:
         The default, chosen by the speed-against-error study
         (experiments/speed-vs-error.yaml, results/speed-vs-error/): 13 box
         heights at C = 7.6 (three of them where C_eff falls between 0.222 and
-        0.372 m) and 11 at C = 26.3 (whose optimum is bracketed by 0.087 and
+        0.372 m) and 14 at C = 26.3 (whose optimum is bracketed by 0.087 and
         0.095 m), and 25 frequencies over 0.5-30 Hz (fitted with spacing
         weights, so they fit as the paper's uniform grid would); below 6 Hz the box stays
         under 0.8 g, the bed rests on the floor, and those 12 points are the
@@ -216,8 +216,14 @@ fidelity:
             The gas regime at C = 26.3 N s/m below 0.372 m: E/1000, 2 s runs,
             within 0.005 m_p and 0.5% of 8 s runs of the same grains and bed
             at 0.185 and 0.222 m (experiments/length-check.yaml): at this
-            dashpot the resonance settles within 2 s.
-          sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222]}
+            dashpot the resonance settles within 2 s. In the tall boxes
+            (0.26-0.335 m) the larger dashpot keeps the impacts on the lid
+            slow, and E/1000 is within 0.008 m_p and 0.2% of the paper's
+            model at 0.26 and 0.30 m, 12-18 Hz (the paper's model from a
+            second bed: 0.003 m_p and 0.06%; E/100 0.008 m_p and 0.07%;
+            experiments/gas-tall-c26-check.yaml), so C = 26.3 needs no
+            gas-tall.
+          sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222, 0.26, 0.30, 0.335]}
         gas-long:
           description: >
             The gas at C = 7.6 N s/m below 0.26 m, E/1000 grains, 8 s runs
@@ -239,8 +245,7 @@ fidelity:
             beds: 14% and 0.028 m_p). Grains 100 times softer at their scaled
             step are within 0.014 m_p and 10.1% at 0.26 and 0.30 m, inside
             twice that scatter (28% and 20%; experiments/gas-tall-check.yaml),
-            at 2.4 times the cost. At C = 26.3 M_eff and C_eff are flat there
-            (2.363 and 2.364 kg, 27.94 N s/m at both ends), so it is not run.
+            at 2.4 times the cost. At C = 26.3 E/1000 does (gas-c26).
             8 s runs, last 4 s analysed: 2 s runs, the default until
             2026-12-14, read M_eff 0.136 and 0.114 m_p low at 0.26 and 0.30 m
             and C_eff 8.7% low, 15.6% high and 6.4% low at 0.26, 0.30 and

@@ -540,7 +540,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-c26-check.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
@@ -583,11 +583,13 @@ fn the_paper_experiment_declares_the_whole_study() {
         (7.6, 0.185, "gas-long", 2.03e8, 8.0),
         (7.6, 0.30, "gas-tall", 2.03e9, 8.0),
         (26.3, 0.222, "gas-c26", 2.03e8, 2.0),
+        // at C = 26.3 the tall boxes need no gas-tall (experiments/gas-tall-c26-check.yaml)
+        (26.3, 0.30, "gas-c26", 2.03e8, 2.0),
     ] {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
-    assert_eq!(d.curves.len(), 24);
+    assert_eq!(d.curves.len(), 27);
     assert!(d.points.iter().all(|p| p.regime.as_deref() != Some("gas-tall") || p.scene.params.sdof.c == 7.6));
     assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
     // the chaotic regimes at three times E/10's scaled step (experiments/step-check.yaml)
