@@ -19,7 +19,9 @@
 # `chaotic-onset` of the preset, 4 s). `rest-4s-gas` asks whether 4 s runs
 # would do in the gas and the tall boxes (they do not), `rest-16s` and
 # `rest-8s-vs-16s` whether 8 s runs do at 0.30 m, where the 2 s runs missed
-# most.
+# most. `rest-4s` at 0.1095 m asks what 4 s runs would gain there, where
+# 2 s runs pass with the thinnest margin, and `e10-8s` whether the tall
+# boxes' softening (E/100), chosen on 2 s runs, holds at 8 s.
 #
 # The dense beds' run length is experiments/dense-check.yaml's; the scene,
 # grid, analysis and rigid points are those of the preset fast of paper.yaml.
@@ -72,8 +74,9 @@ regimes:
 figures: [speed-error]
 compare:
   reference: rest-8s
-  # the reference's window-to-window scatter: its two halves analysed apart
-  scatter: [rest-8s-early, rest-8s-late]
+  # the reference's window-to-window scatter (its two halves analysed apart)
+  # and, at 0.26 and 0.30 m, its bed-to-bed scatter (two more beds)
+  scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3]
   settings:
     rest-8s:
       description: each regime's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
@@ -104,7 +107,7 @@ compare:
             time: {dt: 6.594e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.087]}
     rest-4s:
-      description: 4 s runs from rest, last 2 s analysed, at 0.087 m (the published runs there, regime chaotic-onset)
+      description: 4 s runs from rest, last 2 s analysed, at 0.087 m (the published runs there, regime chaotic-onset) and 0.1095 m
       scene:
         time: {duration: 4.0}
       regimes:
@@ -112,7 +115,7 @@ compare:
           scene:
             material: {softening: 10}
             time: {dt: 6.594e-7}
-          sweep: {sdof.c: [7.6], box.lz: [0.087]}
+          sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095]}
     rest-4s-gas:
       description: 4 s runs from rest, last 2 s analysed, in the gas and the tall boxes at C = 7.6 (0.185-0.335 m)
       scene:
@@ -146,3 +149,67 @@ compare:
             material: {softening: 100}
             time: {dt: 5.521e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.30]}
+    e10-8s:
+      description: E/10 at its scaled step (2.198e-7 s), 8 s runs, at 0.26 and 0.30 m, measured against the reference (E/100, 8 s); is the tall boxes' softening, chosen on 2 s runs, still good at 8 s?
+      scene:
+        time: {duration: 8.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    paper-8s:
+      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, at 0.26 and 0.30 m (measured against the reference, E/100)
+      scene:
+        time: {duration: 8.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 1}
+            time: {dt: 8.75e-8}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    rest-8s-vs-paper:
+      description: the reference's 8 s runs (E/100, the published runs) at 0.26 and 0.30 m measured against the paper's model, 8 s
+      against: paper-8s
+      scene:
+        time: {duration: 8.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    e10-8s-vs-paper:
+      description: E/10 at its scaled step, 8 s runs, at 0.26 and 0.30 m measured against the paper's model, 8 s
+      against: paper-8s
+      scene:
+        time: {duration: 8.0}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    rest-8s-seed2:
+      description: as rest-8s at 0.26 and 0.30 m (E/100, 8 s), from the bed of deposition seed 2 (the 8 s runs' bed-to-bed scatter)
+      scene:
+        time: {duration: 8.0}
+        deposition: {seed: 2}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    rest-8s-seed3:
+      description: as rest-8s-seed2, from the bed of deposition seed 3
+      scene:
+        time: {duration: 8.0}
+        deposition: {seed: 3}
+      regimes:
+        gas-tall:
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}

@@ -253,7 +253,12 @@ fidelity:
             halves differ by at most 0.015 m_p and 3.5%
             (experiments/length-check.yaml). 4 s runs miss by up to 0.093
             m_p and 19.8%; at 0.30 m 8 s runs are within 0.0025 m_p and 0.4%
-            of 16 s runs.
+            of 16 s runs. Against 8 s runs of the paper's model (one bed)
+            these read C_eff 11.9% and 10.9% high at 0.26 and 0.30 m (M_eff
+            within 0.075 m_p), against twice their own bed-to-bed scatter
+            (three beds: 9.7% and 11.9%): a miss at 0.26 m that no affordable
+            setting removes (E/10 misses by 39% at 0.30 m; README, "The tall
+            boxes at 8 s").
           scene:
             material: {softening: 100}
             time: {dt: 5.521e-7, duration: 8.0}
