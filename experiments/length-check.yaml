@@ -58,7 +58,7 @@ shortcuts: {rigid_below_g: 0.8}
 # the preset's regimes at these heights (paper.yaml, fidelity.presets.fast)
 regimes:
   chaotic:
-    scene:
+    scene: &e10-dt3
       material: {softening: 10}
       time: {dt: 6.594e-7}
     sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095, 0.147]}
@@ -67,7 +67,8 @@ regimes:
   gas-c26:
     sweep: {sdof.c: [26.3], box.lz: [0.185, 0.222, 0.26, 0.30, 0.335]}
   gas-tall:
-    scene:
+    # the E/100 grains at their scaled step, reused by the settings below
+    scene: &e100
       material: {softening: 100}
       time: {dt: 5.521e-7}
     sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
@@ -102,9 +103,7 @@ compare:
         time: {duration: 3.0}
       regimes:
         chaotic:
-          scene:
-            material: {softening: 10}
-            time: {dt: 6.594e-7}
+          scene: *e10-dt3
           sweep: {sdof.c: [7.6], box.lz: [0.087]}
     rest-4s:
       description: 4 s runs from rest, last 2 s analysed, at 0.087 m (the published runs there, regime chaotic-onset) and 0.1095 m
@@ -112,9 +111,7 @@ compare:
         time: {duration: 4.0}
       regimes:
         chaotic:
-          scene:
-            material: {softening: 10}
-            time: {dt: 6.594e-7}
+          scene: *e10-dt3
           sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1095]}
     rest-4s-gas:
       description: 4 s runs from rest, last 2 s analysed, in the gas and the tall boxes at C = 7.6 (0.185-0.335 m)
@@ -124,9 +121,7 @@ compare:
         gas:
           sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
     rest-16s:
       description: 16 s runs from rest, last 8 s analysed, at 0.30 m (is 8 s long enough in the tall boxes?)
@@ -134,9 +129,7 @@ compare:
         time: {duration: 16.0}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.30]}
     rest-8s-vs-16s:
       description: the reference's 8 s runs at 0.30 m measured against the 16 s runs
@@ -145,9 +138,7 @@ compare:
         time: {duration: 8.0}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.30]}
     e10-8s:
       description: E/10 at its scaled step (2.198e-7 s), 8 s runs, at 0.26 and 0.30 m, measured against the reference (E/100, 8 s); is the tall boxes' softening, chosen on 2 s runs, still good at 8 s?
@@ -176,9 +167,7 @@ compare:
         time: {duration: 8.0}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     e10-8s-vs-paper:
       description: E/10 at its scaled step, 8 s runs, at 0.26 and 0.30 m measured against the paper's model, 8 s
@@ -198,9 +187,7 @@ compare:
         deposition: {seed: 2}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     rest-8s-seed3:
       description: as rest-8s-seed2, from the bed of deposition seed 3
@@ -209,7 +196,5 @@ compare:
         deposition: {seed: 3}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 100}
-            time: {dt: 5.521e-7}
+          scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}

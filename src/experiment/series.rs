@@ -5,8 +5,9 @@
 //! selected point is then run again for the longer duration, started as
 //! its FRF run is (its bed, and `time.linear_start` where the point has it)
 //! but never continuing a neighbour's run, at its own fidelity and drive;
-//! [`super::resolve`] appends these runs to the plan's points (each alone in its chain, in no curve), the runner
-//! caches them like any DEM run, [`super::publish`] writes their tails to
+//! [`super::resolve`] appends these runs to the plan's points (each alone
+//! in its chain, in no curve), the runner caches them like any DEM run,
+//! [`super::publish`] writes their tails to
 //! `timeseries.parquet` with their own steadiness, and no FRF table or fit
 //! reads them.
 
