@@ -76,8 +76,9 @@ figures: [speed-error]
 compare:
   reference: rest-8s
   # the reference's window-to-window scatter (its two halves analysed apart)
-  # and, at 0.26 and 0.30 m, its bed-to-bed scatter (two more beds)
-  scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3]
+  # and, at 0.26 and 0.30 m, its bed-to-bed scatter (two more beds) and the
+  # paper's model's (a second bed against paper-8s)
+  scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3, paper-8s-seed2]
   settings:
     rest-8s:
       description: each regime's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
@@ -156,9 +157,19 @@ compare:
         time: {duration: 8.0}
       regimes:
         gas-tall:
-          scene:
+          scene: &paper-grains
             material: {softening: 1}
             time: {dt: 8.75e-8}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    paper-8s-seed2:
+      description: as paper-8s, from the bed of deposition seed 2, measured against paper-8s (the paper's model's own bed-to-bed scatter at 8 s)
+      against: paper-8s
+      scene:
+        time: {duration: 8.0}
+        deposition: {seed: 2}
+      regimes:
+        gas-tall:
+          scene: *paper-grains
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     rest-8s-vs-paper:
       description: the reference's 8 s runs (E/100, the published runs) at 0.26 and 0.30 m measured against the paper's model, 8 s

@@ -228,7 +228,8 @@ def main(root):
     manifests = sorted(Path(root).glob("*/manifest.json"))
     if not manifests:
         fail(f"no results/<name>/manifest.json under {root}")
-    print(f"{'experiment':<16} {'tables':>6} {'rows':>7} {'fits':>5} {'fit err':>9} {'SE err':>9} {'add err':>9}")
+    w = max(len("experiment"), *(len(m.parent.name) for m in manifests))
+    print(f"{'experiment':<{w}} {'tables':>6} {'rows':>7} {'fits':>5} {'fit err':>9} {'SE err':>9} {'add err':>9}")
     for mpath in manifests:
         manifest = json.loads(mpath.read_text())
         d = mpath.parent
@@ -250,7 +251,7 @@ def main(root):
             continue
         add = check_added_mass(d / "frf.parquet", frf)
         fit, se = check_fits(d / "fits.parquet", fits, frf, manifest)
-        print(f"{d.name:<16} {len(frames):>6} {rows:>7} {len(fits):>5} {fit:>9.1e} {se:>9.1e} {add:>9.1e}")
+        print(f"{d.name:<{w}} {len(frames):>6} {rows:>7} {len(fits):>5} {fit:>9.1e} {se:>9.1e} {add:>9.1e}")
     print(f"{len(failures)} failures" if failures else "all agree")
     return 1 if failures else 0
 
