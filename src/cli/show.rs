@@ -25,7 +25,19 @@ pub fn run(a: ShowArgs) -> Result<()> {
     std::env::set_var("POLARS_FMT_MAX_ROWS", "-1");
     std::env::set_var("POLARS_FMT_MAX_COLS", "-1");
     std::env::set_var("POLARS_FMT_STR_LEN", "60");
-    std::env::set_var("POLARS_FMT_TABLE_WIDTH", "250");
-    println!("{df}");
-    Ok(())
+    // polars' own name for it: without it the table is squeezed to 100
+    // characters and the columns' names and values cut short
+    std::env::set_var("POLARS_TABLE_WIDTH", "65535");
+    print_to_stdout(&df.to_string())
+}
+
+/// Prints `text`; a reader that stops early (`pdlab show … | head`) is not
+/// an error.
+fn print_to_stdout(text: &str) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.context("writing to stdout"),
+    }
 }
