@@ -147,7 +147,7 @@ compare:
         time: {duration: 8.0}
       regimes:
         gas-tall:
-          scene:
+          scene: &e10-tall
             material: {softening: 10}
             time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
@@ -187,10 +187,20 @@ compare:
         time: {duration: 8.0}
       regimes:
         gas-tall:
-          scene:
-            material: {softening: 10}
-            time: {dt: 2.198e-7}
+          scene: *e10-tall
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    e10-8s-seed2-vs-paper:
+      description: as e10-8s-vs-paper at 0.26 m, from the bed of deposition seed 2 (does E/10 there hold from another bed?)
+      against: paper-8s
+      scene:
+        time: {duration: 8.0}
+        # E/10's seed-2 bed still moves at 2.3 mm/s after the default 3 s
+        # (criterion 2 mm/s)
+        deposition: {seed: 2, max_time: 6.0}
+      regimes:
+        gas-tall:
+          scene: *e10-tall
+          sweep: {sdof.c: [7.6], box.lz: [0.26]}
     rest-8s-seed2:
       description: as rest-8s at 0.26 and 0.30 m (E/100, 8 s), from the bed of deposition seed 2 (the 8 s runs' bed-to-bed scatter)
       scene:

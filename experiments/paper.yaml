@@ -79,7 +79,8 @@ fidelity:
         mass M + m_p, time.linear_start) and the chaotic beds near the
         optimal height (grains 10 times softer, at three times the step
         that softening allows, 6.594e-7 s) and the tall boxes of C = 7.6
-        (grains 100 times softer, at 5.521e-7 s).
+        (8 s runs of grains 100 times softer, at 5.521e-7 s; at 0.26 m 10
+        times softer, at 2.198e-7 s).
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -233,33 +234,49 @@ fidelity:
             halves differ by at most 0.028 m_p and 1.2%.
           scene: {time: {duration: 8.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
+        gas-tall-low:
+          description: >
+            The lowest tall box at C = 7.6 N s/m (0.26 m), where the bed hits
+            the lid hardest at resonance: grains 10 times softer at their
+            scaled step (2.198e-7 s), 8 s runs, last 4 s analysed. Against 8 s
+            runs of the paper's model, whose two beds agree within 0.033 m_p
+            and 1.9% here, E/100 (gas-tall, the default until 2026-12-15) read
+            C_eff 11.9% high and M_eff 0.075 m_p high, outside twice that
+            scatter (5% and 0.066 m_p), and high in C_eff from each of three
+            beds (6.5-11.9%); E/10 from two beds is within 0.025 m_p and 2.8%
+            of it (README, "The tall boxes at 8 s";
+            experiments/length-check.yaml), at about twice E/100's cost per
+            run.
+          scene:
+            material: {softening: 10}
+            time: {dt: 2.198e-7, duration: 8.0}
+          sweep: {sdof.c: [7.6], box.lz: [0.26]}
         gas-tall:
           description: >
-            Tall boxes at C = 7.6 N s/m between 0.222 and 0.372 m, where C_eff
-            falls from 2.0 C to 1.1 C (Fig. 4): with 0.222 and 0.372 m alone
-            that fall was one straight line. Here the bed reaches the lid at
-            resonance, at up to 7 m/s, and the gas setting's E/1000 grains
-            overlap by 0.44-0.45 R; against the paper's model (2 s runs) it
-            reads C_eff 21.8% high at 0.26 m and M_eff 0.057 m_p low, just
-            outside twice the paper model's own bed-to-bed scatter (three
-            beds: 14% and 0.028 m_p). Grains 100 times softer at their scaled
-            step are within 0.014 m_p and 10.1% at 0.26 and 0.30 m, inside
-            twice that scatter (28% and 20%; experiments/gas-tall-check.yaml),
-            at 2.4 times the cost. At C = 26.3 E/1000 does (gas-c26).
-            8 s runs, last 4 s analysed: 2 s runs, the default until
-            2026-12-14, read M_eff 0.136 and 0.114 m_p low at 0.26 and 0.30 m
-            and C_eff 8.7% low, 15.6% high and 6.4% low at 0.26, 0.30 and
+            Tall boxes at C = 7.6 N s/m above 0.26 m (0.30 and 0.335 m),
+            between 0.222 and 0.372 m, where C_eff falls from 2.0 C to 1.1 C
+            (Fig. 4): with 0.222 and 0.372 m alone that fall was one straight
+            line. Here the bed reaches the lid at resonance, at up to 7 m/s,
+            and the gas setting's E/1000 grains overlap by 0.44-0.45 R;
+            against the paper's model (2 s runs) it reads C_eff 21.8% high at
+            0.26 m and M_eff 0.057 m_p low, just outside twice the paper
+            model's own bed-to-bed scatter (three beds: 14% and 0.028 m_p).
+            Grains 100 times softer at their scaled step are within 0.014 m_p
+            and 10.1% at 0.26 and 0.30 m over 2 s, inside twice that scatter
+            (28% and 20%; experiments/gas-tall-check.yaml), at 2.4 times the
+            cost. At C = 26.3 E/1000 does (gas-c26). 8 s runs, last 4 s
+            analysed: 2 s runs, the default until 2026-12-14, read M_eff 0.114
+            m_p low at 0.30 m and C_eff 15.6% high and 6.4% low at 0.30 and
             0.335 m against 8 s runs of the same grains and bed, whose own two
-            halves differ by at most 0.015 m_p and 3.5%
+            halves differ by at most 0.012 m_p and 2.7%
             (experiments/length-check.yaml). 4 s runs miss by up to 0.093
             m_p and 19.8%; at 0.30 m 8 s runs are within 0.0025 m_p and 0.4%
-            of 16 s runs. Against 8 s runs of the paper's model (one bed)
-            these read C_eff 11.9% and 10.9% high at 0.26 and 0.30 m (M_eff
-            within 0.075 m_p), against twice their own bed-to-bed scatter
-            (three beds: 9.7% and 11.9%): a miss at 0.26 m that no affordable
-            setting removes (E/10 misses by 39% at 0.30 m; README, "The tall
-            boxes at 8 s").
+            of 16 s runs. Against 8 s runs of the paper's model at 0.30 m
+            these read M_eff 0.034 m_p low and C_eff 10.9% high, inside twice
+            the paper model's own bed-to-bed scatter there (0.088 m_p and
+            37%: at 15 Hz its two beds settle on different shares of lid
+            contacts, X 0.098 and 0.069 m; README, "The tall boxes at 8 s").
           scene:
             material: {softening: 100}
             time: {dt: 5.521e-7, duration: 8.0}
-          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
+          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335]}

@@ -581,7 +581,11 @@ fn the_paper_experiment_declares_the_whole_study() {
         (7.6, 0.372, "gas", 2.03e8, 2.0),
         // below 0.372 m at C = 7.6 the gas settles slowly: 8 s runs (experiments/length-check.yaml)
         (7.6, 0.185, "gas-long", 2.03e8, 8.0),
+        // E/100 read C_eff 11.9% above the paper's model at 0.26 m over 8 s;
+        // E/10 is within 2.8% from two beds (experiments/length-check.yaml)
+        (7.6, 0.26, "gas-tall-low", 2.03e10, 8.0),
         (7.6, 0.30, "gas-tall", 2.03e9, 8.0),
+        (7.6, 0.335, "gas-tall", 2.03e9, 8.0),
         (26.3, 0.222, "gas-c26", 2.03e8, 2.0),
         // at C = 26.3 the tall boxes need no gas-tall (experiments/gas-tall-c26-check.yaml)
         (26.3, 0.30, "gas-c26", 2.03e8, 2.0),
@@ -590,7 +594,8 @@ fn the_paper_experiment_declares_the_whole_study() {
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
     assert_eq!(d.curves.len(), 27);
-    assert!(d.points.iter().all(|p| p.regime.as_deref() != Some("gas-tall") || p.scene.params.sdof.c == 7.6));
+    assert!(d.points.iter().all(|p| !p.regime.as_deref().is_some_and(|r| r.starts_with("gas-tall")) || p.scene.params.sdof.c == 7.6));
+    assert_eq!(at(7.6, 0.26).scene.params.dt, 2.198e-7);
     assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
     // the chaotic regimes at three times E/10's scaled step (experiments/step-check.yaml)
     for (c, lz) in [(7.6, 0.087), (7.6, 0.147), (26.3, 0.072), (26.3, 0.147)] {
@@ -715,15 +720,18 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     assert_eq!(points.height(), 40);
     let xe = f64s(&points, "x_err_rel");
     assert!(xe.iter().all(|x| x.is_finite()));
-    // the scatter setting widens the goal of the curve it covers, and only that one
+    // the scatter setting (a replica of fine) widens the goal of the curve it
+    // covers, and only that one, and only for what is measured against fine:
+    // fine-early, measured against coarse, which has no replica, keeps 0.05
     let fits = pdlab::experiment::runner::Fits::new();
     assert!(curve_errors(&p, &fits).is_empty());
     let cf = df("comparison_fits.parquet");
-    let (lz, gm) = (f64s(&cf, "lz"), f64s(&cf, "goal_m_mp"));
+    let (names, lz, gm) = (strs(&cf, "setting"), f64s(&cf, "lz"), f64s(&cf, "goal_m_mp"));
     let scatter = dm[5];
-    for (l, g) in lz.iter().zip(&gm) {
-        let want = if *l == 0.03 { (2.0 * scatter).max(0.05) } else { 0.05 };
-        assert!((g - want).abs() <= 1e-12 * want, "lz {l}: goal {g} vs {want}");
+    assert!(2.0 * scatter > 0.05, "the replica must widen the goal for this test to mean something: {scatter}");
+    for ((s, l), g) in names.iter().zip(&lz).zip(&gm) {
+        let want = if *l == 0.03 && s != "fine-early" { 2.0 * scatter } else { 0.05 };
+        assert!((g - want).abs() <= 1e-12 * want, "{s} at lz {l}: goal {g} vs {want}");
     }
     assert!(dir.join("cost.parquet").is_file() && !dir.join("optimum.parquet").exists());
     // the figure draws from these tables

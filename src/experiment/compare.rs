@@ -1,8 +1,9 @@
 //! The speed-against-error tables of a comparison experiment (`compare` in
 //! the YAML; issue 6). Every setting ran the same checked points; each is
 //! measured against the reference setting, point by point (X) and curve by
-//! curve (M_eff, C_eff), and judged against the reference's own scatter (the
-//! `scatter` settings repeat it from another bed). Called by
+//! curve (M_eff, C_eff), and judged against the scatter of what it is
+//! measured against (the `scatter` settings repeat a setting from another
+//! bed or window; only the replicas of that setting count). Called by
 //! [`super::publish`]; the figure `speed-error` draws the tables.
 //!
 //! Tables (all but `cost.parquet` are deterministic functions of the cache):
@@ -93,7 +94,9 @@ fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// The fitted curves of each setting against the reference's, with the goal
-/// each is judged by: the scatter settings set it where they cover the curve.
+/// each is judged by: twice the scatter of what it is measured against (the
+/// `scatter` settings that repeat that setting, where they cover the curve),
+/// where that is larger than the issue's goal.
 /// Curves are compared only over the same frequencies (else ΔM and ΔC are
 /// NaN), except for a setting with `own_grid`, whose grid is the shortcut.
 pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
@@ -121,11 +124,13 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
         let find = |s: &str, c: f64, lz: f64| find_like(s, c, lz, ci);
         let refr = find(cmp.against_of(&s), c, lz);
         let (dm, dc) = refr.map_or((f64::NAN, f64::NAN), |rr| delta(r, rr));
-        // the reference's scatter on this curve: the largest deviation of any
-        // replica from what it repeats
+        // the scatter of what this curve is measured against: the largest
+        // deviation from it of any replica of it (a replica of another
+        // setting, say of a shortcut from another bed, sets no goal here:
+        // a shortcut's own scatter must not widen its tolerance)
         let mut sm: f64 = 0.0;
         let mut sc: f64 = 0.0;
-        for rep in &cmp.scatter {
+        for rep in cmp.scatter.iter().filter(|rep| cmp.against_of(rep) == cmp.against_of(&s)) {
             // each replica against what it repeats, over the replica's own frequencies
             let Some(rc) = fits.keys().map(|&(ci, _)| ci).find(|&ci| setting_of(ci) == rep.as_str() && plan.curves[ci].c == c && plan.curves[ci].lz == lz) else {
                 continue;

@@ -70,10 +70,13 @@
 //!   `analysis.window`), each applied to the experiment on its own; the plan is
 //!   the union of their sweeps, every point tagged with its setting.
 //!   `reference` names the setting the others are measured against;
-//!   `scatter` lists settings that repeat the reference with another seed or
-//!   window, whose deviation from it is the reference's own scatter. A
-//!   setting's `against` measures it against another setting instead (a
-//!   window of a long run against that run's paper window, say). Fits are
+//!   `scatter` lists settings that repeat another with another seed or
+//!   window (the reference, or the setting their `against` names), whose
+//!   deviation from it is that setting's own scatter. A setting's `against`
+//!   measures it against another setting instead (a window of a long run
+//!   against that run's paper window, say), and it is judged by twice the
+//!   scatter of that setting alone where that exceeds the goal: a replica of
+//!   a shortcut does not widen the shortcut's own tolerance. Fits are
 //!   compared only between curves over the same frequencies, unless the
 //!   setting says `own_grid: true`: its frequency grid is then the shortcut
 //!   under test (`experiments/grid.yaml`), and X is compared where the two
