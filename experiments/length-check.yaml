@@ -21,7 +21,11 @@
 # `rest-8s-vs-16s` whether 8 s runs do at 0.30 m, where the 2 s runs missed
 # most. `rest-4s` at 0.1095 m asks what 4 s runs would gain there, where
 # 2 s runs pass with the thinnest margin, and `e10-8s` whether the tall
-# boxes' softening (E/100), chosen on 2 s runs, holds at 8 s.
+# boxes' softening (E/100), chosen on 2 s runs, holds at 8 s; `paper-8s`
+# and `paper-8s-seed2` measure it against the paper's model from two beds,
+# and `e10-8s-seed2-vs-paper`, `e10-8s-early` and `e10-8s-late` check E/10
+# at 0.26 m, where it replaced E/100 (2026-12-15: E/100 read C_eff 11.9%
+# above the paper's model there, whose own beds agree within 1.9%).
 #
 # The dense beds' run length is experiments/dense-check.yaml's; the scene,
 # grid, analysis and rigid points are those of the preset fast of paper.yaml.
@@ -77,8 +81,9 @@ compare:
   reference: rest-8s
   # the reference's window-to-window scatter (its two halves analysed apart)
   # and, at 0.26 and 0.30 m, its bed-to-bed scatter (two more beds) and the
-  # paper's model's (a second bed against paper-8s)
-  scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3, paper-8s-seed2]
+  # paper's model's (a second bed against paper-8s), and the halves of E/10's
+  # runs at 0.26 m (the published runs there)
+  scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3, paper-8s-seed2, e10-8s-early, e10-8s-late]
   settings:
     rest-8s:
       description: each regime's grains, step and bed, 8 s runs from rest, last 4 s analysed (the run-length reference)
@@ -189,6 +194,28 @@ compare:
         gas-tall:
           scene: *e10-tall
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    e10-8s-early:
+      description: e10-8s's runs at 0.26 m (the published runs there since 2026-12-15, regime gas-tall-low of paper.yaml) analysed over 4-6 s only, against their 4-8 s window (their window-to-window scatter)
+      against: e10-8s
+      scene:
+        time: {duration: 8.0}
+      analysis:
+        window: {fraction: 0.25, skip: 0.25}
+      regimes:
+        gas-tall:
+          scene: *e10-tall
+          sweep: {sdof.c: [7.6], box.lz: [0.26]}
+    e10-8s-late:
+      description: as e10-8s-early, over 6-8 s only
+      against: e10-8s
+      scene:
+        time: {duration: 8.0}
+      analysis:
+        window: {fraction: 0.25}
+      regimes:
+        gas-tall:
+          scene: *e10-tall
+          sweep: {sdof.c: [7.6], box.lz: [0.26]}
     e10-8s-seed2-vs-paper:
       description: as e10-8s-vs-paper at 0.26 m, from the bed of deposition seed 2 (does E/10 there hold from another bed?)
       against: paper-8s

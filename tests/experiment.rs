@@ -742,6 +742,21 @@ fn a_comparison_measures_each_setting_against_the_reference() {
 }
 
 #[test]
+fn replicas_of_the_papers_model_bound_every_goal_on_their_curve() {
+    // which settings run the paper's model (its grains at its step or finer):
+    // their replicas' scatter widens the goal of every setting on the curve,
+    // a replica of any other setting only that of settings measured against it
+    use pdlab::experiment::compare::paper_model;
+    let paper = "    paper: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 8.75e-8}}}\n";
+    let text = comparison_text() + paper + "    paper-long: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 8.75e-8, duration: 1.0}}}\n";
+    let p = plan(&text);
+    assert!(paper_model(&p, "paper") && paper_model(&p, "paper-long"));
+    assert!(!paper_model(&p, "fine") && !paper_model(&p, "coarse") && !paper_model(&p, "no-such-setting"));
+    let coarser = comparison_text() + "    paper-dt2: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 1.75e-7}}}\n";
+    assert!(!paper_model(&plan(&coarser), "paper-dt2"), "twice the paper's step is a shortcut");
+}
+
+#[test]
 fn own_grid_belongs_to_comparison_settings_only() {
     let text = TINY.to_string() + "fidelity:\n  presets:\n    few: {sweep: {drive.f: [6.0, 10.0]}, own_grid: true}\n";
     let raw = pdlab::experiment::config::RawExperiment::parse(&text, "p.yaml").unwrap();

@@ -2,8 +2,9 @@
 //! the YAML; issue 6). Every setting ran the same checked points; each is
 //! measured against the reference setting, point by point (X) and curve by
 //! curve (M_eff, C_eff), and judged against the scatter of what it is
-//! measured against (the `scatter` settings repeat a setting from another
-//! bed or window; only the replicas of that setting count). Called by
+//! measured against and of the paper's model (the `scatter` settings repeat
+//! a setting from another bed or window; a replica of any other setting
+//! widens no goal). Called by
 //! [`super::publish`]; the figure `speed-error` draws the tables.
 //!
 //! Tables (all but `cost.parquet` are deterministic functions of the cache):
@@ -93,10 +94,25 @@ fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
     v.filter(|x| x.is_finite()).map(f64::abs).fold(f64::NAN, f64::max)
 }
 
+/// Whether setting `s` runs the paper's model on every DEM point: its grains
+/// (Table 1, unsoftened) at its time step or finer, no adaptive steps. The
+/// run length and the bed may differ: its replicas measure the scatter of
+/// the paper's model.
+pub fn paper_model(plan: &Plan, s: &str) -> bool {
+    let paper = crate::dem::params::Params::paper(0.0, 0.0, crate::dem::params::Drive::Fixed);
+    let mut runs = plan.points.iter().filter(|p| p.setting.as_deref() == Some(s) && p.rigid.is_none()).peekable();
+    runs.peek().is_some()
+        && runs.all(|p| {
+            let q = &p.scene.params;
+            q.material == paper.material && q.dt <= paper.dt && q.adaptive.is_none()
+        })
+}
+
 /// The fitted curves of each setting against the reference's, with the goal
 /// each is judged by: twice the scatter of what it is measured against (the
-/// `scatter` settings that repeat that setting, where they cover the curve),
-/// where that is larger than the issue's goal.
+/// `scatter` settings that repeat that setting, where they cover the curve)
+/// or of the paper's model (those that repeat a setting of the paper's
+/// model, [`paper_model`]), where that is larger than the issue's goal.
 /// Curves are compared only over the same frequencies (else ΔM and ΔC are
 /// NaN), except for a setting with `own_grid`, whose grid is the shortcut.
 pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
@@ -124,13 +140,15 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
         let find = |s: &str, c: f64, lz: f64| find_like(s, c, lz, ci);
         let refr = find(cmp.against_of(&s), c, lz);
         let (dm, dc) = refr.map_or((f64::NAN, f64::NAN), |rr| delta(r, rr));
-        // the scatter of what this curve is measured against: the largest
-        // deviation from it of any replica of it (a replica of another
-        // setting, say of a shortcut from another bed, sets no goal here:
-        // a shortcut's own scatter must not widen its tolerance)
+        // the scatter that sets this curve's goal: the largest deviation of a
+        // replica from what it repeats, for the replicas of what this curve
+        // is measured against and those of the paper's model (the issue's
+        // paper-fidelity scatter, which bounds every setting on the curve);
+        // a replica of a shortcut, say from another bed, widens no other
+        // comparison's goal
         let mut sm: f64 = 0.0;
         let mut sc: f64 = 0.0;
-        for rep in cmp.scatter.iter().filter(|rep| cmp.against_of(rep) == cmp.against_of(&s)) {
+        for rep in cmp.scatter.iter().filter(|rep| cmp.against_of(rep) == cmp.against_of(&s) || paper_model(plan, cmp.against_of(rep))) {
             // each replica against what it repeats, over the replica's own frequencies
             let Some(rc) = fits.keys().map(|&(ci, _)| ci).find(|&ci| setting_of(ci) == rep.as_str() && plan.curves[ci].c == c && plan.curves[ci].lz == lz) else {
                 continue;

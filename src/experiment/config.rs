@@ -75,8 +75,9 @@
 //!   deviation from it is that setting's own scatter. A setting's `against`
 //!   measures it against another setting instead (a window of a long run
 //!   against that run's paper window, say), and it is judged by twice the
-//!   scatter of that setting alone where that exceeds the goal: a replica of
-//!   a shortcut does not widen the shortcut's own tolerance. Fits are
+//!   scatter of that setting, or of the paper's model (replicas of a setting
+//!   that runs its grains at its step), where that exceeds the goal: a
+//!   replica of a shortcut widens no other comparison's tolerance. Fits are
 //!   compared only between curves over the same frequencies, unless the
 //!   setting says `own_grid: true`: its frequency grid is then the shortcut
 //!   under test (`experiments/grid.yaml`), and X is compared where the two
