@@ -747,12 +747,12 @@ fn replicas_of_the_papers_model_bound_every_goal_on_their_curve() {
     // their replicas' scatter widens the goal of every setting on the curve,
     // a replica of any other setting only that of settings measured against it
     use pdlab::experiment::compare::paper_model;
-    let paper = "    paper: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 8.75e-8}}}\n";
-    let text = comparison_text() + paper + "    paper-long: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 8.75e-8, duration: 1.0}}}\n";
+    let setting = |name: &str, time: &str| format!("    {name}: {{scene: {{material: {{young: 2.03e11, gamma_n: 3660, gamma_s: 10980}}, time: {time}}}}}\n");
+    let text = comparison_text() + &setting("paper", "{dt: 8.75e-8}") + &setting("paper-long", "{dt: 8.75e-8, duration: 1.0}");
     let p = plan(&text);
     assert!(paper_model(&p, "paper") && paper_model(&p, "paper-long"));
     assert!(!paper_model(&p, "fine") && !paper_model(&p, "coarse") && !paper_model(&p, "no-such-setting"));
-    let coarser = comparison_text() + "    paper-dt2: {scene: {material: {young: 2.03e11, gamma_n: 3660, gamma_s: 10980}, time: {dt: 1.75e-7}}}\n";
+    let coarser = comparison_text() + &setting("paper-dt2", "{dt: 1.75e-7}");
     assert!(!paper_model(&plan(&coarser), "paper-dt2"), "twice the paper's step is a shortcut");
 }
 

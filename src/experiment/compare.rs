@@ -33,6 +33,7 @@ use super::keys::PlanKeys;
 use super::plan::{Compare, Plan};
 use super::runner::Fits;
 use crate::analysis::{FitResult, SteadyPoint};
+use crate::dem::{Drive, Params};
 
 /// The goals: |ΔM_eff| ≤ 0.05 m_p and |ΔC_eff|/C_eff ≤ 5%, or twice
 /// the reference's scatter where that is larger.
@@ -99,7 +100,7 @@ fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
 /// run length and the bed may differ: its replicas measure the scatter of
 /// the paper's model.
 pub fn paper_model(plan: &Plan, s: &str) -> bool {
-    let paper = crate::dem::params::Params::paper(0.0, 0.0, crate::dem::params::Drive::Fixed);
+    let paper = Params::paper(0.0, 0.0, Drive::Fixed);
     let mut runs = plan.points.iter().filter(|p| p.setting.as_deref() == Some(s) && p.rigid.is_none()).peekable();
     runs.peek().is_some()
         && runs.all(|p| {
@@ -133,6 +134,8 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
             .map(|(_, r)| r)
     };
     let delta = |r: &FitResult, refr: &FitResult| ((r.m_eff - refr.m_eff) / m_p, (r.c_eff - refr.c_eff) / refr.c_eff);
+    // the replicas of the paper's model, whose scatter bounds every setting's goal
+    let of_paper: Vec<bool> = cmp.scatter.iter().map(|rep| paper_model(plan, cmp.against_of(rep))).collect();
     let mut out = Vec::new();
     for (&(ci, _), r) in fits.iter().filter(|(&(_, n), _)| n == num) {
         let s = setting_of(ci).to_string();
@@ -148,7 +151,8 @@ pub fn curve_errors(plan: &Plan, fits: &Fits) -> Vec<CurveError> {
         // comparison's goal
         let mut sm: f64 = 0.0;
         let mut sc: f64 = 0.0;
-        for rep in cmp.scatter.iter().filter(|rep| cmp.against_of(rep) == cmp.against_of(&s) || paper_model(plan, cmp.against_of(rep))) {
+        let counted = cmp.scatter.iter().zip(&of_paper).filter(|&(rep, &paper)| paper || cmp.against_of(rep) == cmp.against_of(&s));
+        for (rep, _) in counted {
             // each replica against what it repeats, over the replica's own frequencies
             let Some(rc) = fits.keys().map(|&(ci, _)| ci).find(|&ci| setting_of(ci) == rep.as_str() && plan.curves[ci].c == c && plan.curves[ci].lz == lz) else {
                 continue;
