@@ -12,6 +12,8 @@ use pdlab::dem::record::{run_scene, RunSpec, TimeSeries};
 use pdlab::dem::{Drive, Params};
 use pdlab::random::Stream;
 
+mod common;
+
 const K: f64 = 21500.0;
 const U: f64 = 0.0045;
 
@@ -383,7 +385,7 @@ fn frf_and_fits_tables_round_trip_through_parquet() {
         .iter()
         .map(|&(c, lz, f)| FrfRow { c, lz, point: pdlab::analysis::SteadyPoint { f, ..base } })
         .collect();
-    let dir = std::env::temp_dir().join(format!("pdlab-analysis-{}", std::process::id()));
+    let dir = common::tmp("analysis", "tables");
     let path = dir.join("frf.parquet");
     pdlab::io::write_parquet(&path, &mut frf_frame(&rows).unwrap()).unwrap();
     let back = read_frf(&pdlab::io::read_parquet(&path).unwrap()).unwrap();
@@ -398,5 +400,4 @@ fn frf_and_fits_tables_round_trip_through_parquet() {
     let path = dir.join("fits.parquet");
     pdlab::io::write_parquet(&path, &mut fits_frame(&fits).unwrap()).unwrap();
     assert_eq!(read_fits(&pdlab::io::read_parquet(&path).unwrap()).unwrap(), fits);
-    std::fs::remove_dir_all(&dir).unwrap();
 }

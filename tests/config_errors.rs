@@ -8,6 +8,8 @@ use std::process::Command;
 
 use pdlab::experiment::plan::from_text;
 
+mod common;
+
 const TINY: &str = include_str!("fixtures/tiny.yaml");
 const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
 
@@ -113,21 +115,18 @@ fn a_time_step_too_large_is_refused_before_any_run() {
     let limit = e.split("use time.dt <= ").nth(1).and_then(|r| r.split(' ').next()).unwrap();
     assert!(from_text(&edited("dt: 5.0e-7", &format!("dt: {limit}")), "e.yaml").is_ok(), "{limit}: {e}");
     // and `pdlab status` says so with a non-zero exit
-    let d = std::env::temp_dir().join(format!("pdlab-config-errors-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let d = common::tmp("config-errors", "dt");
     std::fs::write(d.join("e.yaml"), &t).unwrap();
     let out = Command::new(BIN).current_dir(&d).args(["status", "e.yaml"]).output().unwrap();
     let msg = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && msg.contains("time.dt") && !d.join("results/cache").exists(), "{msg}");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn a_bad_scene_file_is_reported_once() {
     // `pdlab sim` prints the error chain; serde's message must not appear
     // twice (once as the error, once as its source)
-    let d = std::env::temp_dir().join(format!("pdlab-scene-errors-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let d = common::tmp("config-errors", "scene");
     for (text, says) in [
         ("box: {lz: 0.1225}\nparticles: {n: 250, radus: 0.003}\n", "did you mean `radius`"),
         ("box: {lz: 0.1225}\nsdof: {c: fast}\n", "sdof.c: invalid type: string \"fast\""),
@@ -138,5 +137,4 @@ fn a_bad_scene_file_is_reported_once() {
         assert!(!out.status.success() && msg.contains(says) && msg.contains("line 2"), "{msg}");
         assert_eq!(msg.matches("line 2 column").count(), 1, "{msg}");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -13,6 +13,8 @@ use pdlab::dem::{DemError, Drive, Params, Simulation};
 use pdlab::io;
 use pdlab::validation::{bed, Resolution};
 
+mod common;
+
 fn quick_bed() -> &'static (Params, Bed) {
     static B: OnceLock<(Params, Bed)> = OnceLock::new();
     B.get_or_init(|| bed(Resolution::Quick).unwrap())
@@ -29,14 +31,12 @@ fn spec(snapshot: bool) -> RunSpec {
 }
 
 fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>) {
-    let dir = std::env::temp_dir().join(format!("pdlab-test-{}-{tag}", std::process::id()));
+    let dir = common::tmp("engine", tag);
     let ts = dir.join("run.parquet");
     let sn = dir.join("run.snapshot.parquet");
     io::write_parquet(&ts, &mut io::timeseries_frame(&out.series).unwrap()).unwrap();
     io::write_parquet(&sn, &mut io::snapshot_frame(out.snapshot.as_ref().unwrap()).unwrap()).unwrap();
-    let r = (std::fs::read(&ts).unwrap(), std::fs::read(&sn).unwrap());
-    std::fs::remove_dir_all(&dir).unwrap();
-    r
+    (std::fs::read(&ts).unwrap(), std::fs::read(&sn).unwrap())
 }
 
 #[test]

@@ -20,11 +20,10 @@ use pdlab::experiment::{archive, maintenance, status};
 const TINY: &str = include_str!("fixtures/tiny.yaml");
 const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
 
-fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-exp-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+mod common;
+
+fn tmp(tag: &str) -> common::Scratch {
+    common::tmp("exp", tag)
 }
 
 fn plan(text: &str) -> Plan {
@@ -53,13 +52,13 @@ fn copy_dir(from: &Path, to: &Path) {
 }
 
 /// A root holding a finished run of the tiny experiment (computed once).
-fn seeded(tag: &str) -> PathBuf {
+fn seeded(tag: &str) -> common::Scratch {
     static TEMPLATE: OnceLock<PathBuf> = OnceLock::new();
     let t = TEMPLATE.get_or_init(|| {
         let d = tmp("template");
         let r = run_in(&d, TINY, Versions::default(), 2);
         assert_eq!((r.ran("deposit"), r.ran("dem"), r.ran("steady"), r.ran("fit")), (1, 8, 8, 4), "{r:?}");
-        d
+        d.keep()
     });
     let d = tmp(tag);
     copy_dir(t, &d);

@@ -3,7 +3,7 @@
 //! series colours), which the white background, grey grid and black axes
 //! and text never are. A figure without its data is a clear error.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use pdlab::analysis::fit::FitResult;
 use pdlab::analysis::{Numerator, SteadyPoint};
@@ -98,10 +98,10 @@ fn fixture() -> FigureData {
     FigureData { consts, frf, fits, numerator: Numerator::Effective, series, snapshot, comparison }
 }
 
-fn out(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-fig-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+mod common;
+
+fn out(tag: &str) -> common::Scratch {
+    common::tmp("fig", tag)
 }
 
 /// Checks the PNG and SVG of `stem`: size, and saturated pixels inside.
@@ -150,7 +150,6 @@ fn every_figure_writes_png_and_svg_with_data() {
     let img = image::open(&files[0]).unwrap();
     check(&dir, "fig1b", (img.width(), img.height()));
     assert_eq!(img.height(), 800);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -162,7 +161,6 @@ fn text_renders_with_the_embedded_font() {
     let img = image::open(dir.join("fig4.png")).unwrap().to_rgb8();
     let dark = (200..700).flat_map(|x| (8..34).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c < 100)).count();
     assert!(dark > 300, "caption glyphs: {dark} dark pixels");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

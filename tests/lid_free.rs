@@ -7,7 +7,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use pdlab::dem::neighbor::lid_never_within_reach;
 use pdlab::experiment::cache::Store;
@@ -26,7 +26,7 @@ fn experiment(lz: &str) -> String {
     )
 }
 
-fn tmp(tag: &str) -> PathBuf {
+fn tmp(tag: &str) -> common::Scratch {
     common::tmp("lid", tag)
 }
 

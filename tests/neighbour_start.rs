@@ -6,7 +6,7 @@
 //! follow the chain, identical bytes on 1 and 2 threads, clear errors.
 
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
@@ -111,11 +111,10 @@ fn chained(extra: &str) -> String {
     format!("{TINY}shortcuts: {{neighbour_start: {{duration: 0.4{extra}}}}}\n")
 }
 
-fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-nb-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+mod common;
+
+fn tmp(tag: &str) -> common::Scratch {
+    common::tmp("nb", tag)
 }
 
 fn run_in(root: &Path, text: &str, jobs: usize) -> Report {

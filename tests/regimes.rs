@@ -7,7 +7,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use pdlab::experiment::plan::{from_text, Plan};
 use pdlab::experiment::runner::Report;
@@ -25,7 +25,7 @@ const SPLIT: &str = "regimes:
     sweep: {box.lz: [0.04]}
 ";
 
-fn tmp(tag: &str) -> PathBuf {
+fn tmp(tag: &str) -> common::Scratch {
     common::tmp("regimes", tag)
 }
 

@@ -7,7 +7,6 @@ use std::process::{Command, Stdio};
 
 use polars::prelude::*;
 
-#[allow(dead_code)] // run_text: the runner's tests use it, these do not
 mod common;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
@@ -34,7 +33,8 @@ fn table(dir: &std::path::Path, rows: usize) -> std::path::PathBuf {
 
 #[test]
 fn show_prints_every_row_and_column_uncut() {
-    let path = table(&common::tmp("show", "uncut"), 150);
+    let dir = common::tmp("show", "uncut");
+    let path = table(&dir, 150);
     let out = Command::new(BIN).arg("show").arg(&path).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8(out.stdout).unwrap();
@@ -51,7 +51,8 @@ fn show_prints_every_row_and_column_uncut() {
 #[test]
 fn a_reader_that_stops_early_is_not_an_error() {
     // far more than a pipe's buffer (64 KiB), so the write meets a closed pipe
-    let path = table(&common::tmp("show", "pipe"), 20_000);
+    let dir = common::tmp("show", "pipe");
+    let path = table(&dir, 20_000);
     let mut child = Command::new(BIN).arg("show").arg(&path).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let mut first = [0u8; 100];
     child.stdout.take().unwrap().read_exact(&mut first).unwrap(); // then the pipe closes

@@ -1,7 +1,11 @@
-//! Helpers shared by the runner's integration tests: a fresh scratch root
-//! and a run of an experiment text into it (2 threads, no progress, no
-//! figures).
+//! Helpers shared by the integration tests: a scratch directory that
+//! removes itself when its test passes, and a run of an experiment text into
+//! it (2 threads, no progress, no figures).
 
+// each test file compiles its own copy and uses part of it
+#![allow(dead_code)]
+
+use std::ops::Deref;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -11,12 +15,55 @@ use pdlab::experiment::plan::from_text;
 use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
 use pdlab::experiment::stages::Versions;
 
-/// An empty directory `pdlab-<suite>-<pid>-<tag>` under the system's temp dir.
-pub fn tmp(suite: &str, tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("pdlab-{suite}-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// An empty directory `<suite>-<pid>-<tag>` under cargo's scratch directory
+/// for integration tests (`target/tmp`, so nothing lands in the system's
+/// temp dir), removed on drop unless the test is failing: a failed test
+/// leaves its files to be looked at, and says where.
+pub struct Scratch(PathBuf);
+
+impl Scratch {
+    pub fn new(suite: &str, tag: &str) -> Self {
+        let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{suite}-{}-{tag}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        Scratch(d)
+    }
+
+    /// Keeps the directory (for a fixture shared by the tests of a file,
+    /// held in a static, which is never dropped anyway).
+    pub fn keep(self) -> PathBuf {
+        let d = self.0.clone();
+        std::mem::forget(self);
+        d
+    }
+}
+
+impl Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("test files kept in {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
+/// An empty scratch directory for one test (see [`Scratch`]).
+pub fn tmp(suite: &str, tag: &str) -> Scratch {
+    Scratch::new(suite, tag)
 }
 
 /// Runs the experiment `text` (named `file` in errors) with its results and
