@@ -22,7 +22,8 @@
 # most. `rest-4s` at 0.1095 m asks what 4 s runs would gain there, where
 # 2 s runs pass with the thinnest margin, and `e10-8s` whether the tall
 # boxes' softening (E/100), chosen on 2 s runs, holds at 8 s; `paper-8s`
-# and `paper-8s-seed2` measure it against the paper's model from two beds,
+# and `paper-8s-seed2` measure it against the paper's model from two beds
+# (at 0.335 m from one, since 2026-12-15),
 # and `e10-8s-seed2-vs-paper`, `e10-8s-early` and `e10-8s-late` check E/10
 # at 0.26 m, where it replaced E/100 (2026-12-15: E/100 read C_eff 11.9%
 # above the paper's model there, whose own beds agree within 1.9%).
@@ -157,7 +158,7 @@ compare:
             time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     paper-8s:
-      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, at 0.26 and 0.30 m (measured against the reference, E/100)
+      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, at 0.26, 0.30 and 0.335 m (measured against the reference, E/100)
       scene:
         time: {duration: 8.0}
       regimes:
@@ -165,7 +166,7 @@ compare:
           scene: &paper-grains
             material: {softening: 1}
             time: {dt: 8.75e-8}
-          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
     paper-8s-seed2:
       description: as paper-8s, from the bed of deposition seed 2, measured against paper-8s (the paper's model's own bed-to-bed scatter at 8 s)
       against: paper-8s
@@ -177,14 +178,14 @@ compare:
           scene: *paper-grains
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     rest-8s-vs-paper:
-      description: the reference's 8 s runs (E/100, the published runs) at 0.26 and 0.30 m measured against the paper's model, 8 s
+      description: the reference's 8 s runs (E/100, the published runs at 0.30 and 0.335 m) at 0.26, 0.30 and 0.335 m measured against the paper's model, 8 s
       against: paper-8s
       scene:
         time: {duration: 8.0}
       regimes:
         gas-tall:
           scene: *e100
-          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+          sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30, 0.335]}
     e10-8s-vs-paper:
       description: E/10 at its scaled step, 8 s runs, at 0.26 and 0.30 m measured against the paper's model, 8 s
       against: paper-8s
