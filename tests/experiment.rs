@@ -39,29 +39,35 @@ fn run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Report {
     try_run_in(root, text, versions, jobs).unwrap()
 }
 
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap().flatten() {
-        let t = to.join(e.file_name());
+/// Every file under `dir`, by its path relative to `root`, with its bytes.
+fn read_tree(root: &Path, dir: &Path, out: &mut Vec<(PathBuf, Vec<u8>)>) {
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
         if e.path().is_dir() {
-            copy_dir(&e.path(), &t);
+            read_tree(root, &e.path(), out);
         } else {
-            std::fs::copy(e.path(), t).unwrap();
+            out.push((e.path().strip_prefix(root).unwrap().to_path_buf(), std::fs::read(e.path()).unwrap()));
         }
     }
 }
 
-/// A root holding a finished run of the tiny experiment (computed once).
+/// A root holding a finished run of the tiny experiment (computed once and
+/// kept in memory, so no template directory outlives the tests).
 fn seeded(tag: &str) -> common::Scratch {
-    static TEMPLATE: OnceLock<PathBuf> = OnceLock::new();
-    let t = TEMPLATE.get_or_init(|| {
+    static TEMPLATE: OnceLock<Vec<(PathBuf, Vec<u8>)>> = OnceLock::new();
+    let files = TEMPLATE.get_or_init(|| {
         let d = tmp("template");
         let r = run_in(&d, TINY, Versions::default(), 2);
         assert_eq!((r.ran("deposit"), r.ran("dem"), r.ran("steady"), r.ran("fit")), (1, 8, 8, 4), "{r:?}");
-        d.keep()
+        let mut files = Vec::new();
+        read_tree(&d, &d, &mut files);
+        files
     });
     let d = tmp(tag);
-    copy_dir(t, &d);
+    for (rel, bytes) in files {
+        let p = d.join(rel);
+        std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+        std::fs::write(p, bytes).unwrap();
+    }
     d
 }
 

@@ -28,14 +28,6 @@ impl Scratch {
         std::fs::create_dir_all(&d).unwrap();
         Scratch(d)
     }
-
-    /// Keeps the directory (for a fixture shared by the tests of a file,
-    /// held in a static, which is never dropped anyway).
-    pub fn keep(self) -> PathBuf {
-        let d = self.0.clone();
-        std::mem::forget(self);
-        d
-    }
 }
 
 impl Deref for Scratch {
