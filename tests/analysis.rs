@@ -385,7 +385,7 @@ fn frf_and_fits_tables_round_trip_through_parquet() {
         .iter()
         .map(|&(c, lz, f)| FrfRow { c, lz, point: pdlab::analysis::SteadyPoint { f, ..base } })
         .collect();
-    let dir = common::tmp("analysis", "tables");
+    let dir = common::tmp("tables");
     let path = dir.join("frf.parquet");
     pdlab::io::write_parquet(&path, &mut frf_frame(&rows).unwrap()).unwrap();
     let back = read_frf(&pdlab::io::read_parquet(&path).unwrap()).unwrap();

@@ -115,7 +115,7 @@ fn a_time_step_too_large_is_refused_before_any_run() {
     let limit = e.split("use time.dt <= ").nth(1).and_then(|r| r.split(' ').next()).unwrap();
     assert!(from_text(&edited("dt: 5.0e-7", &format!("dt: {limit}")), "e.yaml").is_ok(), "{limit}: {e}");
     // and `pdlab status` says so with a non-zero exit
-    let d = common::tmp("config-errors", "dt");
+    let d = common::tmp("dt");
     std::fs::write(d.join("e.yaml"), &t).unwrap();
     let out = Command::new(BIN).current_dir(&d).args(["status", "e.yaml"]).output().unwrap();
     let msg = String::from_utf8_lossy(&out.stderr);
@@ -126,7 +126,7 @@ fn a_time_step_too_large_is_refused_before_any_run() {
 fn a_bad_scene_file_is_reported_once() {
     // `pdlab sim` prints the error chain; serde's message must not appear
     // twice (once as the error, once as its source)
-    let d = common::tmp("config-errors", "scene");
+    let d = common::tmp("scene");
     for (text, says) in [
         ("box: {lz: 0.1225}\nparticles: {n: 250, radus: 0.003}\n", "did you mean `radius`"),
         ("box: {lz: 0.1225}\nsdof: {c: fast}\n", "sdof.c: invalid type: string \"fast\""),

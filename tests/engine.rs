@@ -31,7 +31,7 @@ fn spec(snapshot: bool) -> RunSpec {
 }
 
 fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>) {
-    let dir = common::tmp("engine", tag);
+    let dir = common::tmp(tag);
     let ts = dir.join("run.parquet");
     let sn = dir.join("run.snapshot.parquet");
     io::write_parquet(&ts, &mut io::timeseries_frame(&out.series).unwrap()).unwrap();

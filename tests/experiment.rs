@@ -22,9 +22,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_pdlab");
 
 mod common;
 
-fn tmp(tag: &str) -> common::Scratch {
-    common::tmp("exp", tag)
-}
+use common::tmp;
 
 fn plan(text: &str) -> Plan {
     from_text(text, "tiny.yaml").unwrap()

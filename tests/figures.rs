@@ -100,9 +100,7 @@ fn fixture() -> FigureData {
 
 mod common;
 
-fn out(tag: &str) -> common::Scratch {
-    common::tmp("fig", tag)
-}
+use common::tmp;
 
 /// Checks the PNG and SVG of `stem`: size, and saturated pixels inside.
 fn check(dir: &Path, stem: &str, size: (u32, u32)) {
@@ -132,7 +130,7 @@ fn check(dir: &Path, stem: &str, size: (u32, u32)) {
 #[test]
 fn every_figure_writes_png_and_svg_with_data() {
     let d = fixture();
-    let dir = out("all");
+    let dir = tmp("all");
     for (name, stem, size) in [
         ("fig2", "fig2", (900, 650)),
         ("fig3", "fig3", (900, 650)),
@@ -156,7 +154,7 @@ fn every_figure_writes_png_and_svg_with_data() {
 fn text_renders_with_the_embedded_font() {
     // the caption row of fig4 holds dark glyph pixels
     let d = fixture();
-    let dir = out("text");
+    let dir = tmp("text");
     figures::draw(&["fig4".to_string()], &d, &dir).unwrap();
     let img = image::open(dir.join("fig4.png")).unwrap().to_rgb8();
     let dark = (200..700).flat_map(|x| (8..34).map(move |y| (x, y))).filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c < 100)).count();
@@ -167,9 +165,9 @@ fn text_renders_with_the_embedded_font() {
 fn a_figure_without_its_data_says_what_to_add() {
     let mut d = fixture();
     d.frf.retain(|r| r.lz != 0.372);
-    let e = figures::draw(&["fig2".to_string()], &d, &out("missing")).unwrap_err();
+    let e = figures::draw(&["fig2".to_string()], &d, &tmp("missing")).unwrap_err();
     assert!(matches!(e, FigureError::MissingData { .. }) && e.to_string().contains("0.372"), "{e}");
     d.snapshot = None;
-    let e = figures::draw(&["fig1b".to_string()], &d, &out("missing")).unwrap_err().to_string();
+    let e = figures::draw(&["fig1b".to_string()], &d, &tmp("missing")).unwrap_err().to_string();
     assert!(e.contains("publish.snapshot"), "{e}");
 }

@@ -7,6 +7,8 @@
 
 mod common;
 
+use common::tmp;
+
 use std::path::Path;
 
 use pdlab::dem::neighbor::lid_never_within_reach;
@@ -26,9 +28,6 @@ fn experiment(lz: &str) -> String {
     )
 }
 
-fn tmp(tag: &str) -> common::Scratch {
-    common::tmp("lid", tag)
-}
 
 fn run_in(root: &Path, text: &str) -> Report {
     common::run_text(root, text, "lid.yaml")

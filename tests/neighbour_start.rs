@@ -113,9 +113,7 @@ fn chained(extra: &str) -> String {
 
 mod common;
 
-fn tmp(tag: &str) -> common::Scratch {
-    common::tmp("nb", tag)
-}
+use common::tmp;
 
 fn run_in(root: &Path, text: &str, jobs: usize) -> Report {
     let opts = RunOptions { jobs, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };

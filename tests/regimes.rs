@@ -7,6 +7,8 @@
 
 mod common;
 
+use common::tmp;
+
 use std::path::Path;
 
 use pdlab::experiment::plan::{from_text, Plan};
@@ -25,9 +27,6 @@ const SPLIT: &str = "regimes:
     sweep: {box.lz: [0.04]}
 ";
 
-fn tmp(tag: &str) -> common::Scratch {
-    common::tmp("regimes", tag)
-}
 
 fn run_text(root: &Path, text: &str) -> Report {
     common::run_text(root, text, "tiny.yaml")

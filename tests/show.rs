@@ -33,7 +33,7 @@ fn table(dir: &std::path::Path, rows: usize) -> std::path::PathBuf {
 
 #[test]
 fn show_prints_every_row_and_column_uncut() {
-    let dir = common::tmp("show", "uncut");
+    let dir = common::tmp("uncut");
     let path = table(&dir, 150);
     let out = Command::new(BIN).arg("show").arg(&path).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -51,7 +51,7 @@ fn show_prints_every_row_and_column_uncut() {
 #[test]
 fn a_reader_that_stops_early_is_not_an_error() {
     // far more than a pipe's buffer (64 KiB), so the write meets a closed pipe
-    let dir = common::tmp("show", "pipe");
+    let dir = common::tmp("pipe");
     let path = table(&dir, 20_000);
     let mut child = Command::new(BIN).arg("show").arg(&path).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let mut first = [0u8; 100];

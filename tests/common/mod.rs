@@ -15,20 +15,11 @@ use pdlab::experiment::plan::from_text;
 use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
 use pdlab::experiment::stages::Versions;
 
-/// An empty directory `<suite>-<pid>-<tag>` under cargo's scratch directory
-/// for integration tests (`target/tmp`, so nothing lands in the system's
-/// temp dir), removed on drop unless the test is failing: a failed test
-/// leaves its files to be looked at, and says where.
+/// An empty directory `<test crate>-<pid>-<tag>` under cargo's scratch
+/// directory for integration tests (`target/tmp`, so nothing lands in the
+/// system's temp dir), removed on drop unless the test is failing: a failed
+/// test leaves its files to be looked at, and says where.
 pub struct Scratch(PathBuf);
-
-impl Scratch {
-    pub fn new(suite: &str, tag: &str) -> Self {
-        let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{suite}-{}-{tag}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        Scratch(d)
-    }
-}
 
 impl Deref for Scratch {
     type Target = Path;
@@ -53,9 +44,13 @@ impl Drop for Scratch {
     }
 }
 
-/// An empty scratch directory for one test (see [`Scratch`]).
-pub fn tmp(suite: &str, tag: &str) -> Scratch {
-    Scratch::new(suite, tag)
+/// An empty scratch directory for one test (see [`Scratch`]), named after
+/// the test file that asks for it.
+pub fn tmp(tag: &str) -> Scratch {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{}-{}-{tag}", env!("CARGO_CRATE_NAME"), std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    Scratch(d)
 }
 
 /// Runs the experiment `text` (named `file` in errors) with its results and
