@@ -192,6 +192,44 @@ fn published_time_series_say_which_run_they_are() {
 }
 
 #[test]
+fn a_sweep_over_another_axis_groups_the_curves_in_the_optimum_and_the_figures() {
+    // a second deposition seed: two groups of curves, each its own M_eff(Lz)
+    // line; the seed-3 runs are reused (a key reads the scene, not the sweep)
+    let d = seeded("groups");
+    let text = TINY.replace("sweep:\n", "sweep:\n  deposition.seed: [3, 4]\n");
+    let p = plan(&text);
+    let groups: Vec<&str> = p.curves.iter().map(|c| c.group.as_str()).collect();
+    // curves in coordinate order: box.lz, then the seed
+    assert_eq!(groups, ["deposition.seed=3", "deposition.seed=4", "deposition.seed=3", "deposition.seed=4"]);
+    let r = run_in(&d, &text, Versions::default(), 2);
+    assert_eq!(counts(&r), (1, 8, 8, 4), "{:?}", r.executed);
+    let dir = d.join("results/tiny");
+    let opt = pdlab::io::read_parquet(&dir.join("optimum.parquet")).unwrap();
+    let col = |n: &str| pdlab::io::str_column(&opt, n).unwrap();
+    assert_eq!(col("group"), ["deposition.seed=3", "deposition.seed=3", "deposition.seed=4", "deposition.seed=4"]);
+    assert_eq!(col("numerator"), ["effective", "primary", "effective", "primary"]);
+    // each group's optimum sees its own two box heights, not four
+    assert!(col("note").iter().all(|n| n.contains("2 points") || n.is_empty() || n.contains("never")), "{:?}", col("note"));
+    // the figures: the first group's curves, and every group's fits
+    let g = pdlab::experiment::figures_stage::groups(&p);
+    assert_eq!(g.names, ["deposition.seed=3", "deposition.seed=4"]);
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator).unwrap();
+    assert_eq!((data.frf.len(), data.fits.len(), data.others.len(), data.others[0].fits.len()), (8, 2, 1, 2));
+    let fits = pdlab::io::read_parquet(&dir.join("fits.parquet")).unwrap();
+    let m = pdlab::io::f64_column(&fits, "m_eff").unwrap();
+    let labels = pdlab::io::str_column(&fits, "curve").unwrap();
+    let of = |seed: u64, lz: f64| m.iter().zip(&labels).find(|(_, l)| l.contains(&format!("seed={seed}")) && l.contains(&format!("lz={lz}"))).map(|(m, _)| *m);
+    assert_eq!(data.fits.iter().find(|f| f.lz == 0.04).map(|f| f.fit.m_eff), of(3, 0.04));
+    assert_eq!(data.others[0].fits.iter().find(|f| f.lz == 0.04).map(|f| f.fit.m_eff), of(4, 0.04));
+    assert_ne!(of(3, 0.04), of(4, 0.04), "two beds, two fits");
+    let files = pdlab::figures::lz::fig5(&data, &d.join("fig")).unwrap();
+    assert_eq!(files.len(), 2);
+    // the unswept experiment has one unnamed group
+    let one = pdlab::experiment::figures_stage::groups(&plan(TINY));
+    assert_eq!((one.names.as_slice(), one.of_curve.len()), ([String::new()].as_slice(), 2));
+}
+
+#[test]
 fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
     let d = seeded("series");
     let read = |n: &str| std::fs::read(d.join("results/tiny").join(n)).unwrap();
@@ -597,6 +635,8 @@ fn the_paper_experiment_declares_the_whole_study() {
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
     }
     assert_eq!(d.curves.len(), 27);
+    // one group: the regimes split the sweep, they make no groups
+    assert!(d.curves.iter().all(|c| c.group.is_empty()));
     assert!(d.points.iter().all(|p| !p.regime.as_deref().is_some_and(|r| r.starts_with("gas-tall")) || p.scene.params.sdof.c == 7.6));
     assert_eq!(at(7.6, 0.26).scene.params.dt, 2.198e-7);
     assert_eq!(at(26.3, 0.095).regime.as_deref(), Some("chaotic-c26"));
@@ -738,8 +778,8 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     }
     assert!(dir.join("cost.parquet").is_file() && !dir.join("optimum.parquet").exists());
     // the figure draws from these tables
-    let k = pdlab::experiment::figures_stage::constants(&p);
-    let data = pdlab::figures::FigureData::load(&dir, k, p.numerator).unwrap();
+    let g = pdlab::experiment::figures_stage::groups(&p);
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator).unwrap();
     let files = pdlab::figures::pareto::speed_error(&data, &d.join("fig")).unwrap();
     assert_eq!(files.len(), 2);
 }

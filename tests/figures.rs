@@ -95,7 +95,7 @@ fn fixture() -> FigureData {
         setting("soft1000", "shortcut", 10.0, 0.04, 0.08),
         setting("soft1000-dt2", "shortcut", 12.0, 0.09, 0.1),
     ]);
-    FigureData { consts, frf, fits, numerator: Numerator::Effective, series, snapshot, comparison }
+    FigureData { consts, frf, fits, group: String::new(), others: Vec::new(), numerator: Numerator::Effective, series, snapshot, comparison }
 }
 
 mod common;
@@ -170,4 +170,51 @@ fn a_figure_without_its_data_says_what_to_add() {
     d.snapshot = None;
     let e = figures::draw(&["fig1b".to_string()], &d, &tmp("missing")).unwrap_err().to_string();
     assert!(e.contains("publish.snapshot"), "{e}");
+}
+
+#[test]
+fn every_group_of_curves_gets_its_own_lines_in_figs_4_and_5() {
+    // a second group (say, fewer particles): its M_eff 0.1 kg lower, its
+    // m_p 0.15 kg; its lines take the colours after the first group's two
+    use pdlab::figures::data::GroupFits;
+    use pdlab::figures::style::SERIES;
+    // the fixture's two dashpots share C_eff/C and M_eff: set them apart
+    let apart = |mut d: FigureData| {
+        d.fits.iter_mut().filter(|f| f.c > 10.0).for_each(|f| {
+            f.fit.m_eff += 0.05;
+            f.fit.c_eff *= 1.3;
+        });
+        d
+    };
+    let one = apart(fixture());
+    let mut two = apart(fixture());
+    let mut fits = two.fits.clone();
+    fits.iter_mut().for_each(|f| {
+        f.fit.m_eff -= 0.1;
+        f.fit.c_eff *= 0.7;
+    });
+    two.group = "particles.n=250".into();
+    two.others = vec![GroupFits { name: "particles.n=160".into(), consts: Constants { mp: 0.15, ..two.consts }, fits }];
+    let count = |d: &FigureData, stem: &str, colour: [u8; 3]| {
+        let dir = tmp(stem);
+        figures::draw(&[stem.to_string()], d, &dir).unwrap();
+        let img = image::open(dir.join(format!("{stem}.png"))).unwrap().to_rgb8();
+        img.pixels().filter(|p| p.0.iter().zip(colour).all(|(a, b)| a.abs_diff(b) <= 8)).count()
+    };
+    for stem in ["fig4", "fig5"] {
+        for (i, c) in SERIES.iter().enumerate().take(4) {
+            let (n1, n2) = (count(&one, stem, [c.0, c.1, c.2]), count(&two, stem, [c.0, c.1, c.2]));
+            if i < 2 {
+                assert!(n1 > 200 && n2 > 200, "{stem}: line {i} of the first group: {n1}, {n2} pixels");
+            } else {
+                assert!(n1 == 0 && n2 > 200, "{stem}: line {i}, of the second group only: {n1}, {n2} pixels");
+            }
+        }
+    }
+    // the figures of single curves draw the first group and name it
+    assert_eq!(two.group_note(), " (particles.n=250)");
+    assert_eq!(one.group_note(), "");
+    let grey = |d: &FigureData| count(d, "fig5", [110, 110, 110]);
+    let (g1, g2) = (grey(&one), grey(&two));
+    assert!(g2 > g1 + 400, "the second group's M + m_p level, grey: {g1}, {g2} pixels");
 }

@@ -1,8 +1,8 @@
 //! The figures stage: draws the plan's figures from its published tables
 //! into `<figures>/<name>/`. Its key is blake3 over the figures version, the
-//! published tables' hashes, the figure list, the numerator drawn and the
-//! system constants; `<figures>/<name>/figures.json` records it, so an
-//! unchanged experiment draws nothing.
+//! published tables' hashes, the figure list, the numerator drawn and each
+//! group's name and system constants; `<figures>/<name>/figures.json`
+//! records it, so an unchanged experiment draws nothing.
 
 use std::path::Path;
 
@@ -11,14 +11,17 @@ use serde::Serialize;
 use super::canon;
 use super::plan::Plan;
 use super::publish::Published;
-use crate::figures::data::Constants;
+use crate::figures::data::{Constants, Groups};
 use crate::figures::{draw, FigureData, FigureError};
 
 /// Bump when the drawing code changes what a figure shows (2: labels of the
 /// speed-against-error figure placed clear of each other; 3: leader lines to
 /// far labels there, and Fig. 6's tick labels without "-0.000"; 4: SVG text
 /// as outlines, hollow rigid and crossed unsteady points, M and M + m_p told
-/// apart, Fig. 6 key and steadiness, Fig. 1b at one scale).
+/// apart, Fig. 6 key and steadiness, Fig. 1b at one scale). Groups of
+/// curves (2026-12-15) changed nothing an experiment without them draws, so
+/// they bumped nothing: such an experiment's key is what it was, and an
+/// experiment with groups has a key of its own (`group`, `others`).
 pub const FIGURES_VERSION: u32 = 4;
 
 #[derive(Serialize)]
@@ -27,12 +30,22 @@ struct FiguresInput<'a> {
     tables: Vec<&'a (String, String)>,
     figures: &'a [String],
     numerator: &'a str,
+    /// The first group's system.
     constants: [f64; 7],
+    /// The first group's name (left out where it is "").
+    #[serde(skip_serializing_if = "str::is_empty")]
+    group: &'a str,
+    /// (name, system) of every other group (left out where there is none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    others: Vec<(&'a str, [f64; 7])>,
 }
 
-/// The system constants of a plan (from its first point).
-pub fn constants(plan: &Plan) -> Constants {
-    let p = &plan.points[0].scene.params;
+fn numbers(k: &Constants) -> [f64; 7] {
+    [k.m, k.k, k.u, k.mp, k.radius, k.lx, k.ly]
+}
+
+/// The system constants of a scene.
+fn constants_of(p: &crate::dem::Params) -> Constants {
     let u = match p.drive {
         crate::dem::Drive::Coupled { u, .. } => u,
         _ => 0.0,
@@ -40,16 +53,43 @@ pub fn constants(plan: &Plan) -> Constants {
     Constants { m: p.sdof.m, k: p.sdof.k, u, mp: p.total_particle_mass(), radius: p.radius, lx: p.geom.lx, ly: p.geom.ly }
 }
 
+/// The groups of a plan's curves in the order of their first curve, each
+/// with the system of its first curve's first point (the plan's first
+/// point's where it has no curves).
+pub fn groups(plan: &Plan) -> Groups {
+    let mut g = Groups { names: Vec::new(), consts: Vec::new(), of_curve: Default::default() };
+    for c in &plan.curves {
+        let i = match g.names.iter().position(|n| *n == c.group) {
+            Some(i) => i,
+            None => {
+                g.names.push(c.group.clone());
+                g.consts.push(constants_of(&plan.points[c.points[0]].scene.params));
+                g.names.len() - 1
+            }
+        };
+        g.of_curve.insert(c.label.clone(), i);
+    }
+    if g.names.is_empty() {
+        return Groups::one(constants_of(&plan.points[0].scene.params));
+    }
+    g
+}
+
 /// Draws the figures unless they are up to date; returns whether it drew.
 pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
     let out = figures_root.join(&plan.name);
-    let k = constants(plan);
+    let g = groups(plan);
+    let reads_groups = plan.figures.iter().any(|f| f != "speed-error");
     let input = FiguresInput {
         version: FIGURES_VERSION,
         tables: published.files.iter().filter(|(n, _)| n != "manifest.json").collect(),
         figures: &plan.figures,
         numerator: plan.numerator.name(),
-        constants: [k.m, k.k, k.u, k.mp, k.radius, k.lx, k.ly],
+        constants: numbers(&g.consts[0]),
+        // the speed-against-error figure reads no group (a comparison's
+        // settings are its groups)
+        group: if reads_groups { &g.names[0] } else { "" },
+        others: g.names.iter().zip(&g.consts).skip(1).filter(|_| reads_groups).map(|(n, k)| (n.as_str(), numbers(k))).collect(),
     };
     let key = canon::hash_bytes(canon::text(&canon::value(&input)).as_bytes());
     let record = out.join("figures.json");
@@ -60,7 +100,7 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
     if up_to_date {
         return Ok(false);
     }
-    let data = FigureData::load(&published.dir, k, plan.numerator)?;
+    let data = FigureData::load(&published.dir, &g, plan.numerator)?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
     let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": canon::value(&input), "files": names})).expect("json");

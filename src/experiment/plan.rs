@@ -57,6 +57,11 @@ pub struct Point {
 pub struct Curve {
     pub label: String,
     pub coords: Coords,
+    /// The curve's group: its sweep coordinates other than `sdof.c` and
+    /// `box.lz` ("path=value,..."; "" when the sweep has no other axes).
+    /// The curves of one group and dashpot form one M_eff(Lz) and
+    /// C_eff(Lz) line: the optimum table and Figs. 4 and 5 go by it.
+    pub group: String,
     /// Point indices in ascending f.
     pub points: Vec<usize>,
     /// Primary dashpot, N s/m; box height, m; deposition seed.
@@ -135,6 +140,12 @@ impl Compare {
 
 /// The pseudo-axis that tags each point of a comparison with its setting.
 pub const SETTING: &str = "setting";
+
+/// The sweep axes that vary within a group of curves (see [`Curve::group`]):
+/// the dashpot, which Figs. 4 and 5 draw as separate lines anyway, and the
+/// box height, their abscissa. Every other swept axis (a seed, the number
+/// of particles, a material constant, a comparison setting) makes groups.
+pub const WITHIN_GROUP: [&str; 2] = ["sdof.c", "box.lz"];
 
 /// The figures a plan may ask for (drawn by issue 5's figures module).
 pub const FIGURES: &[&str] = &["fig1b", "fig2", "fig3", "fig4", "fig5", "fig6", "added-mass", "speed-error"];

@@ -7,8 +7,10 @@
 //!   (the time-series columns plus `c`, `lz`, `f` and the run's `young`,
 //!   `dt`, `duration` and deposition `seed`);
 //! - `snapshot.parquet`: the final particles of `publish.snapshot`;
-//! - `optimum.parquet`: per dashpot and numerator, the Lz of largest C_eff
-//!   and the Lz where M_eff crosses M, with uncertainties;
+//! - `optimum.parquet`: per dashpot, group of curves (`group`: the sweep
+//!   coordinates other than `sdof.c` and `box.lz`, "" without) and
+//!   numerator, the Lz of largest C_eff and the Lz where M_eff crosses M,
+//!   with uncertainties;
 //! - for a comparison (`compare`), the tables of [`super::compare`] instead
 //!   of `optimum.parquet`; `cost.parquet` among them holds measured timings,
 //!   the one published table that is not deterministic;
@@ -153,19 +155,22 @@ fn dem_file(store: &Store, key: &str, suffix: &str) -> Result<Vec<u8>, PublishEr
     Ok(e.files[i].clone())
 }
 
-/// Per (C, numerator): the Lz of largest C_eff and the Lz where M_eff falls
-/// through M, each with its standard uncertainty (NaN, with a note, where
-/// the sweep does not bracket it).
+/// Per (C, group, numerator): the Lz of largest C_eff and the Lz where
+/// M_eff falls through M (the group's M, where the sweep varies it), each
+/// with its standard uncertainty (NaN, with a note, where the sweep does not
+/// bracket it).
 fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
     use crate::analysis::optimum::{lz_of_crossing, lz_of_maximum, CurvePoint};
-    let m = plan.points[0].scene.params.sdof.m;
-    let mut keys: Vec<(f64, &str)> = fits.keys().map(|&(ci, n)| (plan.curves[ci].c, n)).collect();
-    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(b.1)));
+    let curve = |ci: usize| &plan.curves[ci];
+    let mut keys: Vec<(f64, &str, &str)> = fits.keys().map(|&(ci, n)| (curve(ci).c, curve(ci).group.as_str(), n)).collect();
+    keys.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(b.1)).then(a.2.cmp(b.2)));
     keys.dedup();
-    let (mut c, mut num, mut lmax, mut lmax_se, mut lx, mut lx_se, mut ncross, mut note) = (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
-    for (cv, n) in keys {
-        let pts: Vec<(f64, &crate::analysis::FitResult)> =
-            fits.iter().filter(|(&(ci, nn), _)| plan.curves[ci].c == cv && nn == n).map(|(&(ci, _), r)| (plan.curves[ci].lz, r)).collect();
+    let (mut c, mut group, mut num, mut lmax, mut lmax_se, mut lx, mut lx_se, mut ncross, mut note) =
+        (vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+    for (cv, g, n) in keys {
+        let members: Vec<usize> = fits.keys().filter(|&&(ci, nn)| curve(ci).c == cv && curve(ci).group == g && nn == n).map(|&(ci, _)| ci).collect();
+        let m = plan.points[curve(members[0]).points[0]].scene.params.sdof.m;
+        let pts: Vec<(f64, &crate::analysis::FitResult)> = members.iter().map(|&ci| (curve(ci).lz, &fits[&(ci, n)])).collect();
         let damping: Vec<CurvePoint> = pts.iter().map(|(lz, r)| CurvePoint { lz: *lz, value: r.c_eff, se: r.c_eff_se }).collect();
         let mass: Vec<CurvePoint> = pts.iter().map(|(lz, r)| CurvePoint { lz: *lz, value: r.m_eff, se: r.m_eff_se }).collect();
         let mut notes = Vec::new();
@@ -188,6 +193,7 @@ fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
             }
         };
         c.push(cv);
+        group.push(g.to_string());
         num.push(n.to_string());
         lmax.push(a);
         lmax_se.push(a_se);
@@ -198,6 +204,7 @@ fn optimum_frame(plan: &Plan, fits: &Fits) -> PolarsResult<DataFrame> {
     }
     DataFrame::new(vec![
         Column::new("c".into(), c),
+        Column::new("group".into(), group),
         Column::new("numerator".into(), num),
         Column::new("lz_max_damping".into(), lmax),
         Column::new("lz_max_damping_se".into(), lmax_se),

@@ -398,8 +398,10 @@ fn points_of(
                     Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
                     _ => None,
                 };
+                let name = |cs: &mut dyn Iterator<Item = &(String, AxisValue)>| cs.map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
                 curves.push(Curve {
-                    label: curve_coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(","),
+                    label: name(&mut curve_coords.iter()),
+                    group: name(&mut curve_coords.iter().filter(|(p, _)| !WITHIN_GROUP.contains(&p.as_str()))),
                     coords: curve_coords,
                     points: Vec::new(),
                     c: p.sdof.c,

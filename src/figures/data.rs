@@ -1,8 +1,16 @@
 //! What the figures read: the published `frf`, `fits`, `timeseries` and
 //! `snapshot` tables of one experiment, and the constants of its system
-//! (M, K, U, m_p, R, the box). Built by [`FigureData::load`] from
-//! `results/<name>/`, or directly (tests, tools).
+//! (M, K, U, m_p, R, the box) for each group of its curves. Built by
+//! [`FigureData::load`] from `results/<name>/`, or directly (tests, tools).
+//!
+//! Groups: a sweep over an axis other than the dashpot, the box height and
+//! the frequency (a seed, the number of particles, a material constant)
+//! splits the curves into groups (`experiment::plan::Curve::group`). Figs. 4
+//! and 5 draw a line per group and dashpot; the figures of single curves
+//! (Figs. 1b, 2, 3, 6 and the added mass) draw the first group, whose points
+//! are also the ones `publish.timeseries` and `publish.snapshot` select.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::analysis::{FrfModel, Numerator};
@@ -33,6 +41,37 @@ impl Constants {
     }
 }
 
+/// The groups of an experiment's curves, first group first: each one's
+/// name ("path=value,..."; "" for an experiment without groups) and system,
+/// and which group each curve (the tables' `curve` label) belongs to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Groups {
+    pub names: Vec<String>,
+    pub consts: Vec<Constants>,
+    pub of_curve: BTreeMap<String, usize>,
+}
+
+impl Groups {
+    /// One group: every curve on the system `consts`.
+    pub fn one(consts: Constants) -> Self {
+        Groups { names: vec![String::new()], consts: vec![consts], of_curve: BTreeMap::new() }
+    }
+
+    /// The group of a table row's `curve` label (the first group for a
+    /// label it does not know, or a table without the column).
+    fn of(&self, curve: Option<&String>) -> usize {
+        curve.and_then(|c| self.of_curve.get(c)).copied().unwrap_or(0)
+    }
+}
+
+/// The fits of one group after the first (Figs. 4 and 5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GroupFits {
+    pub name: String,
+    pub consts: Constants,
+    pub fits: Vec<FitRow>,
+}
+
 /// The recorded tail of one run (Fig. 6).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Series {
@@ -61,10 +100,15 @@ pub struct Particles {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct FigureData {
+    /// The first group's system, FRF points and fits (of the numerator the
+    /// figures draw).
     pub consts: Constants,
     pub frf: Vec<FrfRow>,
-    /// Fits of the numerator the figures draw.
     pub fits: Vec<FitRow>,
+    /// The first group's name ("" without groups).
+    pub group: String,
+    /// The fits of every other group (empty without groups).
+    pub others: Vec<GroupFits>,
     pub numerator: Numerator,
     pub series: Vec<Series>,
     pub snapshot: Option<Particles>,
@@ -77,12 +121,36 @@ fn terr(dir: &Path) -> impl Fn(String) -> FigureError + '_ {
 }
 
 impl FigureData {
-    /// Reads the published tables in `dir`; `numerator` picks the fits drawn.
-    pub fn load(dir: &Path, consts: Constants, numerator: Numerator) -> Result<Self, FigureError> {
+    /// Reads the published tables in `dir`, each row into its group of
+    /// `groups`; `numerator` picks the fits drawn.
+    pub fn load(dir: &Path, groups: &Groups, numerator: Numerator) -> Result<Self, FigureError> {
         let e = terr(dir);
-        let frf = read_frf(&read_parquet(&dir.join("frf.parquet")).map_err(|x| e(x.to_string()))?).map_err(|x| e(x.to_string()))?;
-        let fits = read_fits(&read_parquet(&dir.join("fits.parquet")).map_err(|x| e(x.to_string()))?).map_err(|x| e(x.to_string()))?;
-        let fits = fits.into_iter().filter(|f| f.numerator == numerator.name()).collect();
+        let frf_df = read_parquet(&dir.join("frf.parquet")).map_err(|x| e(x.to_string()))?;
+        let fits_df = read_parquet(&dir.join("fits.parquet")).map_err(|x| e(x.to_string()))?;
+        let group_of = |df: &polars::prelude::DataFrame| -> Result<Vec<usize>, FigureError> {
+            let labels = match df.column("curve") {
+                Ok(_) => Some(crate::io::str_column(df, "curve").map_err(|x| e(x.to_string()))?),
+                Err(_) => None,
+            };
+            Ok((0..df.height()).map(|i| groups.of(labels.as_ref().map(|l| &l[i]))).collect())
+        };
+        let (frf_group, fits_group) = (group_of(&frf_df)?, group_of(&fits_df)?);
+        let frf = read_frf(&frf_df).map_err(|x| e(x.to_string()))?;
+        let fits = read_fits(&fits_df).map_err(|x| e(x.to_string()))?;
+        let frf = frf.into_iter().zip(frf_group).filter(|(_, g)| *g == 0).map(|(r, _)| r).collect();
+        let mut by_group: Vec<Vec<FitRow>> = vec![Vec::new(); groups.names.len()];
+        for (f, g) in fits.into_iter().zip(fits_group) {
+            if f.numerator == numerator.name() {
+                by_group[g].push(f);
+            }
+        }
+        let mut by_group = by_group.into_iter();
+        let fits = by_group.next().unwrap_or_default();
+        let others = by_group
+            .zip(groups.names.iter().zip(&groups.consts).skip(1))
+            .map(|(fits, (name, consts))| GroupFits { name: name.clone(), consts: *consts, fits })
+            .collect();
+        let consts = groups.consts[0];
         let mut series = Vec::new();
         let ts = dir.join("timeseries.parquet");
         if ts.is_file() {
@@ -123,12 +191,30 @@ impl FigureData {
             None
         };
         let comparison = super::pareto::load(dir)?;
-        Ok(FigureData { consts, frf, fits, numerator, series, snapshot, comparison })
+        Ok(FigureData { consts, frf, fits, group: groups.names[0].clone(), others, numerator, series, snapshot, comparison })
     }
 
-    /// The distinct primary dashpots, ascending.
+    /// Every group's (name, system, fits), the first group first.
+    pub fn groups(&self) -> Vec<(&str, &Constants, &[FitRow])> {
+        std::iter::once((self.group.as_str(), &self.consts, self.fits.as_slice()))
+            .chain(self.others.iter().map(|g| (g.name.as_str(), &g.consts, g.fits.as_slice())))
+            .collect()
+    }
+
+    /// " (group)" after the title of a figure of the first group's curves,
+    /// where the experiment has several groups; "" otherwise.
+    pub fn group_note(&self) -> String {
+        if self.others.is_empty() || self.group.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", self.group)
+        }
+    }
+
+    /// The distinct primary dashpots, ascending (of every group).
     pub fn dashpots(&self) -> Vec<f64> {
-        let mut c: Vec<f64> = self.fits.iter().map(|f| f.c).chain(self.frf.iter().map(|r| r.c)).collect();
+        let others = self.others.iter().flat_map(|g| g.fits.iter().map(|f| f.c));
+        let mut c: Vec<f64> = self.fits.iter().map(|f| f.c).chain(self.frf.iter().map(|r| r.c)).chain(others).collect();
         c.sort_by(f64::total_cmp);
         c.dedup();
         c
@@ -146,10 +232,15 @@ impl FigureData {
         self.fits.iter().find(|f| f.c == c && (f.lz - lz).abs() <= 5e-3 * lz)
     }
 
-    /// The fits of one dashpot in ascending Lz.
+    /// The first group's fits of one dashpot in ascending Lz.
     pub fn fits_of(&self, c: f64) -> Vec<&FitRow> {
-        let mut v: Vec<&FitRow> = self.fits.iter().filter(|f| f.c == c).collect();
-        v.sort_by(|a, b| a.lz.total_cmp(&b.lz));
-        v
+        fits_of(&self.fits, c)
     }
+}
+
+/// The fits of one dashpot in ascending Lz.
+pub fn fits_of(fits: &[FitRow], c: f64) -> Vec<&FitRow> {
+    let mut v: Vec<&FitRow> = fits.iter().filter(|f| f.c == c).collect();
+    v.sort_by(|a, b| a.lz.total_cmp(&b.lz));
+    v
 }

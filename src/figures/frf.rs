@@ -143,7 +143,7 @@ struct FrfFigure<'a> {
     /// (Lz, marker, colour)
     curves: Vec<(f64, Marker, RGBColor)>,
     with_references: bool,
-    caption: &'static str,
+    caption: String,
 }
 
 impl Figure for FrfFigure<'_> {
@@ -177,7 +177,7 @@ impl Figure for FrfFigure<'_> {
         }
         let yr = 0.0..style::range(ys, 0.08).end;
         let mut chart = ChartBuilder::on(root)
-            .caption(self.caption, (style::FAMILY, style::CAPTION))
+            .caption(&self.caption, (style::FAMILY, style::CAPTION))
             .margin(16)
             .x_label_area_size(50)
             .y_label_area_size(80)
@@ -247,7 +247,7 @@ pub fn fig2(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
         d,
         curves: vec![(0.057, Marker::Square, GREEN_), (0.1225, Marker::Circle, BLUE_), (0.372, Marker::Diamond, RED_)],
         with_references: false,
-        caption: "FRF with particle damper and Eq. 5 fits (C = 7.6 N s/m)",
+        caption: format!("FRF with particle damper and Eq. 5 fits (C = 7.6 N s/m){}", d.group_note()),
     };
     render(out, "fig2", (900, 650), &f)
 }
@@ -259,7 +259,7 @@ pub fn fig3(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
         d,
         curves: vec![(0.057, Marker::Square, RED_), (0.1225, Marker::Circle, GREEN_), (0.372, Marker::Diamond, BLUE_)],
         with_references: true,
-        caption: "FRF against the empty box and the added mass (C = 7.6 N s/m)",
+        caption: format!("FRF against the empty box and the added mass (C = 7.6 N s/m){}", d.group_note()),
     };
     render(out, "fig3", (900, 650), &f)
 }
@@ -289,12 +289,12 @@ impl Figure for AddedMass<'_> {
             }
             let yr = style::range(ys, 0.08);
             let (cap, ydesc) = if pi == 0 {
-                ("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = 7.6 N s/m", "effective mass (kg)")
+                (format!("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = 7.6 N s/m{}", d.group_note()), "effective mass (kg)")
             } else {
-                ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)", "effective damping / C")
+                ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)".to_string(), "effective damping / C")
             };
             let mut chart = ChartBuilder::on(area)
-                .caption(cap, (style::FAMILY, style::LABEL))
+                .caption(&cap, (style::FAMILY, style::LABEL))
                 .margin(14)
                 .x_label_area_size(45)
                 .y_label_area_size(75)

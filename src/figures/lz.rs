@@ -1,19 +1,21 @@
 //! Figures against the box height (paper §5): Fig. 4 (C_eff/C), Fig. 5
-//! (M_eff with the lines M and M + m_p), each for both dashpots with error
-//! bars of one asymptotic standard error; [`meff_panel`] also draws Fig. 6(h).
+//! (M_eff with the lines M and M + m_p), each for both dashpots (and each
+//! group of curves, see [`super::data`]) with error bars of one asymptotic
+//! standard error; [`meff_panel`] also draws Fig. 6(h).
 
 use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::data::FigureData;
-use super::style::{self, render, DrawResult, Figure, BLUE_, GREEN_};
+use super::data::{fits_of, FigureData};
+use crate::io::analysis::FitRow;
+use super::style::{self, render, DrawResult, Figure};
 use super::FigureError;
 
-/// Colours of the two dashpots (paper: blue 7.6, green 26.3).
+/// Colours of the lines (paper: blue 7.6, green 26.3), then more for groups.
 fn colour(i: usize) -> RGBColor {
-    [BLUE_, GREEN_, style::RED_][i % 3]
+    style::SERIES[i % style::SERIES.len()]
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -22,26 +24,73 @@ enum Quantity {
     Mass,
 }
 
-/// One panel of a quantity against Lz for every dashpot; `marks` are
-/// (Lz, letter) arrows of Fig. 6(h) on the first dashpot's curve.
+/// One line of a panel: a group's fits at one dashpot.
+struct Line<'a> {
+    label: String,
+    c: f64,
+    fits: Vec<&'a FitRow>,
+}
+
+/// The lines of a panel: for each group (first group first), one per
+/// dashpot; labelled with the group where there are several.
+fn lines(d: &FigureData) -> Vec<Line<'_>> {
+    let groups = d.groups();
+    let named = groups.len() > 1;
+    let mut out = Vec::new();
+    for (name, _, fits) in groups {
+        for c in d.dashpots() {
+            let fits = fits_of(fits, c);
+            if fits.is_empty() {
+                continue;
+            }
+            let label = if named { format!("C = {c} N s/m, {name}") } else { format!("C = {c} N s/m") };
+            out.push(Line { label, c, fits });
+        }
+    }
+    out
+}
+
+/// The levels M and M + m_p of every group, each distinct value once; named
+/// with its group where the groups differ in it.
+fn levels(d: &FigureData) -> (Vec<(f64, String)>, Vec<(f64, String)>) {
+    let groups = d.groups();
+    let mut m: Vec<(f64, String)> = Vec::new();
+    let mut mp: Vec<(f64, String)> = Vec::new();
+    for (name, k, _) in &groups {
+        for (list, v) in [(&mut m, k.m), (&mut mp, k.m + k.mp)] {
+            if !list.iter().any(|(x, _)| *x == v) {
+                list.push((v, name.to_string()));
+            }
+        }
+    }
+    let label = |list: Vec<(f64, String)>, what: &str| {
+        let one = list.len() == 1;
+        list.into_iter().map(|(v, n)| (v, if one { what.to_string() } else { format!("{what}, {n}") })).collect()
+    };
+    (label(m, "M"), label(mp, "M + m_p"))
+}
+
+/// One panel of a quantity against Lz for every group and dashpot; `marks`
+/// are (Lz, letter) arrows of Fig. 6(h) on the first line.
 fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureData, q: Quantity, caption: &str, marks: &[(f64, String)]) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
-    let (m, mp) = (d.consts.m, d.consts.mp);
     let value = |c: f64, v: f64| if q == Quantity::DampingRatio { v / c } else { v };
+    let lines = lines(d);
+    let (m_levels, mp_levels) = levels(d);
     let mut xs = Vec::new();
     let mut ys = Vec::new();
-    for c in d.dashpots() {
-        for f in d.fits_of(c) {
+    for l in &lines {
+        for f in &l.fits {
             xs.push(f.lz);
             let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
-            ys.push(value(c, v - se.min(v.abs())));
-            ys.push(value(c, v + se.min(v.abs())));
+            ys.push(value(l.c, v - se.min(v.abs())));
+            ys.push(value(l.c, v + se.min(v.abs())));
         }
     }
     if q == Quantity::Mass {
-        ys.extend([m, m + mp]);
+        ys.extend(m_levels.iter().chain(&mp_levels).map(|l| l.0));
     }
     let xr = style::range(xs, 0.05);
     let mut yr = style::range(ys, 0.08);
@@ -64,22 +113,22 @@ where
         .axis_desc_style((style::FAMILY, style::LABEL))
         .draw()?;
     if q == Quantity::Mass {
-        style::mass_levels(&mut chart, xr.clone(), m, mp)?;
+        style::levels(&mut chart, xr.clone(), &m_levels, &mp_levels)?;
     }
     let mut all: Vec<Vec<(f64, f64, f64)>> = Vec::new();
-    for (i, c) in d.dashpots().into_iter().enumerate() {
-        let fits = d.fits_of(c);
+    for (i, l) in lines.iter().enumerate() {
         let col = colour(i);
-        let pts: Vec<(f64, f64, f64)> = fits
+        let pts: Vec<(f64, f64, f64)> = l
+            .fits
             .iter()
             .map(|f| {
                 let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
-                (f.lz, value(c, v), value(c, se))
+                (f.lz, value(l.c, v), value(l.c, se))
             })
             .collect();
         chart
             .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
-            .label(format!("C = {c} N s/m"))
+            .label(l.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
         chart.draw_series(pts.iter().map(|p| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
         chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;

@@ -22,7 +22,7 @@ impl Figure for Fig1b<'_> {
     {
         let p = self.d.snapshot.as_ref().expect("checked");
         let k = &self.d.consts;
-        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m)", p.lz), (style::FAMILY, style::LABEL))?;
+        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m){}", p.lz, self.d.group_note()), (style::FAMILY, style::LABEL))?;
         let views = root.split_evenly((1, 2));
         for (vi, area) in views.iter().enumerate() {
             let (hor, width, name) = if vi == 0 { (&p.x, k.lx, "x (m)") } else { (&p.y, k.ly, "y (m)") };

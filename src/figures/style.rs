@@ -35,6 +35,18 @@ pub const MARK: u32 = 5;
 pub const BLUE_: RGBColor = RGBColor(31, 119, 180);
 pub const GREEN_: RGBColor = RGBColor(44, 160, 44);
 pub const RED_: RGBColor = RGBColor(214, 39, 40);
+/// The colours of successive lines of one figure (Tableau 10 order after the
+/// paper's blue, green and red).
+pub const SERIES: [RGBColor; 8] = [
+    BLUE_,
+    GREEN_,
+    RED_,
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
 pub const GREY: RGBColor = RGBColor(110, 110, 110);
 pub const BED: RGBColor = RGBColor(255, 187, 120);
 
@@ -122,15 +134,38 @@ where
     DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
 {
+    levels(chart, x, &[(m, "M".into())], &[(m + mp, "M + m_p".into())])
+}
+
+/// Horizontal levels across `x`: each of `dashed` (M) and `dotted`
+/// (M + m_p) with its legend label; dashed lines after the first are drawn
+/// in grey, dotted lines after the first with longer gaps, so that levels
+/// of several groups stay told apart.
+pub fn levels<'a, DB>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    x: std::ops::Range<f64>,
+    dashed: &[(f64, String)],
+    dotted: &[(f64, String)],
+) -> DrawResult
+where
+    DB: DrawingBackend + 'a,
+    DB::ErrorType: 'static,
+{
     // legend glyphs: four segments each (the dashed one repeats its second)
-    let dashed = [(0, 8), (13, 21), (13, 21), (13, 21)];
-    let dotted = [(0, 2), (6, 8), (12, 14), (18, 20)];
-    for (level, name, dash, gap, segs) in [(m, "M", 8u32, 5u32, dashed), (m + mp, "M + m_p", 2, 4, dotted)] {
+    let dashed_glyph = [(0, 8), (13, 21), (13, 21), (13, 21)];
+    let dotted_glyph = [(0, 2), (6, 8), (12, 14), (18, 20)];
+    let wide_glyph = [(0, 2), (9, 11), (18, 20), (18, 20)];
+    let lines = dashed
+        .iter()
+        .enumerate()
+        .map(|(i, (v, n))| (*v, n, 8u32, 5u32, dashed_glyph, if i == 0 { BLACK } else { GREY }))
+        .chain(dotted.iter().enumerate().map(|(i, (v, n))| (*v, n, 2, 4 + 3 * i as u32, if i == 0 { dotted_glyph } else { wide_glyph }, if i == 0 { BLACK } else { GREY })));
+    for (level, name, dash, gap, segs, colour) in lines {
         chart
-            .draw_series(DashedLineSeries::new([(x.start, level), (x.end, level)], dash, gap, BLACK.stroke_width(LINE)))?
-            .label(name)
+            .draw_series(DashedLineSeries::new([(x.start, level), (x.end, level)], dash, gap, colour.stroke_width(LINE)))?
+            .label(name.as_str())
             .legend(move |(x0, y)| {
-                let seg = |k: usize| PathElement::new(vec![(segs[k].0, 0), (segs[k].1, 0)], BLACK.stroke_width(LINE));
+                let seg = |k: usize| PathElement::new(vec![(segs[k].0, 0), (segs[k].1, 0)], colour.stroke_width(LINE));
                 EmptyElement::at((x0, y)) + seg(0) + seg(1) + seg(2) + seg(3)
             });
     }

@@ -9,6 +9,7 @@ use polars::prelude::*;
 
 use crate::analysis::fit::{FitResult, FrfData};
 use crate::analysis::steady::SteadyPoint;
+use crate::io::str_column;
 
 /// One row of `frf`: a steady point of the curve (C, Lz).
 #[derive(Debug, Clone, PartialEq)]
@@ -82,9 +83,6 @@ fn f(df: &DataFrame, name: &str) -> PolarsResult<Vec<f64>> {
 fn b(df: &DataFrame, name: &str) -> PolarsResult<Vec<bool>> {
     super::bool_column(df, name)
 }
-fn s(df: &DataFrame, name: &str) -> PolarsResult<Vec<String>> {
-    Ok(df.column(name)?.str()?.into_no_null_iter().map(str::to_string).collect())
-}
 
 /// Reads the `frf` table back.
 pub fn read_frf(df: &DataFrame) -> PolarsResult<Vec<FrfRow>> {
@@ -125,8 +123,8 @@ pub fn read_fits(df: &DataFrame) -> PolarsResult<Vec<FitRow>> {
         .iter()
         .map(|n| f(df, n))
         .collect::<PolarsResult<_>>()?;
-    let numerator = s(df, "numerator")?;
-    let termination = s(df, "termination")?;
+    let numerator = str_column(df, "numerator")?;
+    let termination = str_column(df, "termination")?;
     let converged = b(df, "converged")?;
     let n_points: Vec<u32> = df.column("n_points")?.u32()?.into_no_null_iter().collect();
     let iterations: Vec<u64> = df.column("iterations")?.u64()?.into_no_null_iter().collect();

@@ -216,3 +216,8 @@ pub fn f64_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<f64>> {
 pub fn bool_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<bool>> {
     Ok(df.column(name)?.bool()?.into_no_null_iter().collect())
 }
+
+/// A string column of a frame as a vector.
+pub fn str_column(df: &DataFrame, name: &str) -> PolarsResult<Vec<String>> {
+    Ok(df.column(name)?.str()?.into_no_null_iter().map(str::to_string).collect())
+}
