@@ -24,6 +24,8 @@ enum Cmd {
     Run(cli::experiment::RunArgs),
     /// Show what of an experiment is cached, what must run and why.
     Status(cli::experiment::StatusArgs),
+    /// Draw an experiment's figures from its published tables (no cache needed).
+    Figures(cli::experiment::FiguresArgs),
     /// Re-hash every cache entry; remove the corrupted ones.
     Verify(cli::experiment::VerifyArgs),
     /// Remove the cache entries no listed experiment uses.
@@ -42,6 +44,7 @@ fn main() {
         Cmd::Bench(a) => cli::bench::run(a),
         Cmd::Run(a) => cli::experiment::run(a),
         Cmd::Status(a) => cli::experiment::status(a),
+        Cmd::Figures(a) => cli::experiment::figures(a),
         Cmd::Verify(a) => cli::experiment::verify(a),
         Cmd::Gc(a) => cli::experiment::gc(a),
         Cmd::Archive(a) => cli::experiment::archive(a),

@@ -138,3 +138,45 @@ fn a_bad_scene_file_is_reported_once() {
         assert_eq!(msg.matches("line 2 column").count(), 1, "{msg}");
     }
 }
+
+#[test]
+fn a_figure_without_its_data_is_refused_before_anything_runs() {
+    // tiny.yaml: box.lz [0.03, 0.04] at C = 7.6, a time series and a snapshot
+    let with = |figs: &str| format!("{TINY}figures: [{figs}]\n");
+    // Figs. 2, 3 and the added mass default to the paper's heights: the
+    // message names them and lists the sweep's
+    let e = err(&with("fig2"));
+    assert!(e.contains("figure_curves.lz") && e.contains("0.057") && e.contains("paper's heights") && e.contains("0.03, 0.04"), "{e}");
+    let ok = |t: &str| from_text(t, "e.yaml").unwrap_or_else(|e| panic!("{e}"));
+    let p = ok(&format!("{}figure_curves: {{lz: [0.03, 0.04]}}\n", with("fig2, fig3, added-mass")));
+    assert_eq!((p.figure_curves.c, p.figure_curves.lz.as_slice()), (7.6, [0.03, 0.04].as_slice()));
+    let t = format!("{}figure_curves: {{lz: [0.03, 0.05]}}\n", with("fig2"));
+    let e = err(&t);
+    assert!(e.contains("`figure_curves.lz` = 0.05") && e.contains(&format!("line {}", line_of(&t, "figure_curves"))), "{e}");
+    let e = err(&format!("{}figure_curves: {{c: 26.3, lz: [0.03]}}\n", with("fig3")));
+    assert!(e.contains("`figure_curves.c` = 26.3") && e.contains("one of 7.6"), "{e}");
+    for (bad, says) in [("{lz: []}", "1 to 8"), ("{lz: [0.03, 0.03]}", "distinct"), ("{lz: [-0.03]}", "> 0"), ("{c: -1}", "≥ 0"), ("{heights: [0.03]}", "unknown field")] {
+        let e = err(&format!("{}figure_curves: {bad}\n", with("fig2")));
+        assert!(e.contains(says), "{bad}: {e}");
+    }
+    // the other figures' data
+    let no_publish = TINY.split("publish:").next().unwrap().to_string();
+    let e = err(&format!("{no_publish}figures: [fig6]\n"));
+    assert!(e.contains("`figures` = fig6") && e.contains("publish.timeseries"), "{e}");
+    let e = err(&format!("{no_publish}figures: [fig1b]\n"));
+    assert!(e.contains("`figures` = fig1b") && e.contains("publish.snapshot"), "{e}");
+    let e = err(&with("fig4, fig5, fig4"));
+    assert!(e.contains("`figures` = fig4") && e.contains("twice"), "{e}");
+    let e = err(&with("speed-error"));
+    assert!(e.contains("compare"), "{e}");
+    let one_lz = TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.04]").replace("{c: 7.6, lz: 0.03, f: 14.0}", "{c: 7.6, lz: 0.04, f: 14.0}");
+    let e = err(&format!("{one_lz}figures: [fig5]\n"));
+    assert!(e.contains("`figures` = fig5") && e.contains("two or more"), "{e}");
+    // and `pdlab status` says so before it estimates anything
+    let d = common::tmp("figure-data");
+    let f = d.join("e.yaml");
+    std::fs::write(&f, with("fig2")).unwrap();
+    let out = Command::new(BIN).args(["status", f.to_str().unwrap()]).output().unwrap();
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && msg.contains("figure_curves.lz"), "{msg}");
+}

@@ -213,7 +213,7 @@ fn a_sweep_over_another_axis_groups_the_curves_in_the_optimum_and_the_figures() 
     // the figures: the first group's curves, and every group's fits
     let g = pdlab::experiment::figures_stage::groups(&p);
     assert_eq!(g.names, ["deposition.seed=3", "deposition.seed=4"]);
-    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator).unwrap();
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator, p.figure_curves.clone()).unwrap();
     assert_eq!((data.frf.len(), data.fits.len(), data.others.len(), data.others[0].fits.len()), (8, 2, 1, 2));
     let fits = pdlab::io::read_parquet(&dir.join("fits.parquet")).unwrap();
     let m = pdlab::io::f64_column(&fits, "m_eff").unwrap();
@@ -779,7 +779,7 @@ fn a_comparison_measures_each_setting_against_the_reference() {
     assert!(dir.join("cost.parquet").is_file() && !dir.join("optimum.parquet").exists());
     // the figure draws from these tables
     let g = pdlab::experiment::figures_stage::groups(&p);
-    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator).unwrap();
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator, p.figure_curves.clone()).unwrap();
     let files = pdlab::figures::pareto::speed_error(&data, &d.join("fig")).unwrap();
     assert_eq!(files.len(), 2);
 }
@@ -863,4 +863,36 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
         })
         .collect();
     assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
+}
+
+#[test]
+fn figures_are_redrawn_from_the_published_tables_alone() {
+    // what a fresh clone has: results/<name>/ and no cache
+    let d = seeded("redraw");
+    let text = format!("{TINY}figures: [fig1b, fig4, fig5, fig6]\nfigure_curves: {{lz: [0.03, 0.04]}}\n");
+    let exp = write(&d, "tiny.yaml", &text);
+    assert_eq!(counts(&run_in(&d, &text, Versions::default(), 2)), (0, 0, 0, 0), "only publishing");
+    std::fs::remove_dir_all(d.join("results/cache")).unwrap();
+    let out = pdlab(&d, &["figures", exp.to_str().unwrap()]).output().unwrap();
+    let say = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && say.contains("drawn"), "{say}{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["fig1b.png", "fig4.svg", "fig5.png", "fig6.png", "figures.json"] {
+        assert!(d.join("figures/tiny").join(f).is_file(), "{f}");
+    }
+    let again = pdlab(&d, &["figures", exp.to_str().unwrap()]).output().unwrap();
+    assert!(String::from_utf8_lossy(&again.stdout).contains("up to date"));
+    let forced = pdlab(&d, &["figures", exp.to_str().unwrap(), "--force"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&forced.stdout).contains("drawn"));
+    // a table changed after publishing, or another experiment file: refused
+    let fits = d.join("results/tiny/fits.parquet");
+    let good = std::fs::read(&fits).unwrap();
+    std::fs::write(&fits, b"not a table").unwrap();
+    let bad = pdlab(&d, &["figures", exp.to_str().unwrap(), "--force"]).output().unwrap();
+    let e = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success() && e.contains("fits.parquet") && e.contains("not the manifest's") && e.contains("pdlab run"), "{e}");
+    std::fs::write(&fits, good).unwrap();
+    let other = write(&d, "tiny.yaml", &text.replace("fig1b, ", ""));
+    let stale = pdlab(&d, &["figures", other.to_str().unwrap()]).output().unwrap();
+    let e = String::from_utf8_lossy(&stale.stderr);
+    assert!(!stale.status.success() && e.contains("another version of the experiment file"), "{e}");
 }

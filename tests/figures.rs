@@ -95,7 +95,7 @@ fn fixture() -> FigureData {
         setting("soft1000", "shortcut", 10.0, 0.04, 0.08),
         setting("soft1000-dt2", "shortcut", 12.0, 0.09, 0.1),
     ]);
-    FigureData { consts, frf, fits, group: String::new(), others: Vec::new(), numerator: Numerator::Effective, series, snapshot, comparison }
+    FigureData { consts, frf, fits, group: String::new(), others: Vec::new(), frf_curves: Default::default(), numerator: Numerator::Effective, series, snapshot, comparison }
 }
 
 mod common;
@@ -217,4 +217,46 @@ fn every_group_of_curves_gets_its_own_lines_in_figs_4_and_5() {
     let grey = |d: &FigureData| count(d, "fig5", [110, 110, 110]);
     let (g1, g2) = (grey(&one), grey(&two));
     assert!(g2 > g1 + 400, "the second group's M + m_p level, grey: {g1}, {g2} pixels");
+}
+
+#[test]
+fn the_frf_figures_draw_the_curves_the_experiment_names() {
+    // four heights at the second dashpot: the fourth takes the colour after
+    // the paper's three
+    use pdlab::figures::data::FrfCurves;
+    use pdlab::figures::style::SERIES;
+    let mut d = fixture();
+    d.frf_curves = FrfCurves { c: 26.3, lz: vec![0.042, 0.087, 0.1225, 0.372] };
+    let near = |p: &[u8; 3], c: [u8; 3]| p.iter().zip(c).all(|(a, b)| a.abs_diff(b) <= 8);
+    for stem in ["fig2", "fig3", "added-mass"] {
+        let dir = tmp(stem);
+        figures::draw(&[stem.to_string()], &d, &dir).unwrap();
+        let img = image::open(dir.join(format!("{stem}.png"))).unwrap().to_rgb8();
+        let c = SERIES[3];
+        let n = img.pixels().filter(|p| near(&p.0, [c.0, c.1, c.2])).count();
+        assert!(n > 100, "{stem}: {n} pixels of the fourth curve's colour");
+    }
+    // a height the tables do not hold is an error naming it
+    d.frf_curves.lz.push(0.5);
+    let e = figures::draw(&["fig2".to_string()], &d, &tmp("absent")).unwrap_err().to_string();
+    assert!(e.contains("Lz = 0.5 m") && e.contains("C = 26.3"), "{e}");
+}
+
+#[test]
+fn fig6_draws_every_published_run_in_order() {
+    // runs that are not the paper's (Lz, f): one panel each, then M_eff(Lz)
+    let mut d = fixture();
+    for s in &mut d.series {
+        s.lz *= 1.5;
+        s.f -= 2.0;
+    }
+    let third = Series { lz: 0.2, f: 11.0, ..d.series[0].clone() };
+    d.series.push(third);
+    let dir = tmp("fig6-any");
+    figures::draw(&["fig6".to_string()], &d, &dir).unwrap();
+    // three run panels and (d): two rows of the 2-column grid
+    check(&dir, "fig6", (1400, 1036));
+    d.series.clear();
+    let e = figures::draw(&["fig6".to_string()], &d, &tmp("fig6-none")).unwrap_err().to_string();
+    assert!(e.contains("publish.timeseries"), "{e}");
 }

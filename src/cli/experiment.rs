@@ -1,5 +1,5 @@
-//! The experiment commands: `pdlab run`, `status`, `verify`, `gc`,
-//! `archive`. Each loads the plan, works on `results/cache` and prints what
+//! The experiment commands: `pdlab run`, `status`, `figures`, `verify`,
+//! `gc`, `archive`. Each loads the plan, works on `results/cache` and prints what
 //! it did; the work itself is in `pdlab::experiment`.
 
 use std::path::{Path, PathBuf};
@@ -103,6 +103,20 @@ pub struct ArchiveArgs {
     /// Verify a bundle instead of writing one.
     #[arg(long, value_name = "FILE")]
     pub check: Option<PathBuf>,
+    #[command(flatten)]
+    pub dirs: Dirs,
+}
+
+#[derive(Args)]
+pub struct FiguresArgs {
+    /// Experiment file whose published results (`<results>/<name>/`) to draw.
+    pub experiment: PathBuf,
+    /// The fidelity preset (default: the experiment's `fidelity.default`).
+    #[arg(long)]
+    pub fidelity: Option<String>,
+    /// Draw even where `figures.json` says the figures are up to date.
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub dirs: Dirs,
 }
@@ -253,6 +267,25 @@ pub fn gc(a: GcArgs) -> anyhow::Result<()> {
     }
     let (files, bytes) = maintenance::gc(&plans, &a.dirs.store(), &Versions::default());
     println!("removed {} files ({:.1} MB) that no listed experiment uses", files.len(), bytes as f64 / 1e6);
+    Ok(())
+}
+
+pub fn figures(a: FiguresArgs) -> anyhow::Result<()> {
+    use pdlab::experiment::figures_stage;
+    let plan = plan_at(&a.experiment, a.fidelity.as_deref())?;
+    if plan.figures.is_empty() {
+        println!("{} lists no figures (`figures:` in the experiment file); nothing to draw", a.experiment.display());
+        return Ok(());
+    }
+    let published = figures_stage::published(&plan, &a.dirs.results)?;
+    let out = a.dirs.figures.join(&plan.name);
+    if a.force {
+        // the record is what says "up to date"; without it everything is drawn
+        let _ = std::fs::remove_file(out.join("figures.json"));
+    }
+    let drew = figures_stage::figures(&plan, &published, &a.dirs.figures).with_context(|| format!("drawing the figures of {}", a.experiment.display()))?;
+    let what = if drew { "drawn" } else { "up to date" };
+    println!("figures {}: {} {what} (from the tables in {})", out.display(), plan.figures.join(", "), published.dir.display());
     Ok(())
 }
 

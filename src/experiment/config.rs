@@ -35,9 +35,15 @@
 //!   `publish.snapshot` — one `{c, lz, f}` whose final particle state is
 //!   published (Fig. 1b).
 //! - `figures` — the figures to draw (fig1b, fig2, fig3, fig4, fig5, fig6,
-//!   added-mass); default none. Each needs its data in the sweep (Fig. 2:
-//!   C = 7.6 and Lz = 0.057, 0.1225, 0.372 m), or the run stops with a message
-//!   that names what to add.
+//!   added-mass, speed-error); default none. Each needs its data in the
+//!   experiment (Fig. 2: the curves of `figure_curves`; Fig. 6: a
+//!   `publish.timeseries`; Fig. 1b: a `publish.snapshot`; Figs. 4 and 5: two
+//!   box heights; speed-error: a `compare`), checked when the plan is read,
+//!   before anything runs, with a message that names what to add.
+//! - `figure_curves` — `{c, lz}` (N s/m, m): the FRF curves Figs. 2, 3 and
+//!   the added mass draw, one dashpot and 1–8 box heights of the sweep.
+//!   Default `{c: 7.6, lz: [0.057, 0.1225, 0.372]}`, the paper's Figs. 2
+//!   and 3; a study of other heights names its own.
 //! - `fidelity.presets.<name>` — an overlay: `scene` (merged key by key into
 //!   the base scene), `sweep` (axes replaced), `record`, `analysis.window`;
 //!   `fidelity.default` — the preset used unless `--fidelity NAME` is given
@@ -118,6 +124,8 @@ pub struct RawExperiment {
     #[serde(default)]
     pub publish: RawPublish,
     pub figures: Option<Vec<String>>,
+    /// The FRF curves of Figs. 2, 3 and the added mass (see the module doc).
+    pub figure_curves: Option<RawFigureCurves>,
     #[serde(default)]
     pub fidelity: RawFidelity,
     pub compare: Option<RawCompare>,
@@ -253,6 +261,15 @@ pub struct RawPublish {
     /// the time series are the FRF runs' own tails.
     pub timeseries_duration: Option<f64>,
     pub snapshot: Option<RawSelect>,
+}
+
+/// `figure_curves`: a dashpot, N s/m, and box heights, m; each defaults to
+/// the paper's (7.6; 0.057, 0.1225, 0.372).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFigureCurves {
+    pub c: Option<f64>,
+    pub lz: Option<Vec<f64>>,
 }
 
 impl RawExperiment {

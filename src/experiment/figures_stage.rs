@@ -2,27 +2,30 @@
 //! into `<figures>/<name>/`. Its key is blake3 over the figures version, the
 //! published tables' hashes, the figure list, the numerator drawn and each
 //! group's name and system constants; `<figures>/<name>/figures.json`
-//! records it, so an unchanged experiment draws nothing.
+//! records it, so an unchanged experiment draws nothing. [`published`]
+//! finds the tables of an experiment published earlier (`pdlab figures`:
+//! redraw from `results/<name>/` alone, with no cache, as on a fresh clone).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
 use super::canon;
 use super::plan::Plan;
 use super::publish::Published;
-use crate::figures::data::{Constants, Groups};
+use crate::figures::data::{Constants, FrfCurves, Groups};
 use crate::figures::{draw, FigureData, FigureError};
 
 /// Bump when the drawing code changes what a figure shows (2: labels of the
 /// speed-against-error figure placed clear of each other; 3: leader lines to
 /// far labels there, and Fig. 6's tick labels without "-0.000"; 4: SVG text
 /// as outlines, hollow rigid and crossed unsteady points, M and M + m_p told
-/// apart, Fig. 6 key and steadiness, Fig. 1b at one scale). Groups of
-/// curves (2026-12-15) changed nothing an experiment without them draws, so
-/// they bumped nothing: such an experiment's key is what it was, and an
-/// experiment with groups has a key of its own (`group`, `others`).
-pub const FIGURES_VERSION: u32 = 4;
+/// apart, Fig. 6 key and steadiness, Fig. 1b at one scale; 5: Fig. 6 draws
+/// every published run, lettered in the order listed, not only the paper's
+/// seven under the paper's letters). Groups of curves and `figure_curves`
+/// enter the key only where an experiment has them (`group`, `others`,
+/// `frf_curves`), so the key of one without them did not change for them.
+pub const FIGURES_VERSION: u32 = 5;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {
@@ -38,6 +41,10 @@ struct FiguresInput<'a> {
     /// (name, system) of every other group (left out where there is none).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     others: Vec<(&'a str, [f64; 7])>,
+    /// The curves of Figs. 2, 3 and the added mass (left out where they are
+    /// the paper's, or no figure draws them).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    frf_curves: Option<&'a FrfCurves>,
 }
 
 fn numbers(k: &Constants) -> [f64; 7] {
@@ -79,7 +86,7 @@ pub fn groups(plan: &Plan) -> Groups {
 pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
     let out = figures_root.join(&plan.name);
     let g = groups(plan);
-    let reads_groups = plan.figures.iter().any(|f| f != "speed-error");
+    let draws_curves = plan.figures.iter().any(|f| f != "speed-error");
     let input = FiguresInput {
         version: FIGURES_VERSION,
         tables: published.files.iter().filter(|(n, _)| n != "manifest.json").collect(),
@@ -88,8 +95,9 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
         constants: numbers(&g.consts[0]),
         // the speed-against-error figure reads no group (a comparison's
         // settings are its groups)
-        group: if reads_groups { &g.names[0] } else { "" },
-        others: g.names.iter().zip(&g.consts).skip(1).filter(|_| reads_groups).map(|(n, k)| (n.as_str(), numbers(k))).collect(),
+        group: if draws_curves { &g.names[0] } else { "" },
+        others: g.names.iter().zip(&g.consts).skip(1).filter(|_| draws_curves).map(|(n, k)| (n.as_str(), numbers(k))).collect(),
+        frf_curves: Some(&plan.figure_curves).filter(|c| draws_curves && **c != FrfCurves::default()),
     };
     let key = canon::hash_bytes(canon::text(&canon::value(&input)).as_bytes());
     let record = out.join("figures.json");
@@ -100,10 +108,56 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
     if up_to_date {
         return Ok(false);
     }
-    let data = FigureData::load(&published.dir, &g, plan.numerator)?;
+    let data = FigureData::load(&published.dir, &g, plan.numerator, plan.figure_curves.clone())?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
     let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": canon::value(&input), "files": names})).expect("json");
     super::cache::write_atomic(&record, text.as_bytes()).map_err(|e| FigureError::Draw { figure: "figures.json".into(), message: e.to_string() })?;
     Ok(true)
+}
+
+/// Why an experiment's published tables cannot be drawn from.
+#[derive(Debug, thiserror::Error)]
+pub enum RedrawError {
+    #[error("{dir} has no manifest.json: experiment {name} is not published there; run `pdlab run` on it first")]
+    NotPublished { name: String, dir: PathBuf },
+    #[error("{dir}/manifest.json was published from another version of the experiment file (its blake3 {published}, the file's now {now}); run `pdlab run` on it first (cached stages make that quick)")]
+    Stale { dir: PathBuf, published: String, now: String },
+    #[error("{path}: {why}; run `pdlab run` on the experiment to publish it again")]
+    Table { path: PathBuf, why: String },
+    #[error(transparent)]
+    Figure(#[from] FigureError),
+}
+
+/// The tables `plan` published under `results` (`<results>/<name>/`), each
+/// checked against the blake3 its manifest records, from the same
+/// experiment file.
+pub fn published(plan: &Plan, results: &Path) -> Result<Published, RedrawError> {
+    let dir = results.join(&plan.name);
+    let mpath = dir.join("manifest.json");
+    let Ok(bytes) = std::fs::read(&mpath) else {
+        return Err(RedrawError::NotPublished { name: plan.name.clone(), dir });
+    };
+    let bad = |why: String| RedrawError::Table { path: mpath.clone(), why };
+    let m: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| bad(format!("not JSON ({e})")))?;
+    let now = canon::hash_bytes(plan.source.as_bytes());
+    let was = m["experiment_blake3"].as_str().unwrap_or("");
+    if was != now.as_str() {
+        return Err(RedrawError::Stale { dir, published: was.into(), now: now.to_string() });
+    }
+    let tables = m["tables"].as_array().ok_or_else(|| bad("no `tables` list".into()))?;
+    let mut files = Vec::new();
+    for t in tables {
+        let (Some(name), Some(hash)) = (t[0].as_str(), t[1].as_str()) else {
+            return Err(bad(format!("a `tables` entry is not [name, blake3]: {t}")));
+        };
+        let path = dir.join(name);
+        let b = std::fs::read(&path).map_err(|e| RedrawError::Table { path: path.clone(), why: format!("cannot be read ({e})") })?;
+        let h = canon::hash_bytes(&b);
+        if h.as_str() != hash {
+            return Err(RedrawError::Table { path, why: format!("its blake3 {h} is not the manifest's {hash}: it changed after it was published") });
+        }
+        files.push((name.to_string(), h));
+    }
+    Ok(Published { dir, files })
 }

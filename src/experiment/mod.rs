@@ -17,6 +17,7 @@ pub mod chain;
 pub mod compare;
 pub mod canon;
 pub mod config;
+mod figure_plan;
 pub mod figures_stage;
 pub mod keys;
 pub mod lid;

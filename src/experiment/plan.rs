@@ -102,6 +102,8 @@ pub struct Plan {
     /// The point whose snapshot is published.
     pub snapshot: Option<usize>,
     pub figures: Vec<String>,
+    /// The FRF curves of Figs. 2, 3 and the added mass (`figure_curves`).
+    pub figure_curves: crate::figures::data::FrfCurves,
     /// The fidelity preset applied ("as-written" for none).
     pub fidelity: String,
     /// The speed-against-error study, if the experiment is one.

@@ -240,13 +240,8 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         }
         super::series::add_series_runs(&ctx, &mut points, &mut chains, &mut timeseries, &record, d)?;
     }
-    let figures = raw.figures.clone().unwrap_or_default();
-    for f in &figures {
-        if !FIGURES.contains(&f.as_str()) {
-            let hint = crate::suggest::nearest(f, FIGURES.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
-            return Err(ctx.err(&["figures"], "figures", f, &format!("{hint}known figures: {}", FIGURES.join(", "))));
-        }
-    }
+    let have = super::figure_plan::Available { curves: &curves, timeseries: timeseries.len(), snapshot: snapshot.is_some(), compare: compare.is_some() };
+    let (figures, figure_curves) = super::figure_plan::figures(&ctx, &raw, &have)?;
     Ok(Plan {
         name,
         file: file.into(),
@@ -263,6 +258,7 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         timeseries,
         snapshot,
         figures,
+        figure_curves,
         fidelity,
         compare,
         chains,

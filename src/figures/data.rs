@@ -41,6 +41,24 @@ impl Constants {
     }
 }
 
+/// The FRF curves that Figs. 2, 3 and the added mass draw: one dashpot and
+/// some box heights (the experiment's `figure_curves`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrfCurves {
+    /// Primary dashpot, N s/m.
+    pub c: f64,
+    /// Box heights, m (matched within 0.5%).
+    pub lz: Vec<f64>,
+}
+
+impl Default for FrfCurves {
+    /// The paper's: Lz = 0.057, 0.1225 and 0.372 m at C = 7.6 N s/m (its
+    /// Figs. 2 and 3).
+    fn default() -> Self {
+        FrfCurves { c: 7.6, lz: vec![0.057, 0.1225, 0.372] }
+    }
+}
+
 /// The groups of an experiment's curves, first group first: each one's
 /// name ("path=value,..."; "" for an experiment without groups) and system,
 /// and which group each curve (the tables' `curve` label) belongs to.
@@ -109,6 +127,8 @@ pub struct FigureData {
     pub group: String,
     /// The fits of every other group (empty without groups).
     pub others: Vec<GroupFits>,
+    /// The curves of Figs. 2, 3 and the added mass.
+    pub frf_curves: FrfCurves,
     pub numerator: Numerator,
     pub series: Vec<Series>,
     pub snapshot: Option<Particles>,
@@ -122,8 +142,9 @@ fn terr(dir: &Path) -> impl Fn(String) -> FigureError + '_ {
 
 impl FigureData {
     /// Reads the published tables in `dir`, each row into its group of
-    /// `groups`; `numerator` picks the fits drawn.
-    pub fn load(dir: &Path, groups: &Groups, numerator: Numerator) -> Result<Self, FigureError> {
+    /// `groups`; `numerator` picks the fits drawn, `frf_curves` the curves
+    /// of Figs. 2, 3 and the added mass.
+    pub fn load(dir: &Path, groups: &Groups, numerator: Numerator, frf_curves: FrfCurves) -> Result<Self, FigureError> {
         let e = terr(dir);
         let frf_df = read_parquet(&dir.join("frf.parquet")).map_err(|x| e(x.to_string()))?;
         let fits_df = read_parquet(&dir.join("fits.parquet")).map_err(|x| e(x.to_string()))?;
@@ -191,7 +212,7 @@ impl FigureData {
             None
         };
         let comparison = super::pareto::load(dir)?;
-        Ok(FigureData { consts, frf, fits, group: groups.names[0].clone(), others, numerator, series, snapshot, comparison })
+        Ok(FigureData { consts, frf, fits, group: groups.names[0].clone(), others, frf_curves, numerator, series, snapshot, comparison })
     }
 
     /// Every group's (name, system, fits), the first group first.

@@ -1,6 +1,9 @@
 //! FRF figures (paper §4–5): Fig. 2 (the FRF at three box heights with the
 //! fitted Eq. 5), Fig. 3 (the same FRFs with the empty box and the added-mass
 //! system) and the frequency-by-frequency M_eff(ω), C_eff(ω) beside the fits.
+//! The curves are [`FigureData::frf_curves`]: the paper's three heights at
+//! C = 7.6 by default, any dashpot and heights of the sweep where the
+//! experiment's `figure_curves` names them.
 
 use std::path::{Path, PathBuf};
 
@@ -13,15 +16,19 @@ use super::FigureError;
 use crate::analysis::Numerator;
 use crate::io::analysis::FrfRow;
 
-/// The box heights of Fig. 2 and 3 and the dashpot they use.
-pub const FIG2_LZ: [f64; 3] = [0.057, 0.1225, 0.372];
-pub const FIG2_C: f64 = 7.6;
-
 #[derive(Clone, Copy)]
 enum Marker {
     Square,
     Circle,
     Diamond,
+}
+
+/// The curves of `d.frf_curves` as (Lz, marker, colour): the first three
+/// in `palette` (the paper's colours for its three heights), any more in
+/// the colours after the paper's.
+fn styled(d: &FigureData, palette: [RGBColor; 3]) -> Vec<(f64, Marker, RGBColor)> {
+    let marks = [Marker::Square, Marker::Circle, Marker::Diamond];
+    d.frf_curves.lz.iter().enumerate().map(|(i, &lz)| (lz, marks[i % 3], if i < 3 { palette[i] } else { style::SERIES[i % style::SERIES.len()] })).collect()
 }
 
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
@@ -153,18 +160,19 @@ impl Figure for FrfFigure<'_> {
     {
         let d = self.d;
         let k = &d.consts;
-        let pts: Vec<_> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        let c0 = d.frf_curves.c;
+        let pts: Vec<_> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
         let fmax = pts.iter().map(|r| r.point.f).fold(0.0, f64::max).max(20.0);
         let fmin = pts.iter().map(|r| r.point.f).fold(f64::INFINITY, f64::min).min(fmax / 2.0);
         let fs = fine_grid(fmin.max(0.1), fmax);
-        let empty = k.model(FIG2_C, Numerator::Primary);
+        let empty = k.model(c0, Numerator::Primary);
         let mut ys: Vec<f64> = pts.iter().map(|r| r.point.x).collect();
         let data_top = ys.iter().cloned().fold(0.0, f64::max);
         if !self.with_references {
             // the fitted peaks, up to 1.6 times the data's top
-            let model = k.model(FIG2_C, d.numerator);
+            let model = k.model(c0, d.numerator);
             for &(lz, _, _) in &self.curves {
-                if let Some(fit) = d.fit(FIG2_C, lz) {
+                if let Some(fit) = d.fit(c0, lz) {
                     let peak = fs.iter().map(|&f| model.amplitude(2.0 * std::f64::consts::PI * f, fit.fit.m_eff, fit.fit.c_eff)).fold(0.0, f64::max);
                     ys.push(peak.min(1.6 * data_top));
                 }
@@ -173,7 +181,7 @@ impl Figure for FrfFigure<'_> {
         if self.with_references {
             // the references can peak far above the data; show them up to twice its top
             let top = ys.iter().cloned().fold(0.0, f64::max) * 2.0;
-            ys.push(fs.iter().map(|&f| empty.amplitude(2.0 * std::f64::consts::PI * f, k.m, FIG2_C)).fold(0.0, f64::max).min(top));
+            ys.push(fs.iter().map(|&f| empty.amplitude(2.0 * std::f64::consts::PI * f, k.m, c0)).fold(0.0, f64::max).min(top));
         }
         let yr = 0.0..style::range(ys, 0.08).end;
         let mut chart = ChartBuilder::on(root)
@@ -194,12 +202,12 @@ impl Figure for FrfFigure<'_> {
         if self.with_references {
             let w = |f: f64| 2.0 * std::f64::consts::PI * f;
             chart
-                .draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m, FIG2_C)))), BLACK.stroke_width(style::LINE)))?
+                .draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m, c0)))), BLACK.stroke_width(style::LINE)))?
                 .label("no particles (M, C)")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(style::LINE)));
             chart
                 .draw_series(DashedLineSeries::new(
-                    fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m + k.mp, FIG2_C)))),
+                    fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m + k.mp, c0)))),
                     8,
                     5,
                     BLACK.stroke_width(style::LINE),
@@ -212,19 +220,19 @@ impl Figure for FrfFigure<'_> {
                 });
         }
         for &(lz, m, c) in &self.curves {
-            let pts = d.curve(FIG2_C, lz);
+            let pts = d.curve(c0, lz);
             let label = format!("Lz = {lz} m");
             let xy: Vec<(f64, f64, Kind)> = pts.iter().map(|r| (r.point.f, r.point.x, kind(r))).collect();
             markers(&mut chart, m, &xy, c, label)?;
             if !self.with_references {
-                if let Some(fit) = d.fit(FIG2_C, lz) {
-                    let model = k.model(FIG2_C, d.numerator);
+                if let Some(fit) = d.fit(c0, lz) {
+                    let model = k.model(c0, d.numerator);
                     let w = |f: f64| 2.0 * std::f64::consts::PI * f;
                     chart.draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(model.amplitude(w(f), fit.fit.m_eff, fit.fit.c_eff)))), c.stroke_width(style::LINE)))?;
                 }
             }
         }
-        let rows: Vec<&FrfRow> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        let rows: Vec<&FrfRow> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
         kind_key(&mut chart, &rows)?;
         style::legend(&mut chart)?;
         Ok(())
@@ -232,22 +240,25 @@ impl Figure for FrfFigure<'_> {
 }
 
 fn check(d: &FigureData, figure: &str) -> Result<(), FigureError> {
-    for lz in FIG2_LZ {
-        if d.curve(FIG2_C, lz).is_empty() {
-            return Err(missing(figure, format!("the FRF at C = {FIG2_C}, Lz = {lz} m")));
+    let c = d.frf_curves.c;
+    for &lz in &d.frf_curves.lz {
+        if d.curve(c, lz).is_empty() {
+            return Err(missing(figure, format!("the FRF at C = {c}, Lz = {lz} m")));
         }
     }
     Ok(())
 }
 
-/// Fig. 2: the FRF at Lz = 0.057, 0.1225 and 0.372 m (C = 7.6) with the fits.
+/// Fig. 2: the FRFs of `d.frf_curves` (the paper's Lz = 0.057, 0.1225 and
+/// 0.372 m at C = 7.6 unless the experiment's `figure_curves` says otherwise)
+/// with the fits.
 pub fn fig2(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
     check(d, "fig2")?;
     let f = FrfFigure {
         d,
-        curves: vec![(0.057, Marker::Square, GREEN_), (0.1225, Marker::Circle, BLUE_), (0.372, Marker::Diamond, RED_)],
+        curves: styled(d, [GREEN_, BLUE_, RED_]),
         with_references: false,
-        caption: format!("FRF with particle damper and Eq. 5 fits (C = 7.6 N s/m){}", d.group_note()),
+        caption: format!("FRF with particle damper and Eq. 5 fits (C = {} N s/m){}", d.frf_curves.c, d.group_note()),
     };
     render(out, "fig2", (900, 650), &f)
 }
@@ -257,9 +268,9 @@ pub fn fig3(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
     check(d, "fig3")?;
     let f = FrfFigure {
         d,
-        curves: vec![(0.057, Marker::Square, RED_), (0.1225, Marker::Circle, GREEN_), (0.372, Marker::Diamond, BLUE_)],
+        curves: styled(d, [RED_, GREEN_, BLUE_]),
         with_references: true,
-        caption: format!("FRF against the empty box and the added mass (C = 7.6 N s/m){}", d.group_note()),
+        caption: format!("FRF against the empty box and the added mass (C = {} N s/m){}", d.frf_curves.c, d.group_note()),
     };
     render(out, "fig3", (900, 650), &f)
 }
@@ -275,21 +286,22 @@ impl Figure for AddedMass<'_> {
     {
         let d = self.d;
         let (m, mp) = (d.consts.m, d.consts.mp);
+        let c0 = d.frf_curves.c;
         let panels = root.split_evenly((2, 1));
-        let curves = [(0.057, Marker::Square, GREEN_), (0.1225, Marker::Circle, BLUE_), (0.372, Marker::Diamond, RED_)];
-        let pts: Vec<_> = curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+        let curves = styled(d, [GREEN_, BLUE_, RED_]);
+        let pts: Vec<_> = curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
         let fr = style::range(pts.iter().map(|r| r.point.f), 0.04);
         for (pi, area) in panels.iter().enumerate() {
-            let value = |r: &crate::io::analysis::FrfRow| if pi == 0 { m + r.point.m_add } else { (FIG2_C + r.point.c_add) / FIG2_C };
-            let fitted = |f: &crate::io::analysis::FitRow| if pi == 0 { f.fit.m_eff } else { f.fit.c_eff / FIG2_C };
+            let value = |r: &crate::io::analysis::FrfRow| if pi == 0 { m + r.point.m_add } else { (c0 + r.point.c_add) / c0 };
+            let fitted = |f: &crate::io::analysis::FitRow| if pi == 0 { f.fit.m_eff } else { f.fit.c_eff / c0 };
             let mut ys: Vec<f64> = pts.iter().map(|r| value(r)).collect();
-            ys.extend(curves.iter().filter_map(|&(lz, _, _)| d.fit(FIG2_C, lz)).map(fitted));
+            ys.extend(curves.iter().filter_map(|&(lz, _, _)| d.fit(c0, lz)).map(fitted));
             if pi == 0 {
                 ys.extend([m, m + mp]);
             }
             let yr = style::range(ys, 0.08);
             let (cap, ydesc) = if pi == 0 {
-                (format!("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = 7.6 N s/m{}", d.group_note()), "effective mass (kg)")
+                (format!("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = {c0} N s/m{}", d.group_note()), "effective mass (kg)")
             } else {
                 ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)".to_string(), "effective damping / C")
             };
@@ -310,16 +322,16 @@ impl Figure for AddedMass<'_> {
                 style::mass_levels(&mut chart, fr.clone(), m, mp)?;
             }
             for &(lz, mk, c) in &curves {
-                let cp = d.curve(FIG2_C, lz);
+                let cp = d.curve(c0, lz);
                 let xy: Vec<(f64, f64, Kind)> = cp.iter().map(|r| (r.point.f, value(r), kind(r))).collect();
                 markers(&mut chart, mk, &xy, c, format!("Lz = {lz} m"))?;
-                if let Some(f) = d.fit(FIG2_C, lz) {
+                if let Some(f) = d.fit(c0, lz) {
                     let v = fitted(f);
                     chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
                 }
             }
             if pi == 0 {
-                let rows: Vec<&FrfRow> = curves.iter().flat_map(|&(lz, _, _)| d.curve(FIG2_C, lz)).collect();
+                let rows: Vec<&FrfRow> = curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
                 kind_key(&mut chart, &rows)?;
             }
             style::legend_at(&mut chart, if pi == 0 { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;

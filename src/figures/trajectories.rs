@@ -1,7 +1,9 @@
-//! Fig. 6 (paper §5): over the last three steady periods of seven runs near
-//! resonance (C = 7.6), the floor and ceiling of the box, the granular bed as
-//! a band between its lowest and highest particle centre, and F_part; panel
-//! (h) is M_eff against Lz with the seven heights marked.
+//! Fig. 6 (paper §5): over the last three steady periods of each published
+//! run (`publish.timeseries`, in its order: the paper's seven runs near
+//! resonance at C = 7.6 in `experiments/paper.yaml`), the floor and ceiling
+//! of the box, the granular bed as a band between its lowest and highest
+//! particle centre, and F_part; the last panel is M_eff against Lz with the
+//! runs' heights marked ((h) for the paper's seven).
 
 use std::path::{Path, PathBuf};
 
@@ -13,15 +15,17 @@ use super::lz::meff_panel;
 use super::style::{self, render, DrawResult, Figure, BED, BLUE_};
 use super::FigureError;
 
-/// The paper's panels: (letter, Lz m, f Hz).
-pub const PANELS: [(&str, f64, f64); 7] =
-    [("a", 0.042, 14.5), ("b", 0.057, 14.5), ("c", 0.087, 14.5), ("d", 0.1095, 15.0), ("e", 0.1225, 15.0), ("f", 0.147, 15.5), ("g", 0.372, 15.0)];
-
 /// Periods shown per panel.
 const PERIODS: f64 = 3.0;
 
-fn find(d: &FigureData, lz: f64, f: f64) -> Option<&Series> {
-    d.series.iter().find(|s| (s.lz - lz).abs() <= 5e-3 * lz && s.f == f)
+/// The letter of panel `i`: a, b, …, z, then aa, ab, ….
+fn letter(i: usize) -> String {
+    let l = |k: usize| char::from(b'a' + (k % 26) as u8);
+    if i < 26 {
+        l(i).to_string()
+    } else {
+        format!("{}{}", l(i / 26 - 1), l(i))
+    }
 }
 
 /// The steadiness of the run behind `s`: (steady, spread), as the series
@@ -31,7 +35,7 @@ fn steadiness(d: &FigureData, s: &Series) -> Option<(bool, f64)> {
     s.steady.or_else(|| d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread)))
 }
 
-fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>) -> DrawResult
+fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>, with_c: bool) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -44,10 +48,13 @@ where
     let yr = style::range(pos, 0.06);
     let mut c = ChartBuilder::on(&top)
         .caption(
-            match steady {
-                // the analysis's own flag: X of the window's halves differ by more than the tolerance
-                Some((false, spread)) => format!("({letter}) Lz = {} m, f = {} Hz — not steady (halves differ {:.1}%)", s.lz, s.f, 100.0 * spread),
-                _ => format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f),
+            {
+                let at = if with_c { format!("({letter}) C = {} N s/m, Lz = {} m, f = {} Hz", s.c, s.lz, s.f) } else { format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f) };
+                match steady {
+                    // the analysis's own flag: X of the window's halves differ by more than the tolerance
+                    Some((false, spread)) => format!("{at} — not steady (halves differ {:.1}%)", 100.0 * spread),
+                    _ => at,
+                }
             },
             (style::FAMILY, style::LABEL),
         )
@@ -95,7 +102,9 @@ impl Figure for Fig6<'_> {
     where
         DB::ErrorType: 'static,
     {
-        let present: Vec<_> = PANELS.iter().filter_map(|&(l, lz, f)| find(self.d, lz, f).map(|s| (l, lz, s))).collect();
+        let present: Vec<(String, &Series)> = self.d.series.iter().enumerate().map(|(i, s)| (letter(i), s)).collect();
+        // the dashpot in each title where the runs do not share one
+        let with_c = self.d.series.iter().any(|s| s.c != self.d.series[0].c);
         // a key line above the grid says what every run panel draws
         let (key, grid) = root.split_vertically(KEY);
         let items: [(&str, RGBColor); 3] =
@@ -108,12 +117,12 @@ impl Figure for Fig6<'_> {
         }
         let cells = grid.split_evenly((rows(present.len()), 2));
         let mut marks = Vec::new();
-        for (k, (letter, lz, s)) in present.iter().enumerate() {
-            run_panel(&cells[k], s, letter, steadiness(self.d, s))?;
-            marks.push((*lz, letter.to_string()));
+        for (k, (letter, s)) in present.iter().enumerate() {
+            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c)?;
+            marks.push((s.lz, letter.clone()));
         }
         // (h) in the cell after the last run panel, so no cell stays empty
-        meff_panel(&cells[present.len()], self.d, "(h) M_eff against Lz; arrows: the panels", &marks)?;
+        meff_panel(&cells[present.len()], self.d, &format!("({}) M_eff against Lz; arrows: the panels", letter(present.len())), &marks)?;
         Ok(())
     }
 }
@@ -126,16 +135,14 @@ fn rows(n: usize) -> usize {
 /// Height of the key line above the grid, px.
 const KEY: u32 = 36;
 
-/// Fig. 6: the panels whose runs the experiment published (at least one),
-/// and (h).
+/// Fig. 6: a panel per published run (at least one), and M_eff(Lz).
 pub fn fig6(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
-    if !PANELS.iter().any(|&(_, lz, f)| find(d, lz, f).is_some()) {
+    if d.series.is_empty() {
         return Err(FigureError::MissingData {
             figure: "fig6".into(),
-            what: "the time series of at least one of its runs (C = 7.6; Lz, f = 0.042, 14.5 … 0.372, 15.0)".into(),
+            what: "the time series of at least one run (the paper's: C = 7.6; Lz, f = 0.042, 14.5 … 0.372, 15.0)".into(),
             fix: "list them under publish.timeseries".into(),
         });
     }
-    let n = PANELS.iter().filter(|&&(_, lz, f)| find(d, lz, f).is_some()).count();
-    render(out, "fig6", (1400, 500 * rows(n) as u32 + KEY), &Fig6 { d })
+    render(out, "fig6", (1400, 500 * rows(d.series.len()) as u32 + KEY), &Fig6 { d })
 }
