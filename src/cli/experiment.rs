@@ -273,10 +273,6 @@ pub fn gc(a: GcArgs) -> anyhow::Result<()> {
 pub fn figures(a: FiguresArgs) -> anyhow::Result<()> {
     use pdlab::experiment::figures_stage;
     let plan = plan_at(&a.experiment, a.fidelity.as_deref())?;
-    if plan.figures.is_empty() {
-        println!("{} lists no figures (`figures:` in the experiment file); nothing to draw", a.experiment.display());
-        return Ok(());
-    }
     let published = figures_stage::published(&plan, &a.dirs.results)?;
     let out = a.dirs.figures.join(&plan.name);
     if a.force {
@@ -285,7 +281,12 @@ pub fn figures(a: FiguresArgs) -> anyhow::Result<()> {
     }
     let drew = figures_stage::figures(&plan, &published, &a.dirs.figures).with_context(|| format!("drawing the figures of {}", a.experiment.display()))?;
     let what = if drew { "drawn" } else { "up to date" };
-    println!("figures {}: {} {what} (from the tables in {})", out.display(), plan.figures.join(", "), published.dir.display());
+    if plan.figures.is_empty() {
+        // the stage still records its key, as `pdlab run` does
+        println!("figures {}: none listed (`figures:` in the experiment file)", out.display());
+    } else {
+        println!("figures {}: {} {what} (from the tables in {})", out.display(), plan.figures.join(", "), published.dir.display());
+    }
     Ok(())
 }
 
