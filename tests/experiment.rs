@@ -896,3 +896,26 @@ fn figures_are_redrawn_from_the_published_tables_alone() {
     let e = String::from_utf8_lossy(&stale.stderr);
     assert!(!stale.status.success() && e.contains("another version of the experiment file"), "{e}");
 }
+
+#[test]
+fn every_committed_result_is_current_with_its_experiment_file_and_figures() {
+    // what the repository ships: each published experiment's tables match
+    // their manifest, the manifest is from the experiment file as it is now
+    // (so `pdlab archive` and `pdlab figures` accept it), and its figures
+    // were drawn by this figures version from these tables
+    use pdlab::experiment::figures_stage::{published, up_to_date};
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut checked = Vec::new();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("experiments")).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "yaml") && !p.file_name().unwrap().to_string_lossy().starts_with("scene-")).collect();
+    files.sort();
+    for f in files {
+        let p = pdlab::experiment::plan::load(&f).unwrap();
+        if !root.join("results").join(&p.name).join("manifest.json").is_file() {
+            continue;
+        }
+        let pubd = published(&p, &root.join("results")).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        assert!(up_to_date(&p, &pubd, &root.join("figures")), "{}: figures/{}/ is not drawn from these tables by this figures version; run `pdlab figures {}`", f.display(), p.name, f.display());
+        checked.push(p.name);
+    }
+    assert!(checked.len() >= 10 && checked.contains(&"paper".to_string()), "{checked:?}");
+}

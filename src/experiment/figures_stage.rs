@@ -82,9 +82,9 @@ pub fn groups(plan: &Plan) -> Groups {
     g
 }
 
-/// Draws the figures unless they are up to date; returns whether it drew.
-pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
-    let out = figures_root.join(&plan.name);
+/// The figures stage's key for `plan` drawn from `published`, and the input
+/// it hashes (recorded in `figures.json`).
+fn key_of(plan: &Plan, published: &Published) -> (String, serde_json::Value) {
     let g = groups(plan);
     let draws_curves = plan.figures.iter().any(|f| f != "speed-error");
     let input = FiguresInput {
@@ -99,20 +99,34 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
         others: g.names.iter().zip(&g.consts).skip(1).filter(|_| draws_curves).map(|(n, k)| (n.as_str(), numbers(k))).collect(),
         frf_curves: Some(&plan.figure_curves).filter(|c| draws_curves && **c != FrfCurves::default()),
     };
-    let key = canon::hash_bytes(canon::text(&canon::value(&input)).as_bytes());
-    let record = out.join("figures.json");
-    let up_to_date = std::fs::read_to_string(&record)
+    let value = canon::value(&input);
+    (canon::hash_bytes(canon::text(&value).as_bytes()), value)
+}
+
+/// Whether `<figures_root>/<name>/` holds the figures of `plan` drawn from
+/// `published`: its `figures.json` has the key, and every file it lists is
+/// there.
+pub fn up_to_date(plan: &Plan, published: &Published, figures_root: &Path) -> bool {
+    let out = figures_root.join(&plan.name);
+    let (key, _) = key_of(plan, published);
+    std::fs::read_to_string(out.join("figures.json"))
         .ok()
         .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-        .is_some_and(|v| v["key"] == key.as_str() && v["files"].as_array().is_some_and(|f| f.iter().all(|n| out.join(n.as_str().unwrap_or("")).is_file())));
-    if up_to_date {
+        .is_some_and(|v| v["key"] == key.as_str() && v["files"].as_array().is_some_and(|f| f.iter().all(|n| out.join(n.as_str().unwrap_or("")).is_file())))
+}
+
+/// Draws the figures unless they are up to date; returns whether it drew.
+pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
+    if up_to_date(plan, published, figures_root) {
         return Ok(false);
     }
-    let data = FigureData::load(&published.dir, &g, plan.numerator, plan.figure_curves.clone())?;
+    let out = figures_root.join(&plan.name);
+    let (key, input) = key_of(plan, published);
+    let data = FigureData::load(&published.dir, &groups(plan), plan.numerator, plan.figure_curves.clone())?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
-    let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": canon::value(&input), "files": names})).expect("json");
-    super::cache::write_atomic(&record, text.as_bytes()).map_err(|e| FigureError::Draw { figure: "figures.json".into(), message: e.to_string() })?;
+    let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": input, "files": names})).expect("json");
+    super::cache::write_atomic(&out.join("figures.json"), text.as_bytes()).map_err(|e| FigureError::Draw { figure: "figures.json".into(), message: e.to_string() })?;
     Ok(true)
 }
 
