@@ -50,22 +50,33 @@ fn lines(d: &FigureData) -> Vec<Line<'_>> {
     out
 }
 
-/// The levels M and M + m_p of every group, each distinct value once; named
-/// with its group where the groups differ in it.
+/// The levels M and M + m_p of every group, each distinct value once; where
+/// the groups differ in one, each of its levels is labelled with its value,
+/// and with its group where only one group has it.
 fn levels(d: &FigureData) -> (Vec<(f64, String)>, Vec<(f64, String)>) {
     let groups = d.groups();
-    let mut m: Vec<(f64, String)> = Vec::new();
-    let mut mp: Vec<(f64, String)> = Vec::new();
+    let mut m: Vec<(f64, Vec<&str>)> = Vec::new();
+    let mut mp: Vec<(f64, Vec<&str>)> = Vec::new();
     for (name, k, _) in &groups {
         for (list, v) in [(&mut m, k.m), (&mut mp, k.m + k.mp)] {
-            if !list.iter().any(|(x, _)| *x == v) {
-                list.push((v, name.to_string()));
+            match list.iter_mut().find(|(x, _)| *x == v) {
+                Some((_, names)) => names.push(name),
+                None => list.push((v, vec![name])),
             }
         }
     }
-    let label = |list: Vec<(f64, String)>, what: &str| {
+    let label = |list: Vec<(f64, Vec<&str>)>, what: &str| {
         let one = list.len() == 1;
-        list.into_iter().map(|(v, n)| (v, if one { what.to_string() } else { format!("{what}, {n}") })).collect()
+        list.into_iter()
+            .map(|(v, names)| {
+                let text = match names.as_slice() {
+                    _ if one => what.to_string(),
+                    [only] => format!("{what} = {v:.3} kg, {only}"),
+                    _ => format!("{what} = {v:.3} kg"),
+                };
+                (v, text)
+            })
+            .collect()
     };
     (label(m, "M"), label(mp, "M + m_p"))
 }
