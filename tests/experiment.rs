@@ -895,6 +895,15 @@ fn figures_are_redrawn_from_the_published_tables_alone() {
     let stale = pdlab(&d, &["figures", other.to_str().unwrap()]).output().unwrap();
     let e = String::from_utf8_lossy(&stale.stderr);
     assert!(!stale.status.success() && e.contains("another version of the experiment file"), "{e}");
+    // run again without fig1b (on a root that has its cache), the figure the
+    // experiment no longer lists is removed, not left to be archived
+    let fresh = seeded("redraw-fresh");
+    let opts = |root: &Path| RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: Some(root.join("figures")) };
+    run(&plan(&text), &Store::new(fresh.join("results/cache")), &opts(&fresh)).unwrap();
+    assert!(fresh.join("figures/tiny/fig1b.png").is_file());
+    run(&plan(&text.replace("fig1b, ", "")), &Store::new(fresh.join("results/cache")), &opts(&fresh)).unwrap();
+    assert!(!fresh.join("figures/tiny/fig1b.png").exists() && !fresh.join("figures/tiny/fig1b.svg").exists());
+    assert!(fresh.join("figures/tiny/fig4.png").is_file());
 }
 
 #[test]

@@ -125,6 +125,14 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
     let data = FigureData::load(&published.dir, &groups(plan), plan.numerator, plan.figure_curves.clone())?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
+    // a figure an earlier version of the experiment drew and this one does
+    // not would be archived as if current: remove it
+    for stale in super::plan::FIGURES.iter().flat_map(|f| [format!("{f}.png"), format!("{f}.svg")]).filter(|n| !names.contains(n)) {
+        let path = out.join(&stale);
+        if path.is_file() {
+            std::fs::remove_file(&path).map_err(|e| FigureError::Draw { figure: stale.clone(), message: format!("removing the stale {}: {e}", path.display()) })?;
+        }
+    }
     let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": input, "files": names})).expect("json");
     super::cache::write_atomic(&out.join("figures.json"), text.as_bytes()).map_err(|e| FigureError::Draw { figure: "figures.json".into(), message: e.to_string() })?;
     Ok(true)
