@@ -145,9 +145,11 @@ where
         chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;
         all.push(pts);
     }
-    // the arrows of Fig. 6(h), drawn last: at each marked height, down onto
-    // the highest of the curves' points there (error bar included), so no
-    // arrow crosses a marker
+    style::legend_at(&mut chart, if q == Quantity::Mass { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
+    // the arrows of Fig. 6(h), drawn last (over the legend, which would hide
+    // a letter behind it): at each marked height, down onto the highest of
+    // the curves' points there (error bar included), so no arrow crosses a
+    // marker
     for (lz, letter) in marks {
         let at = |p: &&(f64, f64, f64)| (p.0 - lz).abs() <= 5e-3 * lz;
         if all.first().and_then(|first| first.iter().find(at)).is_none() {
@@ -162,7 +164,6 @@ where
                 + Text::new(letter.clone(), (-6, -52), style_)),
         ])?;
     }
-    style::legend_at(&mut chart, if q == Quantity::Mass { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
     Ok(())
 }
 
