@@ -172,6 +172,9 @@ fn a_figure_without_its_data_is_refused_before_anything_runs() {
     let one_lz = TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.04]").replace("{c: 7.6, lz: 0.03, f: 14.0}", "{c: 7.6, lz: 0.04, f: 14.0}");
     let e = err(&format!("{one_lz}figures: [fig5]\n"));
     assert!(e.contains("`figures` = fig5") && e.contains("two or more"), "{e}");
+    // a run listed twice would be published twice, and drawn as one
+    let e = err(&TINY.replace("timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]", "timeseries: [{c: 7.6, lz: 0.03, f: 14.0}, {c: 7.6, lz: 0.04, f: 6.0}, {c: 7.6, lz: 0.03, f: 14.0}]"));
+    assert!(e.contains("`publish.timeseries[2]`") && e.contains("publish.timeseries[0]") && e.contains("once"), "{e}");
     // and `pdlab status` says so before it estimates anything
     let d = common::tmp("figure-data");
     let f = d.join("e.yaml");

@@ -230,6 +230,10 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     }
     let mut chains = chain_points(&ctx, &mut points, &curves)?;
     let mut timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
+    if let Some((i, j)) = (0..timeseries.len()).flat_map(|j| (0..j).map(move |i| (i, j))).find(|&(i, j)| timeseries[i] == timeseries[j]) {
+        let s = &raw.publish.timeseries[j];
+        return Err(ctx.err(&["publish", "timeseries"], &format!("publish.timeseries[{j}]"), format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f), &format!("it selects the run publish.timeseries[{i}] selects; list each run once")));
+    }
     let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
     if let Some(i) = snapshot {
         points[i].scene.run.snapshot = true;
