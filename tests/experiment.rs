@@ -535,6 +535,13 @@ fn an_archive_is_self_describing_and_checked() {
     let edited = format!("# a comment\n{TINY}");
     let e = archive::archive(&plan(&edited), &d.join("results"), &d.join("figures"), &d.join("x.tar")).unwrap_err().to_string();
     assert!(e.contains("another version of the experiment file") && e.contains("pdlab run"), "{e}");
+    // a published table changed since: refused before a bundle is written
+    let fits = d.join("results/tiny/fits.parquet");
+    let mut b = std::fs::read(&fits).unwrap();
+    b.push(0);
+    std::fs::write(&fits, b).unwrap();
+    let e = archive::archive(&plan(TINY), &d.join("results"), &d.join("figures"), &d.join("y.tar")).unwrap_err().to_string();
+    assert!(e.contains("fits.parquet") && e.contains("not the manifest's") && !d.join("y.tar").exists(), "{e}");
 }
 
 #[test]
@@ -912,7 +919,8 @@ fn every_committed_result_is_current_with_its_experiment_file_and_figures() {
     // their manifest, the manifest is from the experiment file as it is now
     // (so `pdlab archive` and `pdlab figures` accept it), and its figures
     // were drawn by this figures version from these tables
-    use pdlab::experiment::figures_stage::{published, up_to_date};
+    use pdlab::experiment::figures_stage::up_to_date;
+    use pdlab::experiment::publish::Published;
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut checked = Vec::new();
     let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("experiments")).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "yaml") && !p.file_name().unwrap().to_string_lossy().starts_with("scene-")).collect();
@@ -922,7 +930,7 @@ fn every_committed_result_is_current_with_its_experiment_file_and_figures() {
         if !root.join("results").join(&p.name).join("manifest.json").is_file() {
             continue;
         }
-        let pubd = published(&p, &root.join("results")).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let pubd = Published::find(&p, &root.join("results")).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         assert!(up_to_date(&p, &pubd, &root.join("figures")), "{}: figures/{}/ is not drawn from these tables by this figures version; run `pdlab figures {}`", f.display(), p.name, f.display());
         checked.push(p.name);
     }

@@ -273,7 +273,7 @@ pub fn gc(a: GcArgs) -> anyhow::Result<()> {
 pub fn figures(a: FiguresArgs) -> anyhow::Result<()> {
     use pdlab::experiment::figures_stage;
     let plan = plan_at(&a.experiment, a.fidelity.as_deref())?;
-    let published = figures_stage::published(&plan, &a.dirs.results)?;
+    let published = pdlab::experiment::publish::Published::find(&plan, &a.dirs.results)?;
     let out = a.dirs.figures.join(&plan.name);
     if a.force {
         // the record is what says "up to date"; without it everything is drawn

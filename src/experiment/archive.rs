@@ -13,10 +13,8 @@ use super::plan::Plan;
 pub enum ArchiveError {
     #[error("{path}: {error}")]
     Io { path: PathBuf, error: std::io::Error },
-    #[error("results/{name}/ has no published results; run `pdlab run` on the experiment first")]
-    NotPublished { name: String },
-    #[error("results/{name}/manifest.json was published from another version of the experiment file (its blake3 {published}, the file's now {now}); run `pdlab run` on it first (cached stages make that quick)")]
-    Stale { name: String, published: String, now: String },
+    #[error(transparent)]
+    Published(#[from] super::publish::PublishedError),
     #[error("{0}")]
     Check(String),
 }
@@ -49,18 +47,9 @@ fn files_under(dir: &Path) -> Vec<PathBuf> {
 /// `figures`) to `out`. Members are in sorted order with fixed metadata, so
 /// the same results give the same bytes.
 pub fn archive(plan: &Plan, results: &Path, figures: &Path, out: &Path) -> Result<usize, ArchiveError> {
-    let rdir = results.join(&plan.name);
-    let mpath = rdir.join("manifest.json");
-    if !mpath.is_file() {
-        return Err(ArchiveError::NotPublished { name: plan.name.clone() });
-    }
-    // the bundle's YAML must be the one its results came from
-    let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(&mpath).map_err(io_err(&mpath))?).unwrap_or_default();
-    let published = manifest["experiment_blake3"].as_str().unwrap_or("").to_string();
-    let now = hash_bytes(plan.source.as_bytes());
-    if published != now {
-        return Err(ArchiveError::Stale { name: plan.name.clone(), published, now });
-    }
+    // the results must be those of this experiment file, their tables as
+    // the manifest lists them
+    let rdir = super::publish::Published::find(plan, results)?.dir;
     let mut members: Vec<(String, Vec<u8>)> = vec![
         ("README.md".into(), README.replace("{name}", &plan.name).replace("{code}", crate::CODE_VERSION).into_bytes()),
         ("experiment.yaml".into(), plan.source.clone().into_bytes()),

@@ -2,11 +2,12 @@
 //! into `<figures>/<name>/`. Its key is blake3 over the figures version, the
 //! published tables' hashes, the figure list, the numerator drawn and each
 //! group's name and system constants; `<figures>/<name>/figures.json`
-//! records it, so an unchanged experiment draws nothing. [`published`]
-//! finds the tables of an experiment published earlier (`pdlab figures`:
-//! redraw from `results/<name>/` alone, with no cache, as on a fresh clone).
+//! records it, so an unchanged experiment draws nothing. `pdlab figures`
+//! draws from the tables an experiment published earlier
+//! ([`Published::find`]: `results/<name>/` alone, with no cache, as on a
+//! fresh clone).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::Serialize;
 
@@ -137,50 +138,4 @@ pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Resul
     let text = serde_json::to_string_pretty(&serde_json::json!({"key": key, "inputs": input, "files": names})).expect("json");
     super::cache::write_atomic(&out.join("figures.json"), text.as_bytes()).map_err(|e| FigureError::Draw { figure: "figures.json".into(), message: e.to_string() })?;
     Ok(true)
-}
-
-/// Why an experiment's published tables cannot be drawn from.
-#[derive(Debug, thiserror::Error)]
-pub enum RedrawError {
-    #[error("{dir} has no manifest.json: experiment {name} is not published there; run `pdlab run` on it first")]
-    NotPublished { name: String, dir: PathBuf },
-    #[error("{dir}/manifest.json was published from another version of the experiment file (its blake3 {published}, the file's now {now}); run `pdlab run` on it first (cached stages make that quick)")]
-    Stale { dir: PathBuf, published: String, now: String },
-    #[error("{path}: {why}; run `pdlab run` on the experiment to publish it again")]
-    Table { path: PathBuf, why: String },
-    #[error(transparent)]
-    Figure(#[from] FigureError),
-}
-
-/// The tables `plan` published under `results` (`<results>/<name>/`), each
-/// checked against the blake3 its manifest records, from the same
-/// experiment file.
-pub fn published(plan: &Plan, results: &Path) -> Result<Published, RedrawError> {
-    let dir = results.join(&plan.name);
-    let mpath = dir.join("manifest.json");
-    let Ok(bytes) = std::fs::read(&mpath) else {
-        return Err(RedrawError::NotPublished { name: plan.name.clone(), dir });
-    };
-    let bad = |why: String| RedrawError::Table { path: mpath.clone(), why };
-    let m: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| bad(format!("not JSON ({e})")))?;
-    let now = canon::hash_bytes(plan.source.as_bytes());
-    let was = m["experiment_blake3"].as_str().unwrap_or("");
-    if was != now.as_str() {
-        return Err(RedrawError::Stale { dir, published: was.into(), now: now.to_string() });
-    }
-    let tables = m["tables"].as_array().ok_or_else(|| bad("no `tables` list".into()))?;
-    let mut files = Vec::new();
-    for t in tables {
-        let (Some(name), Some(hash)) = (t[0].as_str(), t[1].as_str()) else {
-            return Err(bad(format!("a `tables` entry is not [name, blake3]: {t}")));
-        };
-        let path = dir.join(name);
-        let b = std::fs::read(&path).map_err(|e| RedrawError::Table { path: path.clone(), why: format!("cannot be read ({e})") })?;
-        let h = canon::hash_bytes(&b);
-        if h.as_str() != hash {
-            return Err(RedrawError::Table { path, why: format!("its blake3 {h} is not the manifest's {hash}: it changed after it was published") });
-        }
-        files.push((name.to_string(), h));
-    }
-    Ok(Published { dir, files })
 }

@@ -42,6 +42,53 @@ pub struct Published {
     pub files: Vec<(String, Hash)>,
 }
 
+/// Why an experiment's published tables cannot be used (drawn, archived).
+#[derive(Debug, thiserror::Error)]
+pub enum PublishedError {
+    #[error("{dir} has no manifest.json: experiment {name} is not published there; run `pdlab run` on it first")]
+    NotPublished { name: String, dir: PathBuf },
+    #[error("{dir}/manifest.json was published from another version of the experiment file (its blake3 {published}, the file's now {now}); run `pdlab run` on it first (cached stages make that quick)")]
+    Stale { dir: PathBuf, published: String, now: String },
+    #[error("{path}: {why}; run `pdlab run` on the experiment to publish it again")]
+    Table { path: PathBuf, why: String },
+}
+
+impl Published {
+    /// The tables `plan` published under `results` (`<results>/<name>/`),
+    /// each checked against the blake3 its manifest records, from the
+    /// experiment file as it is now.
+    pub fn find(plan: &Plan, results: &Path) -> Result<Published, PublishedError> {
+        let dir = results.join(&plan.name);
+        let mpath = dir.join("manifest.json");
+        let Ok(bytes) = std::fs::read(&mpath) else {
+            return Err(PublishedError::NotPublished { name: plan.name.clone(), dir });
+        };
+        let bad = |why: String| PublishedError::Table { path: mpath.clone(), why };
+        let m: serde_json::Value = serde_json::from_slice(&bytes).map_err(|e| bad(format!("not JSON ({e})")))?;
+        let now = hash_bytes(plan.source.as_bytes());
+        let was = m["experiment_blake3"].as_str().unwrap_or("");
+        if was != now {
+            return Err(PublishedError::Stale { dir, published: was.into(), now });
+        }
+        let tables = m["tables"].as_array().ok_or_else(|| bad("no `tables` list".into()))?;
+        let mut files = Vec::new();
+        for t in tables {
+            let (Some(name), Some(hash)) = (t[0].as_str(), t[1].as_str()) else {
+                return Err(bad(format!("a `tables` entry is not [name, blake3]: {t}")));
+            };
+            let path = dir.join(name);
+            let b = std::fs::read(&path).map_err(|e| PublishedError::Table { path: path.clone(), why: format!("cannot be read ({e})") })?;
+            let h = hash_bytes(&b);
+            if h != hash {
+                return Err(PublishedError::Table { path, why: format!("its blake3 {h} is not the manifest's {hash}: it changed after it was published") });
+            }
+            files.push((name.to_string(), h));
+        }
+        files.push(("manifest.json".into(), hash_bytes(&bytes)));
+        Ok(Published { dir, files })
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum PublishError {
     /// polars' message, kept as a field, not a source, so that an error
