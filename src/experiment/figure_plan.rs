@@ -6,8 +6,7 @@
 //! names the key and what to add. The figures module draws them later from
 //! the published tables ([`super::figures_stage`]).
 
-use super::config::RawExperiment;
-use super::config::ConfigError;
+use super::config::{ConfigError, RawExperiment};
 use super::plan::{Curve, FIGURES};
 use super::resolve::Ctx;
 use crate::figures::data::FrfCurves;
