@@ -133,7 +133,9 @@ fn plan_at(path: &Path, fidelity: Option<&str>) -> anyhow::Result<Plan> {
 }
 
 fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
-    println!("experiment {} (fidelity {}): {} points, {} curves", plan.name, plan.fidelity, plan.points.len(), plan.curves.len());
+    let groups = pdlab::experiment::figures_stage::groups(plan).names.len();
+    let in_groups = if groups > 1 { format!(" in {groups} groups") } else { String::new() };
+    println!("experiment {} (fidelity {}): {} points, {} curves{in_groups}", plan.name, plan.fidelity, plan.points.len(), plan.curves.len());
     println!("{:8} {:>7} {:>7}  why", "stage", "cached", "to run");
     for st in &s.stages {
         let why: Vec<String> = st.reasons.iter().map(|(r, n)| format!("{n} × {r}")).collect();
