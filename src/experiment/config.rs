@@ -13,7 +13,10 @@
 //! - `sweep` — parameter path → a list of values or `{from, to, step}`
 //!   (inclusive). The sweep is the product of its axes. Any scene path is
 //!   allowed (`sdof.c`, `box.lz`, `drive.f`, `deposition.seed`, ...). Points
-//!   that differ only in `drive.f` form one FRF curve.
+//!   that differ only in `drive.f` form one FRF curve; curves that differ
+//!   only in `sdof.c` and `box.lz` one group (`plan::Curve::group`: any
+//!   other swept axis makes a group per value, with its own lines in Figs.
+//!   4 and 5 and its own rows in `optimum.parquet`).
 //! - `record.fraction` 0.1, `record.min_periods` 2 — the tail of each run that
 //!   the DEM stage keeps (trimmed to whole periods, at least min_periods); the
 //!   analysis window must lie inside it. Default: the analysis defaults.
