@@ -48,9 +48,7 @@ pub(super) fn figures(ctx: &Ctx, raw: &RawExperiment, have: &Available) -> Resul
     need("speed-error", have.compare, "the speed-against-error figure draws a comparison; add a compare section, or drop speed-error")?;
     // the first group's curves: those the figures of single curves draw
     let first: Vec<&Curve> = have.curves.iter().filter(|c| c.model.is_some() && have.curves.first().is_some_and(|f0| f0.group == c.group)).collect();
-    let mut heights: Vec<f64> = first.iter().map(|c| c.lz).collect();
-    heights.sort_by(f64::total_cmp);
-    heights.dedup();
+    let heights = distinct(first.iter().map(|c| c.lz));
     for name in ["fig4", "fig5"] {
         need(name, heights.len() >= 2, &format!("{name} draws fits against the box height; sweep box.lz over two or more values of a coupled drive, or drop {name}"))?;
     }
@@ -58,12 +56,7 @@ pub(super) fn figures(ctx: &Ctx, raw: &RawExperiment, have: &Available) -> Resul
         let at: Vec<f64> = first.iter().filter(|c| c.c == curves.c).map(|c| c.lz).collect();
         let list = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", ");
         if at.is_empty() {
-            let dashpots: Vec<f64> = first.iter().map(|c| c.c).fold(Vec::new(), |mut v, c| {
-                if !v.contains(&c) {
-                    v.push(c);
-                }
-                v
-            });
+            let dashpots = distinct(first.iter().map(|c| c.c));
             let key = if raw.figure_curves.as_ref().is_some_and(|f| f.c.is_some()) { &["figure_curves", "c"][..] } else { &["figures"][..] };
             return Err(ctx.err(
                 key,
@@ -74,9 +67,7 @@ pub(super) fn figures(ctx: &Ctx, raw: &RawExperiment, have: &Available) -> Resul
         }
         for &lz in &curves.lz {
             if !at.iter().any(|&l| (l - lz).abs() <= LZ_MATCH * lz) {
-                let mut sorted = at.clone();
-                sorted.sort_by(f64::total_cmp);
-                sorted.dedup();
+                let sorted = distinct(at.iter().copied());
                 let key = if raw.figure_curves.as_ref().is_some_and(|f| f.lz.is_some()) { &["figure_curves", "lz"][..] } else { &["figures"][..] };
                 let default = if key == ["figures"] { " (the paper's heights, the default)" } else { "" };
                 return Err(ctx.err(
@@ -93,6 +84,14 @@ pub(super) fn figures(ctx: &Ctx, raw: &RawExperiment, have: &Available) -> Resul
         }
     }
     Ok((figures, curves))
+}
+
+/// The distinct values, ascending.
+fn distinct(v: impl Iterator<Item = f64>) -> Vec<f64> {
+    let mut v: Vec<f64> = v.collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
 }
 
 /// `figure_curves`, validated, with the paper's defaults.

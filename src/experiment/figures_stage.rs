@@ -109,21 +109,24 @@ fn key_of(plan: &Plan, published: &Published) -> (String, serde_json::Value) {
 /// `published`: its `figures.json` has the key, and every file it lists is
 /// there.
 pub fn up_to_date(plan: &Plan, published: &Published, figures_root: &Path) -> bool {
-    let out = figures_root.join(&plan.name);
-    let (key, _) = key_of(plan, published);
+    recorded(&figures_root.join(&plan.name), &key_of(plan, published).0)
+}
+
+/// Whether `out/figures.json` records `key` and every file it lists is in `out`.
+fn recorded(out: &Path, key: &str) -> bool {
     std::fs::read_to_string(out.join("figures.json"))
         .ok()
         .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-        .is_some_and(|v| v["key"] == key.as_str() && v["files"].as_array().is_some_and(|f| f.iter().all(|n| out.join(n.as_str().unwrap_or("")).is_file())))
+        .is_some_and(|v| v["key"] == key && v["files"].as_array().is_some_and(|f| f.iter().all(|n| out.join(n.as_str().unwrap_or("")).is_file())))
 }
 
 /// Draws the figures unless they are up to date; returns whether it drew.
 pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
-    if up_to_date(plan, published, figures_root) {
-        return Ok(false);
-    }
     let out = figures_root.join(&plan.name);
     let (key, input) = key_of(plan, published);
+    if recorded(&out, &key) {
+        return Ok(false);
+    }
     let data = FigureData::load(&published.dir, &groups(plan), plan.numerator, plan.figure_curves.clone())?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();

@@ -22,6 +22,12 @@ pub const DEFAULT_RECORD: (f64, u32) = (0.5, 2);
 
 pub type Coords = Vec<(String, AxisValue)>;
 
+/// "path=value,..." over `coords` in their order: the name of a point, a
+/// curve or a group.
+pub fn coords_label<'a>(coords: impl IntoIterator<Item = &'a (String, AxisValue)>) -> String {
+    coords.into_iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",")
+}
+
 /// One sweep point: one DEM run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {

@@ -40,7 +40,7 @@ pub(super) fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Sce
     for (path, v) in coords.iter().filter(|(p, _)| p != SETTING) {
         set_path(&mut m, path, v.to_yaml()).map_err(|e| ctx.err(&["sweep", path], &format!("sweep.{path}"), v, &e))?;
     }
-    let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+    let label = super::plan::coords_label(coords);
     let raw: RawScene = serde_yaml::from_value(Value::Mapping(m)).map_err(|e| {
         let msg = crate::suggest::improve(&e.to_string());
         // the culprit: the base scene itself, else the first swept value

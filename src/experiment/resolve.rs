@@ -360,7 +360,7 @@ fn points_of(
                 "a continued run has a fixed length; remove time.steady_stop or the neighbour start",
             ));
         }
-        let label = coords.iter().map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
+        let label = coords_label(&coords);
         let Some(f) = drive_f(&scene.params.drive) else {
             return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));
         };
@@ -398,10 +398,9 @@ fn points_of(
                     Drive::Coupled { u, .. } if u > 0.0 => Some(FrfModel { k: p.sdof.k, u, c_primary: p.sdof.c, numerator: Numerator::Effective }),
                     _ => None,
                 };
-                let name = |cs: &mut dyn Iterator<Item = &(String, AxisValue)>| cs.map(|(p, v)| format!("{p}={v}")).collect::<Vec<_>>().join(",");
                 curves.push(Curve {
-                    label: name(&mut curve_coords.iter()),
-                    group: name(&mut curve_coords.iter().filter(|(p, _)| !WITHIN_GROUP.contains(&p.as_str()))),
+                    label: coords_label(&curve_coords),
+                    group: coords_label(curve_coords.iter().filter(|(p, _)| !WITHIN_GROUP.contains(&p.as_str()))),
                     coords: curve_coords,
                     points: Vec::new(),
                     c: p.sdof.c,
