@@ -183,3 +183,34 @@ fn a_figure_without_its_data_is_refused_before_anything_runs() {
     let msg = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && msg.contains("figure_curves.lz"), "{msg}");
 }
+
+#[test]
+fn a_selection_names_its_group_or_is_told_which_groups_there_are() {
+    let seeds = TINY.replace("sweep:\n", "sweep:\n  deposition.seed: [3, 4]\n");
+    let with_ts = |sel: &str| seeds.replace("timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]", &format!("timeseries: [{sel}]"));
+    // the group a selection names picks its run; without one, the first group's
+    let p = from_text(&with_ts("{c: 7.6, lz: 0.03, f: 14.0}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 4}}"), "e.yaml").unwrap();
+    let group = |i: usize| p.curves[p.points[p.timeseries[i]].curve].group.clone();
+    assert_eq!((group(0), group(1)), ("deposition.seed=3".to_string(), "deposition.seed=4".to_string()));
+    assert!(p.group_columns.timeseries && !p.group_columns.snapshot);
+    let plain = from_text(&seeds, "e.yaml").unwrap();
+    assert!(!plain.group_columns.timeseries, "no selection names a group: the table keeps its columns");
+    // an axis that makes no groups, with the nearest one suggested
+    let e = err(&with_ts("{c: 7.6, lz: 0.03, f: 14.0, group: {deposition.sed: 4}}"));
+    assert!(e.contains("publish.timeseries[0]") && e.contains("deposition.sed") && e.contains("did you mean `deposition.seed`"), "{e}");
+    let e = err(&with_ts("{c: 7.6, lz: 0.03, f: 14.0, group: {box.lz: 0.03}}"));
+    assert!(e.contains("`box.lz` is not a swept axis that makes groups") && e.contains("deposition.seed"), "{e}");
+    // a group without the point lists the groups that have it
+    let e = err(&with_ts("{c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 5}}"));
+    assert!(e.contains("group: {deposition.seed: 5}") && e.contains("deposition.seed=3; deposition.seed=4"), "{e}");
+    // two axes make groups: naming one leaves two runs
+    let two = seeds.replace("sweep:\n", "sweep:\n  particles.n: [40, 45]\n");
+    let e = err(&two.replace("timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]", "timeseries: [{c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 4}}]"));
+    assert!(e.contains("2 runs") && e.contains("name a value for particles.n too"), "{e}");
+    // one run twice, once by its group and once as the first group's
+    let e = err(&with_ts("{c: 7.6, lz: 0.03, f: 14.0}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 3}}"));
+    assert!(e.contains("publish.timeseries[1]") && e.contains("once") && e.contains("group"), "{e}");
+    // a sweep without groups has nothing to name
+    let e = err(&TINY.replace("{c: 7.6, lz: 0.04, f: 10.0}", "{c: 7.6, lz: 0.04, f: 10.0, group: {deposition.seed: 3}}"));
+    assert!(e.contains("publish.snapshot") && e.contains("makes no groups") && e.contains("remove group"), "{e}");
+}

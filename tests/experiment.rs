@@ -230,6 +230,45 @@ fn a_sweep_over_another_axis_groups_the_curves_in_the_optimum_and_the_figures() 
 }
 
 #[test]
+fn a_selection_that_names_its_group_publishes_that_groups_run_with_a_group_column() {
+    // two seeds at one (c, lz, f) in Fig. 6, and the second seed's snapshot
+    let d = seeded("group-series");
+    let seeds = TINY.replace("sweep:\n", "sweep:\n  deposition.seed: [3, 4]\n");
+    let text = seeds
+        .replace(
+            "timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]",
+            "timeseries: [{c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 3}}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 4}}]",
+        )
+        .replace("snapshot: {c: 7.6, lz: 0.04, f: 10.0}", "snapshot: {c: 7.6, lz: 0.04, f: 10.0, group: {deposition.seed: 4}}");
+    run_in(&d, &text, Versions::default(), 2);
+    let dir = d.join("results/tiny");
+    let ts = pdlab::io::read_parquet(&dir.join("timeseries.parquet")).unwrap();
+    let groups = pdlab::io::str_column(&ts, "group").unwrap();
+    let seed = ts.column("seed").unwrap().u64().unwrap().into_no_null_iter().collect::<Vec<_>>();
+    let n = groups.len() / 2;
+    assert!(groups[..n].iter().all(|g| g == "deposition.seed=3") && groups[n..].iter().all(|g| g == "deposition.seed=4"), "{groups:?}");
+    assert!(seed[..n].iter().all(|&s| s == 3) && seed[n..].iter().all(|&s| s == 4), "each row's group is its run's");
+    let snap = pdlab::io::read_parquet(&dir.join("snapshot.parquet")).unwrap();
+    assert!(pdlab::io::str_column(&snap, "group").unwrap().iter().all(|g| g == "deposition.seed=4"));
+    // Figs. 6 and 1b read the runs apart and draw them
+    let p = plan(&text);
+    let g = pdlab::experiment::figures_stage::groups(&p);
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator, p.figure_curves.clone()).unwrap();
+    let names: Vec<Option<&str>> = data.series.iter().map(|s| s.group.as_deref()).collect();
+    assert_eq!(names, [Some("deposition.seed=3"), Some("deposition.seed=4")]);
+    assert_ne!(data.series[0].z, data.series[1].z, "two beds, two motions");
+    assert_eq!(data.snapshot.as_ref().and_then(|s| s.group.as_deref()), Some("deposition.seed=4"));
+    assert_eq!(pdlab::figures::trajectories::fig6(&data, &d.join("fig")).unwrap().len(), 2);
+    assert_eq!(pdlab::figures::snapshot::fig1b(&data, &d.join("fig")).unwrap().len(), 2);
+    // without a group the first group's runs, in the tables as before: no group column
+    let x_seed4 = pdlab::io::f64_column(&snap, "x").unwrap();
+    run_in(&d, &seeds, Versions::default(), 2);
+    let snap = pdlab::io::read_parquet(&dir.join("snapshot.parquet")).unwrap();
+    assert!(snap.column("group").is_err() && pdlab::io::read_parquet(&dir.join("timeseries.parquet")).unwrap().column("group").is_err());
+    assert_ne!(pdlab::io::f64_column(&snap, "x").unwrap(), x_seed4, "the first group's run is seed 3's");
+}
+
+#[test]
 fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
     let d = seeded("series");
     let read = |n: &str| std::fs::read(d.join("results/tiny").join(n)).unwrap();

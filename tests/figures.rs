@@ -70,11 +70,13 @@ fn fixture() -> FigureData {
             f_part: t.iter().map(|t| -2.2 + 100.0 * (w * t).sin().max(0.0).powi(8)).collect(),
             t,
             steady: Some((lz > 0.1, 0.03)),
+            group: None,
         });
     }
     let n = 60;
     let snapshot = Some(Particles {
         lz: 0.1225,
+        group: None,
         x: (0..n).map(|i| 0.004 + 0.006 * (i % 5) as f64).collect(),
         y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
         z: (0..n).map(|i| 0.003 + 0.006 * (i / 25) as f64).collect(),

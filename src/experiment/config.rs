@@ -36,7 +36,12 @@
 //! - `publish.timeseries` — a list of `{c, lz, f}` (N s/m, m, Hz) whose
 //!   recorded time series are published (the paper's Fig. 6);
 //!   `publish.snapshot` — one `{c, lz, f}` whose final particle state is
-//!   published (Fig. 1b).
+//!   published (Fig. 1b). Where the sweep makes groups, a selection may add
+//!   `group: {path: value, ...}` (every axis that makes groups, e.g.
+//!   `{deposition.seed: 4}`) to choose the group's run; without it the
+//!   first group in the plan's order that has the point is taken (a
+//!   comparison's: the first setting in name order). A table with a
+//!   selection that names a group gets a `group` column.
 //! - `figures` — the figures to draw (fig1b, fig2, fig3, fig4, fig5, fig6,
 //!   added-mass, speed-error); default none. Each needs its data in the
 //!   experiment (Fig. 2: the curves of `figure_curves`; Fig. 6: a
@@ -242,13 +247,41 @@ pub struct RawAnalysis {
     pub weights: Option<crate::analysis::Weights>,
 }
 
-/// A sweep point chosen by its (C, Lz, f).
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+/// A sweep point chosen by its (C, Lz, f) and, where the sweep makes
+/// groups of curves, its group.
+#[derive(Debug, Clone, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RawSelect {
     pub c: f64,
     pub lz: f64,
     pub f: f64,
+    /// The run's group, as a value for each swept axis that makes groups
+    /// (`{deposition.seed: 4}`; see `plan::Curve::group`). Unset: the
+    /// first group in the plan's order that has the point. Naming it adds
+    /// a `group` column to the published table.
+    pub group: Option<serde_yaml::Mapping>,
+}
+
+impl RawSelect {
+    /// `{c: …, lz: …, f: …[, group: {…}]}`, for messages.
+    pub fn describe(&self) -> String {
+        let group = self.group.as_ref().map_or(String::new(), |g| {
+            let kv: Vec<String> = g.iter().map(|(k, v)| format!("{}: {}", yaml_scalar(k), yaml_scalar(v))).collect();
+            format!(", group: {{{}}}", kv.join(", "))
+        });
+        format!("{{c: {}, lz: {}, f: {}{group}}}", self.c, self.lz, self.f)
+    }
+}
+
+/// A YAML scalar as it was written (numbers, booleans, text); other values
+/// in YAML's own flow form.
+fn yaml_scalar(v: &serde_yaml::Value) -> String {
+    match v {
+        serde_yaml::Value::String(s) => s.clone(),
+        serde_yaml::Value::Number(n) => n.to_string(),
+        serde_yaml::Value::Bool(b) => b.to_string(),
+        other => serde_yaml::to_string(other).unwrap_or_default().trim().to_string(),
+    }
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

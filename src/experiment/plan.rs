@@ -107,6 +107,8 @@ pub struct Plan {
     pub timeseries: Vec<usize>,
     /// The point whose snapshot is published.
     pub snapshot: Option<usize>,
+    /// Which published tables carry a `group` column.
+    pub group_columns: GroupColumns,
     pub figures: Vec<String>,
     /// The FRF curves of Figs. 2, 3 and the added mass (`figure_curves`).
     pub figure_curves: crate::figures::data::FrfCurves,
@@ -118,6 +120,16 @@ pub struct Plan {
     /// from the one before it), chains are independent. Every point is in
     /// exactly one; without `shortcuts.neighbour_start` each is alone.
     pub chains: Vec<Vec<usize>>,
+}
+
+/// Which of `timeseries.parquet` and `snapshot.parquet` carry a `group`
+/// column: those with a selection that names its group (`publish.*.group`).
+/// A selection without one takes the first group, as before groups could
+/// be named, and its table keeps its columns.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct GroupColumns {
+    pub timeseries: bool,
+    pub snapshot: bool,
 }
 
 /// A resolved `compare` section (see [`super::compare`]).

@@ -5,8 +5,10 @@
 //!   `regime`);
 //! - `timeseries.parquet`: the recorded tails of `publish.timeseries`
 //!   (the time-series columns plus `c`, `lz`, `f` and the run's `young`,
-//!   `dt`, `duration` and deposition `seed`);
-//! - `snapshot.parquet`: the final particles of `publish.snapshot`;
+//!   `dt`, `duration` and deposition `seed`, and `group` where a selection
+//!   names its group);
+//! - `snapshot.parquet`: the final particles of `publish.snapshot` (plus
+//!   `c`, `lz`, `f`, and `group` where the selection names it);
 //! - `optimum.parquet`: per dashpot, group of curves (`group`: the sweep
 //!   coordinates other than `sdof.c` and `box.lz`, "" without) and
 //!   numerator, the Lz of largest C_eff and the Lz where M_eff crosses M,
@@ -183,6 +185,14 @@ fn tagged_run(df: DataFrame, p: &super::plan::Point, sp: &SteadyPoint) -> Polars
     Ok(df)
 }
 
+/// Adds the run's group ("path=value,...", as in `optimum.parquet`) as a
+/// column (`publish.*.group`: a table that may hold one (c, lz, f) twice).
+fn with_group(df: &mut DataFrame, group: &str) -> PolarsResult<()> {
+    let n = df.height();
+    df.with_column(Column::new("group".into(), vec![group; n]))?;
+    Ok(())
+}
+
 /// Every table `publish` may write into `results/<name>/`.
 const PUBLISHED: [&str; 9] = [
     "frf.parquet",
@@ -344,7 +354,10 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         let mut all: Option<DataFrame> = None;
         for &i in &plan.timeseries {
             let p = &plan.points[i];
-            let df = tagged_run(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p, &steady[i].1)?;
+            let mut df = tagged_run(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "series.parquet")?)?, p, &steady[i].1)?;
+            if plan.group_columns.timeseries {
+                with_group(&mut df, &plan.curves[p.curve].group)?;
+            }
             all = Some(match all {
                 None => df,
                 Some(mut a) => {
@@ -359,6 +372,9 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     if let Some(i) = plan.snapshot {
         let p = &plan.points[i];
         let mut df = tagged(io::frame_from_bytes(&dem_file(store, &dem_key(i)?, "snapshot.parquet")?)?, p.scene.params.sdof.c, p.scene.params.geom.lz, p.f)?;
+        if plan.group_columns.snapshot {
+            with_group(&mut df, &plan.curves[p.curve].group)?;
+        }
         files.push(("snapshot.parquet".into(), io::parquet_bytes(&mut df)?));
     }
     // manifest

@@ -53,16 +53,68 @@ fn drive_f(d: &Drive) -> Option<f64> {
     }
 }
 
-fn select(ctx: &Ctx, points: &[Point], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
-    let what = format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f);
-    let i = points
-        .iter()
-        .position(|p| p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f)
-        .ok_or_else(|| ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"))?;
+/// The sweep point `s` selects (`publish.timeseries[i]`, `publish.snapshot`:
+/// `key`): the FRF point at its (c, lz, f) in the group it names, else in
+/// the first group in the plan's order that has one.
+fn select(ctx: &Ctx, points: &[Point], curves: &[Curve], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
+    let what = s.describe();
+    let mut found: Vec<usize> = (0..points.len())
+        .filter(|&i| {
+            let p = &points[i];
+            p.series_of.is_none() && p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f
+        })
+        .collect();
+    if found.is_empty() {
+        return Err(ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"));
+    }
+    if let Some(group) = &s.group {
+        found = in_group(ctx, points, curves, group, found, key, &what)?;
+    }
+    let i = found[0];
     if points[i].rigid.is_some() {
         return Err(ctx.err(&["publish"], key, &what, "this point skips the DEM (shortcuts.rigid_below_g), so it has no run to publish; select another"));
     }
     Ok(i)
+}
+
+/// The points of `found` whose curve is in `group` (path → value over the
+/// axes that make groups); exactly one, or an error that lists the groups.
+fn in_group(ctx: &Ctx, points: &[Point], curves: &[Curve], group: &Mapping, found: Vec<usize>, key: &str, what: &str) -> Result<Vec<usize>, ConfigError> {
+    let grouping: Vec<&str> = {
+        let mut v: Vec<&str> = curves.iter().flat_map(|c| c.coords.iter().map(|(p, _)| p.as_str())).filter(|p| !WITHIN_GROUP.contains(p)).collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    if grouping.is_empty() {
+        return Err(ctx.err(&["publish"], key, what, "the sweep makes no groups (it sweeps no axis but sdof.c, box.lz and drive.f); remove group"));
+    }
+    let mut want = Vec::new();
+    for (k, v) in group {
+        let path = k.as_str().unwrap_or_default();
+        if !grouping.contains(&path) {
+            let hint = crate::suggest::nearest(path, grouping.iter().copied()).map(|s| format!(" — did you mean `{s}`?")).unwrap_or_default();
+            return Err(ctx.err(&["publish"], key, what, &format!("`{path}` is not a swept axis that makes groups{hint}; the sweep's are: {}", grouping.join(", "))));
+        }
+        let Some(value) = AxisValue::from_yaml(v) else {
+            return Err(ctx.err(&["publish"], key, what, &format!("the value of `{path}` is a number, a boolean or a string, as in the sweep")));
+        };
+        want.push((path, value));
+    }
+    let of = |i: usize| &curves[points[i].curve];
+    let (inside, outside): (Vec<usize>, Vec<usize>) =
+        found.into_iter().partition(|&i| want.iter().all(|(path, v)| of(i).coords.iter().any(|(p, x)| p == path && x == v)));
+    match inside.len() {
+        1 => Ok(inside),
+        0 => {
+            let there: Vec<&str> = outside.iter().map(|&i| of(i).group.as_str()).collect();
+            Err(ctx.err(&["publish"], key, what, &format!("no run at this (c, lz, f) is in that group; the groups that have one: {}", there.join("; "))))
+        }
+        n => {
+            let missing: Vec<&str> = grouping.iter().copied().filter(|a| !want.iter().any(|(p, _)| p == a)).collect();
+            Err(ctx.err(&["publish"], key, what, &format!("{n} runs at this (c, lz, f) are in that group; name a value for {} too", missing.join(", "))))
+        }
+    }
 }
 
 pub(super) fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
@@ -229,12 +281,15 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         c.regime = super::regimes::of_curve(&points, &c.points);
     }
     let mut chains = chain_points(&ctx, &mut points, &curves)?;
-    let mut timeseries = raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
+    let mut timeseries =
+        raw.publish.timeseries.iter().enumerate().map(|(i, s)| select(&ctx, &points, &curves, s, &format!("publish.timeseries[{i}]"))).collect::<Result<Vec<_>, _>>()?;
     if let Some((i, j)) = (0..timeseries.len()).flat_map(|j| (0..j).map(move |i| (i, j))).find(|&(i, j)| timeseries[i] == timeseries[j]) {
         let s = &raw.publish.timeseries[j];
-        return Err(ctx.err(&["publish", "timeseries"], &format!("publish.timeseries[{j}]"), format!("{{c: {}, lz: {}, f: {}}}", s.c, s.lz, s.f), &format!("it selects the run publish.timeseries[{i}] selects; list each run once")));
+        let fix = format!("it selects the run publish.timeseries[{i}] selects; list each run once (where the sweep makes groups, name each run's with group: {{...}})");
+        return Err(ctx.err(&["publish", "timeseries"], &format!("publish.timeseries[{j}]"), s.describe(), &fix));
     }
-    let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, s, "publish.snapshot")).transpose()?;
+    let snapshot = raw.publish.snapshot.as_ref().map(|s| select(&ctx, &points, &curves, s, "publish.snapshot")).transpose()?;
+    let group_columns = GroupColumns { timeseries: raw.publish.timeseries.iter().any(|s| s.group.is_some()), snapshot: raw.publish.snapshot.as_ref().is_some_and(|s| s.group.is_some()) };
     if let Some(i) = snapshot {
         points[i].scene.run.snapshot = true;
     }
@@ -261,6 +316,7 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
         weights: a.weights.unwrap_or_default(),
         timeseries,
         snapshot,
+        group_columns,
         figures,
         figure_curves,
         fidelity,

@@ -105,12 +105,18 @@ pub struct Series {
     /// where the table records it (`None` in a table written before
     /// 2026-12-14, whose panels take the FRF point's).
     pub steady: Option<(bool, f64)>,
+    /// The run's group, where the table names it (`publish.timeseries`
+    /// with `group`); `None` otherwise.
+    pub group: Option<String>,
 }
 
 /// The final particles of one run (Fig. 1b), box frame.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Particles {
     pub lz: f64,
+    /// The run's group, where the table names it (`publish.snapshot` with
+    /// `group`).
+    pub group: Option<String>,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub z: Vec<f64>,
@@ -184,14 +190,17 @@ impl FigureData {
             } else {
                 None
             };
+            let group = if has("group") { Some(crate::io::str_column(&df, "group").map_err(|x| e(x.to_string()))?) } else { None };
+            let group_of = |i: usize| group.as_ref().map(|g| g[i].clone());
             for i in 0..t.len() {
-                let new = series.last().map_or(true, |s: &Series| (s.c, s.lz, s.f) != (c[i], lz[i], f[i]));
+                let new = series.last().map_or(true, |s: &Series| (s.c, s.lz, s.f) != (c[i], lz[i], f[i]) || s.group != group_of(i));
                 if new {
                     series.push(Series {
                         c: c[i],
                         lz: lz[i],
                         f: f[i],
                         steady: steady.as_ref().map(|(s, sp)| (s[i], sp[i])),
+                        group: group_of(i),
                         ..Default::default()
                     });
                 }
@@ -207,7 +216,11 @@ impl FigureData {
         let snapshot = if sn.is_file() {
             let df = read_parquet(&sn).map_err(|x| e(x.to_string()))?;
             let col = |n: &str| f64_column(&df, n).map_err(|x| e(x.to_string()));
-            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), x: col("x")?, y: col("y")?, z: col("z")? })
+            let group = match df.column("group") {
+                Ok(_) => crate::io::str_column(&df, "group").map_err(|x| e(x.to_string()))?.into_iter().next(),
+                Err(_) => None,
+            };
+            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), group, x: col("x")?, y: col("y")?, z: col("z")? })
         } else {
             None
         };

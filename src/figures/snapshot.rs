@@ -22,7 +22,9 @@ impl Figure for Fig1b<'_> {
     {
         let p = self.d.snapshot.as_ref().expect("checked");
         let k = &self.d.consts;
-        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m){}", p.lz, self.d.group_note()), (style::FAMILY, style::LABEL))?;
+        // the run's own group where the table names it, else the figures' group
+        let group = p.group.as_deref().filter(|g| !g.is_empty()).map_or_else(|| self.d.group_note(), |g| format!(" ({g})"));
+        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m){group}", p.lz), (style::FAMILY, style::LABEL))?;
         let views = root.split_evenly((1, 2));
         for (vi, area) in views.iter().enumerate() {
             let (hor, width, name) = if vi == 0 { (&p.x, k.lx, "x (m)") } else { (&p.y, k.ly, "y (m)") };

@@ -50,6 +50,10 @@ where
         .caption(
             {
                 let at = if with_c { format!("({letter}) C = {} N s/m, Lz = {} m, f = {} Hz", s.c, s.lz, s.f) } else { format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f) };
+                let at = match s.group.as_deref() {
+                    Some(g) if !g.is_empty() => format!("{at}, {g}"),
+                    _ => at,
+                };
                 match steady {
                     // the analysis's own flag: X of the window's halves differ by more than the tolerance
                     Some((false, spread)) => format!("{at} — not steady (halves differ {:.1}%)", 100.0 * spread),
@@ -116,15 +120,28 @@ impl Figure for Fig6<'_> {
             x += 40 + 9 * text.chars().count() as i32 + 40;
         }
         let cells = grid.split_evenly((rows(present.len()), 2));
-        let mut marks = Vec::new();
         for (k, (letter, s)) in present.iter().enumerate() {
             run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c)?;
-            marks.push((s.lz, letter.clone()));
         }
+        let marks = marks(&self.d.series);
         // (h) in the cell after the last run panel, so no cell stays empty
         meff_panel(&cells[present.len()], self.d, &format!("({}) M_eff against Lz; arrows: the panels", letter(present.len())), &marks)?;
         Ok(())
     }
+}
+
+/// The arrows of the M_eff(Lz) panel: (Lz, the letters of the runs at it),
+/// in the panels' order; runs at one height (two groups, or two
+/// frequencies) share one arrow, "a, b".
+fn marks(series: &[Series]) -> Vec<(f64, String)> {
+    let mut marks: Vec<(f64, String)> = Vec::new();
+    for (i, s) in series.iter().enumerate() {
+        match marks.iter_mut().find(|(lz, _)| *lz == s.lz) {
+            Some((_, l)) => *l = format!("{l}, {}", letter(i)),
+            None => marks.push((s.lz, letter(i))),
+        }
+    }
+    marks
 }
 
 /// Rows of the 2-column grid for `n` run panels and (h).
@@ -145,4 +162,17 @@ pub fn fig6(d: &FigureData, out: &Path) -> Result<Vec<PathBuf>, FigureError> {
         });
     }
     render(out, "fig6", (1400, 500 * rows(d.series.len()) as u32 + KEY), &Fig6 { d })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_at_one_height_share_an_arrow_and_letters_run_past_z() {
+        let at = |lz: f64| Series { lz, ..Default::default() };
+        let m = marks(&[at(0.03), at(0.04), at(0.03), at(0.05)]);
+        assert_eq!(m, [(0.03, "a, c".to_string()), (0.04, "b".into()), (0.05, "d".into())]);
+        assert_eq!((letter(0), letter(25), letter(26), letter(27)), ("a".into(), "z".into(), "aa".into(), "ab".into()));
+    }
 }
