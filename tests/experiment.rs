@@ -764,6 +764,22 @@ fn comparison_text() -> String {
 }
 
 #[test]
+fn a_comparisons_selection_names_its_setting_as_the_group() {
+    // a comparison's settings are its groups: without `group` the first
+    // setting in name order that has the point, with it the one named
+    let at = |sel: &str| plan(&comparison_text().replace("timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]", &format!("timeseries: [{sel}]")));
+    let chosen = |p: &Plan| p.points[p.timeseries[0]].setting.clone().unwrap();
+    assert_eq!(chosen(&at("{c: 7.6, lz: 0.03, f: 14.0}")), "coarse");
+    let p = at("{c: 7.6, lz: 0.03, f: 14.0, group: {setting: fine-seed4}}");
+    assert_eq!((chosen(&p).as_str(), p.points[p.timeseries[0]].scene.deposition.seed), ("fine-seed4", 4));
+    // fine-seed4 has no 0.04 m box
+    let e = from_text(&comparison_text().replace("timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]", "timeseries: [{c: 7.6, lz: 0.04, f: 14.0, group: {setting: fine-seed4}}]"), "c.yaml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("setting=coarse; setting=fine;") && !e.contains("setting=fine-seed4"), "{e}");
+}
+
+#[test]
 fn a_comparison_measures_each_setting_against_the_reference() {
     use pdlab::experiment::compare::curve_errors;
     let d = tmp("compare");

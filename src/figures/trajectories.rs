@@ -35,7 +35,7 @@ fn steadiness(d: &FigureData, s: &Series) -> Option<(bool, f64)> {
     s.steady.or_else(|| d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread)))
 }
 
-fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>, with_c: bool) -> DrawResult
+fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>, with_c: bool, group: &str) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -50,10 +50,7 @@ where
         .caption(
             {
                 let at = if with_c { format!("({letter}) C = {} N s/m, Lz = {} m, f = {} Hz", s.c, s.lz, s.f) } else { format!("({letter}) Lz = {} m, f = {} Hz", s.lz, s.f) };
-                let at = match s.group.as_deref() {
-                    Some(g) if !g.is_empty() => format!("{at}, {g}"),
-                    _ => at,
-                };
+                let at = if group.is_empty() { at } else { format!("{at}, {group}") };
                 match steady {
                     // the analysis's own flag: X of the window's halves differ by more than the tolerance
                     Some((false, spread)) => format!("{at} — not steady (halves differ {:.1}%)", 100.0 * spread),
@@ -121,12 +118,22 @@ impl Figure for Fig6<'_> {
         }
         let cells = grid.split_evenly((rows(present.len()), 2));
         for (k, (letter, s)) in present.iter().enumerate() {
-            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c)?;
+            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c, group_of(self.d, s))?;
         }
         let marks = marks(&self.d.series);
         // (h) in the cell after the last run panel, so no cell stays empty
         meff_panel(&cells[present.len()], self.d, &format!("({}) M_eff against Lz; arrows: the panels", letter(present.len())), &marks)?;
         Ok(())
+    }
+}
+
+/// The group in a panel's title: the run's own where the table names it,
+/// else the figures' (first) group where the sweep makes groups, else none.
+fn group_of<'a>(d: &'a FigureData, s: &'a Series) -> &'a str {
+    match s.group.as_deref() {
+        Some(g) => g,
+        None if d.others.is_empty() => "",
+        None => &d.group,
     }
 }
 
