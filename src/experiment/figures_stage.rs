@@ -24,10 +24,11 @@ use crate::figures::{draw, FigureData, FigureError};
 /// apart, Fig. 6 key and steadiness, Fig. 1b at one scale; 5: Fig. 6 draws
 /// every published run, lettered in the order listed, not only the paper's
 /// seven under the paper's letters; 6: Fig. 6's arrows over the legend of
-/// its last panel). Groups of curves and `figure_curves`
+/// its last panel; 7: Fig. 6's titles name each run's group where the sweep
+/// makes groups, and runs at one height share one arrow). Groups of curves and `figure_curves`
 /// enter the key only where an experiment has them (`group`, `others`,
 /// `frf_curves`), so the key of one without them did not change for them.
-pub const FIGURES_VERSION: u32 = 6;
+pub const FIGURES_VERSION: u32 = 7;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {
