@@ -210,6 +210,12 @@ fn a_selection_names_its_group_or_is_told_which_groups_there_are() {
     // one run twice, once by its group and once as the first group's
     let e = err(&with_ts("{c: 7.6, lz: 0.03, f: 14.0}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 3}}"));
     assert!(e.contains("publish.timeseries[1]") && e.contains("once") && e.contains("group"), "{e}");
+    // `pdlab status` says whose runs are published
+    let d = common::tmp("group-status");
+    std::fs::write(d.join("e.yaml"), with_ts("{c: 7.6, lz: 0.03, f: 14.0}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 4}}")).unwrap();
+    let out = Command::new(BIN).current_dir(&d).args(["status", "e.yaml"]).output().unwrap();
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && said.contains("publish: time series of deposition.seed=3 (1), deposition.seed=4 (1); the snapshot of deposition.seed=3"), "{said}");
     // a sweep without groups has nothing to name
     let e = err(&TINY.replace("{c: 7.6, lz: 0.04, f: 10.0}", "{c: 7.6, lz: 0.04, f: 10.0, group: {deposition.seed: 3}}"));
     assert!(e.contains("publish.snapshot") && e.contains("makes no groups") && e.contains("remove group"), "{e}");

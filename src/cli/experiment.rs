@@ -132,10 +132,38 @@ fn plan_at(path: &Path, fidelity: Option<&str>) -> anyhow::Result<Plan> {
     Ok(load_at(path, fidelity)?)
 }
 
+/// Where the sweep makes groups: which group's runs the published time
+/// series and snapshot are (a selection without `group` takes the first
+/// group that has its point).
+fn print_published_groups(plan: &Plan) {
+    let group = |i: usize| plan.curves[plan.points[i].curve].group.as_str();
+    let mut counts: Vec<(&str, usize)> = Vec::new();
+    for &i in &plan.timeseries {
+        match counts.iter_mut().find(|(g, _)| *g == group(i)) {
+            Some((_, n)) => *n += 1,
+            None => counts.push((group(i), 1)),
+        }
+    }
+    let mut parts = Vec::new();
+    if !counts.is_empty() {
+        let of: Vec<String> = counts.iter().map(|(g, n)| format!("{g} ({n})")).collect();
+        parts.push(format!("time series of {}", of.join(", ")));
+    }
+    if let Some(i) = plan.snapshot {
+        parts.push(format!("the snapshot of {}", group(i)));
+    }
+    if !parts.is_empty() {
+        println!("publish: {}; a selection without group: {{...}} takes the first group that has its point", parts.join("; "));
+    }
+}
+
 fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     let groups = pdlab::experiment::figures_stage::groups(plan).names.len();
     let in_groups = if groups > 1 { format!(" in {groups} groups") } else { String::new() };
     println!("experiment {} (fidelity {}): {} points, {} curves{in_groups}", plan.name, plan.fidelity, plan.points.len(), plan.curves.len());
+    if groups > 1 {
+        print_published_groups(plan);
+    }
     println!("{:8} {:>7} {:>7}  why", "stage", "cached", "to run");
     for st in &s.stages {
         let why: Vec<String> = st.reasons.iter().map(|(r, n)| format!("{n} × {r}")).collect();
