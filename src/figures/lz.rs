@@ -109,6 +109,15 @@ where
         // room above the highest point for the arrows and their letters
         yr.end += 0.12 * (yr.end - yr.start);
     }
+    // with several groups the legend has a row per group and dashpot (and
+    // level): it goes to the upper right, above the data, in headroom made
+    // for it (the paper's four rows fit beside the data as they are)
+    let crowded = !d.others.is_empty();
+    if crowded {
+        let rows = lines.len() + if q == Quantity::Mass { m_levels.len() + mp_levels.len() } else { 0 };
+        let frac = legend_share(rows, area.dim_in_pixel().1);
+        yr.end += frac / (1.0 - frac) * (yr.end - yr.start);
+    }
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (style::FAMILY, style::LABEL))
         .margin(14)
@@ -145,7 +154,7 @@ where
         chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;
         all.push(pts);
     }
-    style::legend_at(&mut chart, if q == Quantity::Mass { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
+    style::legend_at(&mut chart, if q == Quantity::Mass && !crowded { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
     // the arrows of Fig. 6(h), drawn last (over the legend, which would hide
     // a letter behind it): at each marked height, down onto the highest of
     // the curves' points there (error bar included), so no arrow crosses a
@@ -165,6 +174,15 @@ where
         ])?;
     }
     Ok(())
+}
+
+/// The share of a panel `height` px tall that a legend of `rows` entries
+/// takes at its top: about 21 px a row (TICK text and its spacing) and 16 px
+/// of border, over the plot's height (the panel less its caption, margins
+/// and axis labels, about 110 px); at most 0.6.
+fn legend_share(rows: usize, height: u32) -> f64 {
+    let plot = (height as f64 - 110.0).max(100.0);
+    ((rows as f64 * 21.0 + 16.0) / plot).min(0.6)
 }
 
 /// Fig. 6(h) and Fig. 5's panel: M_eff against Lz with marked heights.
