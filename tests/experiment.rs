@@ -269,6 +269,23 @@ fn a_selection_that_names_its_group_publishes_that_groups_run_with_a_group_colum
 }
 
 #[test]
+fn a_fit_that_does_not_converge_is_named_with_the_frequencies_it_lacks() {
+    // the tiny experiment at C = 7.6: four frequencies, none within 0.7 Hz of
+    // the resonance (about 14.7 Hz), and a lighter damping always fits them
+    // better: C_eff walks to zero and the fit stalls
+    let d = seeded("fit-warnings");
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    assert_eq!(r.warnings.len(), 2, "{:?}", r.warnings);
+    for (w, lz) in r.warnings.iter().zip(["0.03", "0.04"]) {
+        assert!(w.starts_with(&format!("box.lz={lz}: the fit (")) && w.contains("did not converge (stalled"), "{w}");
+        assert!(w.contains("C_eff went to zero") && w.contains("between 14 and 18 Hz") && w.contains("drive.f"), "{w}");
+    }
+    // the same curves at C = 26.3 bound their damping: no warning
+    let r = run_in(&d, &TINY.replace("sweep:\n", "sweep:\n  sdof.c: [26.3]\n").replace("c: 7.6", "c: 26.3"), Versions::default(), 2);
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+#[test]
 fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
     let d = seeded("series");
     let read = |n: &str| std::fs::read(d.join("results/tiny").join(n)).unwrap();

@@ -20,6 +20,7 @@ use super::stages::{self, key, DemInput, DepositInput, Output, StageError, Versi
 use crate::analysis::{FitResult, Numerator, SteadyPoint};
 use crate::dem::deposit::Bed;
 
+mod fit_warnings;
 mod points;
 use points::{chain, family, Job, PointResult};
 
@@ -303,6 +304,7 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default() };
     let fitted = fits(&cx, plan, &steady)?;
     let mut report = cx.log.into_inner().unwrap();
+    report.warnings.extend(fit_warnings::fit_warnings(plan, &fitted));
     report.executed.sort();
     let published = publish(plan, store, &opts.versions, &opts.results, &steady, &fitted).map_err(|e| RunError::Publish(e.to_string()))?;
     if let Some(root) = &opts.figures {
