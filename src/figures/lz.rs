@@ -96,6 +96,7 @@ where
         for f in &l.fits {
             xs.push(f.lz);
             let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
+            let se = if f.fit.converged { se } else { 0.0 };
             ys.push(value(l.c, v - se.min(v.abs())));
             ys.push(value(l.c, v + se.min(v.abs())));
         }
@@ -114,7 +115,7 @@ where
     // for it (the paper's four rows fit beside the data as they are)
     let crowded = !d.others.is_empty();
     if crowded {
-        let rows = lines.len() + if q == Quantity::Mass { m_levels.len() + mp_levels.len() } else { 0 };
+        let rows = lines.len() + if q == Quantity::Mass { m_levels.len() + mp_levels.len() } else { 0 } + usize::from(d.groups().iter().any(|g| g.2.iter().any(|f| !f.fit.converged)));
         let frac = legend_share(rows, area.dim_in_pixel().1);
         yr.end += frac / (1.0 - frac) * (yr.end - yr.start);
     }
@@ -136,6 +137,7 @@ where
         style::levels(&mut chart, xr.clone(), &m_levels, &mp_levels)?;
     }
     let mut all: Vec<Vec<(f64, f64, f64)>> = Vec::new();
+    let mut unconverged = false;
     for (i, l) in lines.iter().enumerate() {
         let col = colour(i);
         let pts: Vec<(f64, f64, f64)> = l
@@ -143,16 +145,26 @@ where
             .iter()
             .map(|f| {
                 let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
-                (f.lz, value(l.c, v), value(l.c, se))
+                // a fit that did not converge has no meaningful error: none drawn
+                (f.lz, value(l.c, v), if f.fit.converged { value(l.c, se) } else { 0.0 })
             })
             .collect();
+        let ok: Vec<bool> = l.fits.iter().map(|f| f.fit.converged).collect();
+        unconverged |= ok.contains(&false);
         chart
             .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
             .label(l.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
-        chart.draw_series(pts.iter().map(|p| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
-        chart.draw_series(pts.iter().map(|p| Circle::new((p.0, p.1), 3, col.filled())))?;
+        chart.draw_series(pts.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(p, _)| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
+        chart.draw_series(pts.iter().zip(&ok).map(|(p, ok)| if *ok { Circle::new((p.0, p.1), 3, col.filled()) } else { Circle::new((p.0, p.1), 5, col.stroke_width(2)) }))?;
         all.push(pts);
+    }
+    if unconverged {
+        // hollow markers: the fits `pdlab run` warned of
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+            .label("hollow: the fit did not converge (no error bar)")
+            .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.stroke_width(2)));
     }
     style::legend_at(&mut chart, if q == Quantity::Mass && !crowded { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
     // the arrows of Fig. 6(h), drawn last (over the legend, which would hide
