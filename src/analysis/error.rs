@@ -9,7 +9,7 @@ pub enum AnalysisError {
     #[error("invalid analysis option `{field}` = {value}: {fix}")]
     InvalidOption { field: String, value: String, fix: String },
 
-    #[error("{what}: {n} points given, at least {min} needed; {fix}")]
+    #[error("{what}: {} given, at least {min} needed; {fix}", points(*n))]
     TooFewPoints { what: String, n: usize, min: usize, fix: String },
 
     #[error("{what}[{index}] = {value} is not a finite number; remove the point or rerun it")]
@@ -46,5 +46,22 @@ pub enum AnalysisError {
 impl AnalysisError {
     pub fn option(field: &str, value: impl std::fmt::Display, fix: &str) -> Self {
         AnalysisError::InvalidOption { field: field.into(), value: value.to_string(), fix: fix.into() }
+    }
+}
+
+/// "1 point", "2 points".
+fn points(n: usize) -> String {
+    if n == 1 { "1 point".into() } else { format!("{n} points") }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_count_of_points_reads_as_english() {
+        let e = |n| AnalysisError::TooFewPoints { what: "FRF curve".into(), n, min: 3, fix: "add frequencies".into() }.to_string();
+        assert_eq!(e(1), "FRF curve: 1 point given, at least 3 needed; add frequencies");
+        assert_eq!(e(2), "FRF curve: 2 points given, at least 3 needed; add frequencies");
     }
 }
