@@ -58,7 +58,7 @@ fn drive_f(d: &Drive) -> Option<f64> {
 /// the first group in the plan's order that has one.
 fn select(ctx: &Ctx, points: &[Point], curves: &[Curve], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
     let what = s.describe();
-    let mut found: Vec<usize> = (0..points.len())
+    let found: Vec<usize> = (0..points.len())
         .filter(|&i| {
             let p = &points[i];
             p.series_of.is_none() && p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f
@@ -67,19 +67,19 @@ fn select(ctx: &Ctx, points: &[Point], curves: &[Curve], s: &RawSelect, key: &st
     if found.is_empty() {
         return Err(ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"));
     }
-    if let Some(group) = &s.group {
-        found = in_group(ctx, points, curves, group, found, key, &what)?;
-    }
-    let i = found[0];
+    let i = match &s.group {
+        Some(group) => in_group(ctx, points, curves, group, found, key, &what)?,
+        None => found[0],
+    };
     if points[i].rigid.is_some() {
         return Err(ctx.err(&["publish"], key, &what, "this point skips the DEM (shortcuts.rigid_below_g), so it has no run to publish; select another"));
     }
     Ok(i)
 }
 
-/// The points of `found` whose curve is in `group` (path → value over the
-/// axes that make groups); exactly one, or an error that lists the groups.
-fn in_group(ctx: &Ctx, points: &[Point], curves: &[Curve], group: &Mapping, found: Vec<usize>, key: &str, what: &str) -> Result<Vec<usize>, ConfigError> {
+/// The one point of `found` whose curve is in `group` (path → value over
+/// the axes that make groups), or an error that lists the groups.
+fn in_group(ctx: &Ctx, points: &[Point], curves: &[Curve], group: &Mapping, found: Vec<usize>, key: &str, what: &str) -> Result<usize, ConfigError> {
     let grouping: Vec<&str> = {
         let mut v: Vec<&str> = curves.iter().flat_map(|c| c.coords.iter().map(|(p, _)| p.as_str())).filter(|p| !WITHIN_GROUP.contains(p)).collect();
         v.sort_unstable();
@@ -105,7 +105,7 @@ fn in_group(ctx: &Ctx, points: &[Point], curves: &[Curve], group: &Mapping, foun
     let (inside, outside): (Vec<usize>, Vec<usize>) =
         found.into_iter().partition(|&i| want.iter().all(|(path, v)| of(i).coords.iter().any(|(p, x)| p == path && x == v)));
     match inside.len() {
-        1 => Ok(inside),
+        1 => Ok(inside[0]),
         0 => {
             let there: Vec<&str> = outside.iter().map(|&i| of(i).group.as_str()).collect();
             Err(ctx.err(&["publish"], key, what, &format!("no run at this (c, lz, f) is in that group; the groups that have one: {}", there.join("; "))))
