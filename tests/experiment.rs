@@ -258,6 +258,9 @@ fn a_selection_that_names_its_group_publishes_that_groups_run_with_a_group_colum
     assert_eq!(names, [Some("deposition.seed=3"), Some("deposition.seed=4")]);
     assert_ne!(data.series[0].z, data.series[1].z, "two beds, two motions");
     assert_eq!(data.snapshot.as_ref().and_then(|s| s.group.as_deref()), Some("deposition.seed=4"));
+    // Fig. 1b draws the box and grains of the snapshot's own group
+    assert!(std::ptr::eq(data.consts_of(Some("deposition.seed=4")), &data.others[0].consts));
+    assert!(std::ptr::eq(data.consts_of(None), &data.consts) && std::ptr::eq(data.consts_of(Some("deposition.seed=3")), &data.consts));
     assert_eq!(pdlab::figures::trajectories::fig6(&data, &d.join("fig")).unwrap().len(), 2);
     assert_eq!(pdlab::figures::snapshot::fig1b(&data, &d.join("fig")).unwrap().len(), 2);
     // without a group the first group's runs, in the tables as before: no group column

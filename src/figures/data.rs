@@ -228,6 +228,12 @@ impl FigureData {
         Ok(FigureData { consts, frf, fits, group: groups.names[0].clone(), others, frf_curves, numerator, series, snapshot, comparison })
     }
 
+    /// The system of the group named `group` (the first group's where it is
+    /// `None` or names none of them).
+    pub fn consts_of(&self, group: Option<&str>) -> &Constants {
+        group.and_then(|g| self.others.iter().find(|o| o.name == g)).map_or(&self.consts, |o| &o.consts)
+    }
+
     /// Every group's (name, system, fits), the first group first.
     pub fn groups(&self) -> Vec<(&str, &Constants, &[FitRow])> {
         std::iter::once((self.group.as_str(), &self.consts, self.fits.as_slice()))
