@@ -27,7 +27,8 @@ use crate::figures::{draw, FigureData, FigureError};
 /// its last panel; 7: Fig. 6's titles name each run's group where the sweep
 /// makes groups, and runs at one height share one arrow; Figs. 4 and 5 with
 /// several groups put their legend above the data, and draw a fit that did
-/// not converge hollow, without its error bar). Groups of curves and `figure_curves`
+/// not converge hollow, without its error bar, and its Fig. 2 curve dashed).
+/// Groups of curves and `figure_curves`
 /// enter the key only where an experiment has them (`group`, `others`,
 /// `frf_curves`), so the key of one without them did not change for them.
 pub const FIGURES_VERSION: u32 = 7;

@@ -219,6 +219,7 @@ impl Figure for FrfFigure<'_> {
                         + PathElement::new(vec![(15, 0), (24, 0)], BLACK.stroke_width(style::LINE))
                 });
         }
+        let mut unconverged = false;
         for &(lz, m, c) in &self.curves {
             let pts = d.curve(c0, lz);
             let label = format!("Lz = {lz} m");
@@ -228,9 +229,26 @@ impl Figure for FrfFigure<'_> {
                 if let Some(fit) = d.fit(c0, lz) {
                     let model = k.model(c0, d.numerator);
                     let w = |f: f64| 2.0 * std::f64::consts::PI * f;
-                    chart.draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(model.amplitude(w(f), fit.fit.m_eff, fit.fit.c_eff)))), c.stroke_width(style::LINE)))?;
+                    let curve = fs.iter().map(|&f| (f, clip(model.amplitude(w(f), fit.fit.m_eff, fit.fit.c_eff))));
+                    if fit.fit.converged {
+                        chart.draw_series(LineSeries::new(curve, c.stroke_width(style::LINE)))?;
+                    } else {
+                        // the fits `pdlab run` warned of: dashed, as in Figs. 4 and 5's hollow markers
+                        unconverged = true;
+                        chart.draw_series(DashedLineSeries::new(curve, 6, 6, c.stroke_width(style::LINE)))?;
+                    }
                 }
             }
+        }
+        if unconverged {
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+                .label("dashed: the fit did not converge")
+                .legend(|(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (6, 0)], BLACK.stroke_width(style::LINE))
+                        + PathElement::new(vec![(12, 0), (18, 0)], BLACK.stroke_width(style::LINE))
+                });
         }
         let rows: Vec<&FrfRow> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
         kind_key(&mut chart, &rows)?;
