@@ -262,3 +262,34 @@ fn fig6_draws_every_published_run_in_order() {
     let e = figures::draw(&["fig6".to_string()], &d, &tmp("fig6-none")).unwrap_err().to_string();
     assert!(e.contains("publish.timeseries"), "{e}");
 }
+
+#[test]
+fn a_fit_that_did_not_converge_is_drawn_apart() {
+    // one fit of Fig. 2's middle curve and of Figs. 4 and 5 marked
+    // unconverged: the figures change (a dashed curve, a hollow marker with
+    // no error bar, a legend entry), and its error, however absurd, plays
+    // no part in them (no bar, no stretched axis)
+    let good = fixture();
+    let unconverged = |se: f64| {
+        let mut d = fixture();
+        let f = d.fits.iter_mut().find(|f| f.c == 7.6 && f.lz == 0.1225).expect("the fixture's fit");
+        f.fit.converged = false;
+        f.fit.termination = "stalled: Solver converged but the gradient is not nil".into();
+        f.fit.m_eff_se *= se;
+        f.fit.c_eff_se *= se;
+        d
+    };
+    let (bad, absurd) = (unconverged(1.0), unconverged(1e9));
+    for stem in ["fig2", "fig4", "fig5"] {
+        let draw = |d: &FigureData, tag: &str| {
+            let dir = tmp(&format!("{stem}-{tag}"));
+            figures::draw(&[stem.to_string()], d, &dir).unwrap();
+            dir
+        };
+        let (a, b, c) = (draw(&good, "good"), draw(&bad, "bad"), draw(&absurd, "absurd"));
+        check(&b, stem, image::image_dimensions(a.join(format!("{stem}.png"))).unwrap());
+        let png = |d: &Path| std::fs::read(d.join(format!("{stem}.png"))).unwrap();
+        assert_ne!(png(&a), png(&b), "{stem}: the unconverged fit is drawn as any other");
+        assert_eq!(png(&b), png(&c), "{stem}: the unconverged fit's error shows");
+    }
+}
