@@ -90,8 +90,7 @@ pub fn groups(plan: &Plan) -> Groups {
 
 /// The figures stage's key for `plan` drawn from `published`, and the input
 /// it hashes (recorded in `figures.json`).
-fn key_of(plan: &Plan, published: &Published) -> (String, serde_json::Value) {
-    let g = groups(plan);
+fn key_of(plan: &Plan, published: &Published, g: &Groups) -> (String, serde_json::Value) {
     let draws_curves = plan.figures.iter().any(|f| f != "speed-error");
     let input = FiguresInput {
         version: FIGURES_VERSION,
@@ -113,7 +112,7 @@ fn key_of(plan: &Plan, published: &Published) -> (String, serde_json::Value) {
 /// `published`: its `figures.json` has the key, and every file it lists is
 /// there.
 pub fn up_to_date(plan: &Plan, published: &Published, figures_root: &Path) -> bool {
-    recorded(&figures_root.join(&plan.name), &key_of(plan, published).0)
+    recorded(&figures_root.join(&plan.name), &key_of(plan, published, &groups(plan)).0)
 }
 
 /// Whether `out/figures.json` records `key` and every file it lists is in `out`.
@@ -127,11 +126,12 @@ fn recorded(out: &Path, key: &str) -> bool {
 /// Draws the figures unless they are up to date; returns whether it drew.
 pub fn figures(plan: &Plan, published: &Published, figures_root: &Path) -> Result<bool, FigureError> {
     let out = figures_root.join(&plan.name);
-    let (key, input) = key_of(plan, published);
+    let g = groups(plan);
+    let (key, input) = key_of(plan, published, &g);
     if recorded(&out, &key) {
         return Ok(false);
     }
-    let data = FigureData::load(&published.dir, &groups(plan), plan.numerator, plan.figure_curves.clone())?;
+    let data = FigureData::load(&published.dir, &g, plan.numerator, plan.figure_curves.clone())?;
     let files = draw(&plan.figures, &data, &out)?;
     let names: Vec<String> = files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
     // a figure an earlier version of the experiment drew and this one does

@@ -61,7 +61,7 @@ fn select(ctx: &Ctx, points: &[Point], curves: &[Curve], s: &RawSelect, key: &st
     let found: Vec<usize> = (0..points.len())
         .filter(|&i| {
             let p = &points[i];
-            p.series_of.is_none() && p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f
+            p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f
         })
         .collect();
     if found.is_empty() {

@@ -228,6 +228,17 @@ impl FigureData {
         Ok(FigureData { consts, frf, fits, group: groups.names[0].clone(), others, frf_curves, numerator, series, snapshot, comparison })
     }
 
+    /// The group to name in a single run's title: the run's own where its
+    /// table names it, else the first group's where the sweep makes groups,
+    /// else "" (Figs. 1b and 6).
+    pub fn run_group<'a>(&'a self, own: Option<&'a str>) -> &'a str {
+        match own {
+            Some(g) => g,
+            None if self.others.is_empty() => "",
+            None => &self.group,
+        }
+    }
+
     /// The system of the group named `group` (the first group's where it is
     /// `None` or names none of them).
     pub fn consts_of(&self, group: Option<&str>) -> &Constants {

@@ -90,13 +90,27 @@ where
     let value = |c: f64, v: f64| if q == Quantity::DampingRatio { v / c } else { v };
     let lines = lines(d);
     let (m_levels, mp_levels) = levels(d);
+    // per line, per fit: (Lz, value, its error, converged); a fit that did
+    // not converge has no meaningful error, so none is drawn or ranged
+    let pts: Vec<Vec<(f64, f64, f64, bool)>> = lines
+        .iter()
+        .map(|l| {
+            l.fits
+                .iter()
+                .map(|f| {
+                    let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
+                    let se = if f.fit.converged { se } else { 0.0 };
+                    (f.lz, v, se, f.fit.converged)
+                })
+                .collect()
+        })
+        .collect();
+    let unconverged = pts.iter().flatten().any(|p| !p.3);
     let mut xs = Vec::new();
     let mut ys = Vec::new();
-    for l in &lines {
-        for f in &l.fits {
-            xs.push(f.lz);
-            let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
-            let se = if f.fit.converged { se } else { 0.0 };
+    for (l, line) in lines.iter().zip(&pts) {
+        for &(lz, v, se, _) in line {
+            xs.push(lz);
             ys.push(value(l.c, v - se.min(v.abs())));
             ys.push(value(l.c, v + se.min(v.abs())));
         }
@@ -115,7 +129,7 @@ where
     // for it (the paper's four rows fit beside the data as they are)
     let crowded = !d.others.is_empty();
     if crowded {
-        let rows = lines.len() + if q == Quantity::Mass { m_levels.len() + mp_levels.len() } else { 0 } + usize::from(d.groups().iter().any(|g| g.2.iter().any(|f| !f.fit.converged)));
+        let rows = lines.len() + if q == Quantity::Mass { m_levels.len() + mp_levels.len() } else { 0 } + usize::from(unconverged);
         let frac = legend_share(rows, area.dim_in_pixel().1);
         yr.end += frac / (1.0 - frac) * (yr.end - yr.start);
     }
@@ -137,27 +151,17 @@ where
         style::levels(&mut chart, xr.clone(), &m_levels, &mp_levels)?;
     }
     let mut all: Vec<Vec<(f64, f64, f64)>> = Vec::new();
-    let mut unconverged = false;
-    for (i, l) in lines.iter().enumerate() {
+    for (i, (l, line)) in lines.iter().zip(&pts).enumerate() {
         let col = colour(i);
-        let pts: Vec<(f64, f64, f64)> = l
-            .fits
-            .iter()
-            .map(|f| {
-                let (v, se) = if q == Quantity::Mass { (f.fit.m_eff, f.fit.m_eff_se) } else { (f.fit.c_eff, f.fit.c_eff_se) };
-                // a fit that did not converge has no meaningful error: none drawn
-                (f.lz, value(l.c, v), if f.fit.converged { value(l.c, se) } else { 0.0 })
-            })
-            .collect();
-        let ok: Vec<bool> = l.fits.iter().map(|f| f.fit.converged).collect();
-        unconverged |= ok.contains(&false);
+        let drawn: Vec<(f64, f64, f64)> = line.iter().map(|&(lz, v, se, _)| (lz, value(l.c, v), value(l.c, se))).collect();
+        let ok = |k: usize| line[k].3;
         chart
-            .draw_series(LineSeries::new(pts.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
+            .draw_series(LineSeries::new(drawn.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
             .label(l.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
-        chart.draw_series(pts.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(p, _)| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
-        chart.draw_series(pts.iter().zip(&ok).map(|(p, ok)| if *ok { Circle::new((p.0, p.1), 3, col.filled()) } else { Circle::new((p.0, p.1), 5, col.stroke_width(2)) }))?;
-        all.push(pts);
+        chart.draw_series(drawn.iter().enumerate().filter(|&(k, _)| ok(k)).map(|(_, p)| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
+        chart.draw_series(drawn.iter().enumerate().map(|(k, p)| if ok(k) { Circle::new((p.0, p.1), 3, col.filled()) } else { Circle::new((p.0, p.1), 5, col.stroke_width(2)) }))?;
+        all.push(drawn);
     }
     if unconverged {
         // hollow markers: the fits `pdlab run` warned of

@@ -24,8 +24,10 @@ impl Figure for Fig1b<'_> {
         // the box and grains of the run's own group (a sweep of box.lx or
         // particles.radius makes groups of other sizes)
         let k = self.d.consts_of(p.group.as_deref());
-        // the run's own group where the table names it, else the figures' group
-        let group = p.group.as_deref().filter(|g| !g.is_empty()).map_or_else(|| self.d.group_note(), |g| format!(" ({g})"));
+        let group = match self.d.run_group(p.group.as_deref()) {
+            "" => String::new(),
+            g => format!(" ({g})"),
+        };
         let root = root.titled(&format!("Particles at the end of the run (Lz = {} m){group}", p.lz), (style::FAMILY, style::LABEL))?;
         let views = root.split_evenly((1, 2));
         for (vi, area) in views.iter().enumerate() {

@@ -118,22 +118,12 @@ impl Figure for Fig6<'_> {
         }
         let cells = grid.split_evenly((rows(present.len()), 2));
         for (k, (letter, s)) in present.iter().enumerate() {
-            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c, group_of(self.d, s))?;
+            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c, self.d.run_group(s.group.as_deref()))?;
         }
         let marks = marks(&self.d.series);
         // (h) in the cell after the last run panel, so no cell stays empty
         meff_panel(&cells[present.len()], self.d, &format!("({}) M_eff against Lz; arrows: the panels", letter(present.len())), &marks)?;
         Ok(())
-    }
-}
-
-/// The group in a panel's title: the run's own where the table names it,
-/// else the figures' (first) group where the sweep makes groups, else none.
-fn group_of<'a>(d: &'a FigureData, s: &'a Series) -> &'a str {
-    match s.group.as_deref() {
-        Some(g) => g,
-        None if d.others.is_empty() => "",
-        None => &d.group,
     }
 }
 

@@ -18,7 +18,8 @@ pub(super) fn fit_warnings(plan: &Plan, fitted: &Fits) -> Vec<String> {
     let mut out = Vec::new();
     for (ci, curve) in plan.curves.iter().enumerate() {
         let bad: Vec<(&str, &crate::analysis::FitResult)> = fitted.range((ci, "")..).take_while(|((c, _), _)| *c == ci).filter(|(_, r)| !r.converged).map(|((_, n), r)| (*n, r)).collect();
-        let Some((_, r)) = bad.first() else { continue };
+        // a fitted curve has base motion, so a model
+        let (Some(&(_, r)), Some(model)) = (bad.first(), curve.model) else { continue };
         let numerators: Vec<&str> = bad.iter().map(|(n, _)| *n).collect();
         let mut line = format!(
             "{}: the fit ({}) did not converge ({}); its M_eff = {:.4} kg and C_eff = {:.3e} N s/m and their errors are not to be trusted",
@@ -28,23 +29,22 @@ pub(super) fn fit_warnings(plan: &Plan, fitted: &Fits) -> Vec<String> {
             r.m_eff,
             r.c_eff
         );
-        let c_ref = curve.model.map_or(1.0, |m| if m.c_primary > 0.0 { m.c_primary } else { 1.0 });
+        // an undamped primary measures C_eff against 1 N s/m
+        let c_ref = if model.c_primary > 0.0 { model.c_primary } else { 1.0 };
         if r.c_eff < C_TO_ZERO * c_ref {
-            if let Some(m) = curve.model {
-                let f_res = (m.k / r.m_eff).sqrt() / (2.0 * std::f64::consts::PI);
-                let f: Vec<f64> = curve.points.iter().map(|&i| plan.points[i].f).collect();
-                let below = f.iter().copied().filter(|&x| x <= f_res).fold(f64::NAN, f64::max);
-                let above = f.iter().copied().filter(|&x| x > f_res).fold(f64::NAN, f64::min);
-                let around = match (below.is_nan(), above.is_nan()) {
-                    (false, false) => format!("between {below} and {above} Hz"),
-                    (false, true) => format!("above {below} Hz, the highest"),
-                    (true, false) => format!("below {above} Hz, the lowest"),
-                    (true, true) => "where the curve has no point".into(),
-                };
-                line += &format!(
-                    ": C_eff went to zero, so the points do not bound the damping; the resonance, near {f_res:.1} Hz, lies {around}: add frequencies there (drive.f)"
-                );
-            }
+            let f_res = (model.k / r.m_eff).sqrt() / (2.0 * std::f64::consts::PI);
+            let f: Vec<f64> = curve.points.iter().map(|&i| plan.points[i].f).collect();
+            let below = f.iter().copied().filter(|&x| x <= f_res).fold(f64::NAN, f64::max);
+            let above = f.iter().copied().filter(|&x| x > f_res).fold(f64::NAN, f64::min);
+            let around = match (below.is_nan(), above.is_nan()) {
+                (false, false) => format!("between {below} and {above} Hz"),
+                (false, true) => format!("above {below} Hz, the highest"),
+                (true, false) => format!("below {above} Hz, the lowest"),
+                (true, true) => "where the curve has no point".into(),
+            };
+            line += &format!(
+                ": C_eff went to zero, so the points do not bound the damping; the resonance, near {f_res:.1} Hz, lies {around}: add frequencies there (drive.f)"
+            );
         }
         out.push(line);
     }
