@@ -616,6 +616,18 @@ fn status_says_why_entries_must_run() {
     assert_eq!((st.stages[1].cached, st.stages[1].to_run), (8, 4));
     assert_eq!(st.stages[1].reasons.get("new point"), Some(&4));
     assert!(st.calibrated_on == 8 && st.core_seconds() > 0.0);
+    // a fresh checkout: the results published, the cache empty
+    let st = status::status(&plan(TINY), &Store::new(d.join("no-cache")), &v, &d.join("results"));
+    // (the bed's key is known; the later stages' keys wait on its output)
+    let fresh = |r: &String| r.contains("published from these inputs, but the cache is empty");
+    assert!(st.stages[0].to_run == 1 && st.stages[0].reasons.keys().all(fresh), "{:?}", st.stages);
+    assert!(st.stages.iter().all(|s| s.reasons.keys().all(|r| !r.contains("removed"))), "{:?}", st.stages);
+    // one entry lost from a cache that holds the rest
+    let (_, lost) = store.entries().unwrap().into_iter().find(|(s, _)| s == "dem").unwrap();
+    store.remove("dem", &lost);
+    let st = status::status(&plan(TINY), &store, &v, &d.join("results"));
+    assert_eq!(st.stages[1].to_run, 1, "{:?}", st.stages[1].reasons);
+    assert!(st.stages[1].reasons.keys().all(|r| r.starts_with("not in the cache (removed")), "{:?}", st.stages[1].reasons);
 }
 
 #[test]

@@ -150,6 +150,12 @@ impl Store {
         self.meta_path(stage, key).is_file()
     }
 
+    /// Does the store hold no entry of any stage (a fresh checkout, or a
+    /// cleared cache)? An unreadable root counts as empty.
+    pub fn is_empty(&self) -> bool {
+        self.entries().map_or(true, |e| e.is_empty())
+    }
+
     /// Reads the metadata record only.
     pub fn meta(&self, stage: &str, key: &str) -> Option<Meta> {
         let text = std::fs::read_to_string(self.meta_path(stage, key)).ok()?;

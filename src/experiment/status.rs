@@ -171,11 +171,15 @@ fn diff(a: &Value, b: &Value, path: &str, out: &mut Vec<String>) {
 }
 
 /// Why the entry `new_key` of `stage` must run, given the key the last
-/// manifest recorded for the same point.
-fn why(store: &Store, stage: &str, new_key: &str, new_input: &Value, old: Option<&String>, version: u32) -> String {
+/// manifest recorded for the same point; `fresh`: the store holds nothing.
+fn why(store: &Store, fresh: bool, stage: &str, new_key: &str, new_input: &Value, old: Option<&String>, version: u32) -> String {
     let Some(old) = old.filter(|k| !k.is_empty()) else { return "new point".into() };
     if old == new_key {
-        return "not in the cache (removed, corrupted, or never finished)".into();
+        return if fresh {
+            "published from these inputs, but the cache is empty (a fresh checkout or a cleared cache)".into()
+        } else {
+            "not in the cache (removed, corrupted, or never finished)".into()
+        };
     }
     let Some(meta) = store.meta(stage, old) else { return "its inputs changed since the last run".into() };
     if meta.version != version {
@@ -205,6 +209,7 @@ fn tally(s: &mut StageStatus, reason: Option<String>) {
 pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let keys = plan_keys(plan, store, v);
     let (old_pts, old_fits) = old_keys(root, &plan.name);
+    let fresh = store.is_empty();
     let mk = |stage: &'static str| StageStatus { stage, cached: 0, to_run: 0, reasons: BTreeMap::new() };
     let (mut dep, mut dem, mut st, mut fit) = (mk("deposit"), mk("dem"), mk("steady"), mk("fit"));
     let mut seen_dep: BTreeMap<&Hash, ()> = BTreeMap::new();
@@ -223,7 +228,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         let old = old_pts.get(&p.label);
         let dk = &keys.deposit[i];
         if seen_dep.insert(dk, ()).is_none() {
-            let r = (!store.has("deposit", dk)).then(|| why(store, "deposit", dk, &canon::value(&DepositInput::of(&p.scene)), old.and_then(|o| o.first()), v.deposit));
+            let r = (!store.has("deposit", dk)).then(|| why(store, fresh, "deposit", dk, &canon::value(&DepositInput::of(&p.scene)), old.and_then(|o| o.first()), v.deposit));
             tally(&mut dep, r);
         }
         let dem_input = DemInput::of(&p.scene);
@@ -241,7 +246,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             _ if copied == Some(true) => Some("stored from the tallest box's cached run: its bed never came within reach of this lid (no compute)".to_string()),
             None if p.after.is_some() && store.has("deposit", dk) => Some("waits on the run before it in its chain".to_string()),
             None => Some("waits on its deposition".to_string()),
-            Some(k) if !store.has("dem", k) => Some(why(store, "dem", k, &canon::value(&dem_input), old.and_then(|o| o.get(1)), v.dem)),
+            Some(k) if !store.has("dem", k) => Some(why(store, fresh, "dem", k, &canon::value(&dem_input), old.and_then(|o| o.get(1)), v.dem)),
             Some(_) => None,
         };
         if first {
@@ -260,7 +265,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         }
         let r = match &keys.steady[i] {
             None => Some("waits on its DEM run".to_string()),
-            Some(k) if !store.has("steady", k) => Some(why(store, "steady", k, &canon::value(&steady_input(plan, i)), old.and_then(|o| o.get(2)), v.steady)),
+            Some(k) if !store.has("steady", k) => Some(why(store, fresh, "steady", k, &canon::value(&steady_input(plan, i)), old.and_then(|o| o.get(2)), v.steady)),
             Some(_) => None,
         };
         tally(&mut st, r);
@@ -270,7 +275,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         let r = match &f.key {
             None => Some("waits on its steady points".to_string()),
             Some(k) if !store.has("fit", k) => {
-                Some(why(store, "fit", k, &canon::value(&fit_input(plan, f.curve, f.numerator).expect("fittable")), old_fits.get(&label), v.fit))
+                Some(why(store, fresh, "fit", k, &canon::value(&fit_input(plan, f.curve, f.numerator).expect("fittable")), old_fits.get(&label), v.fit))
             }
             Some(_) => None,
         };
