@@ -1,0 +1,74 @@
+# The tallest box of the regime gas-tall of paper.yaml (C = 7.6 N s/m,
+# Lz = 0.335 m) checked from a second bed. experiments/length-check.yaml
+# measured the published runs there (E/100 at 5.521e-7 s, 8 s, last 4 s
+# analysed) against the paper's model from one bed only (deposition seed 1:
+# within 0.0013 m_p and 0.3%), so the paper model's own bed-to-bed scatter
+# there, and how E/100 does from another bed, were not known. Here:
+# - `paper-8s`, the reference: the paper's grains and time step (8.75e-8 s),
+#   8 s runs, last 4 s analysed, from the bed of seed 1 (length-check's
+#   `paper-8s` at this height: the same inputs, so the same numbers);
+# - `paper-8s-seed2`: the same from the bed of seed 2, against `paper-8s`
+#   (the paper model's bed-to-bed scatter, which widens the goals);
+# - `rest-8s`: the published runs (regime gas-tall of the preset fast: their
+#   cache keys are paper.yaml's), against `paper-8s`;
+# - `rest-8s-seed2`: the same grains and step from the bed of seed 2, against
+#   `paper-8s` (so that it is on the figure, whose settings are those measured
+#   against the reference; the paper's model from bed 2 is within 0.1% of
+#   bed 1's here, so against either it reads the same within 0.001 m_p and
+#   0.2%). Does E/100 track the paper's model from another bed?
+#
+# The base scene, grid, record window, analysis and rigid points are those of
+# the preset fast of paper.yaml at this height, as in length-check.yaml.
+name: tall-bed-check
+description: >
+  The published tall-box runs (E/100, 8 s) at C = 7.6 N s/m, Lz = 0.335 m
+  against 8 s runs of the paper's model, from the beds of deposition seeds 1
+  and 2, and the paper model's own bed-to-bed scatter there.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 100}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 5.521e-7, duration: 8.0}
+  checks: {max_overlap: 0.45}
+  deposition: {seed: 1, fill_fraction: 0.3}
+  output: {sample_rate: 4000}
+sweep:
+  sdof.c: [7.6]
+  box.lz: [0.335]
+  drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+  weights: spacing          # as in experiments/paper.yaml
+shortcuts: {rigid_below_g: 0.8}
+figures: [speed-error]
+compare:
+  reference: paper-8s
+  scatter: [paper-8s-seed2]
+  settings:
+    paper-8s:
+      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, bed of seed 1 (the reference)
+      scene: &paper-grains
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+    paper-8s-seed2:
+      description: as paper-8s, from the bed of deposition seed 2 (the paper model's bed-to-bed scatter)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+    rest-8s:
+      description: the published runs (E/100 at 5.521e-7 s, 8 s, bed of seed 1) against the paper's model from the same bed
+      against: paper-8s
+    rest-8s-seed2:
+      description: E/100 at 5.521e-7 s, 8 s, from the bed of seed 2, against the paper's model (bed 1; its bed 2 reads the same within 0.1%)
+      against: paper-8s
+      scene:
+        deposition: {seed: 2}
