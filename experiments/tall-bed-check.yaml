@@ -72,3 +72,18 @@ compare:
       against: paper-8s
       scene:
         deposition: {seed: 2}
+    e10-8s:
+      description: E/10 at its scaled step (2.198e-7 s), 8 s, bed of seed 1, against the paper's model (the grains of 0.26 m, regime gas-tall-low of paper.yaml)
+      against: paper-8s
+      scene: &e10
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+    e10-8s-seed2:
+      description: as e10-8s, from the bed of seed 2
+      against: paper-8s
+      scene:
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        # E/10's seed-2 bed still moves at 2.3 mm/s after the default 3 s
+        # (criterion 2 mm/s; experiments/length-check.yaml)
+        deposition: {seed: 2, max_time: 6.0}
