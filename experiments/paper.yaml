@@ -80,7 +80,9 @@ fidelity:
         optimal height (grains 10 times softer, at three times the step
         that softening allows, 6.594e-7 s) and the tall boxes of C = 7.6
         (8 s runs of grains 100 times softer, at 5.521e-7 s; at 0.26 m 10
-        times softer, at 2.198e-7 s).
+        times softer, at 2.198e-7 s). In the gas and the tall boxes at
+        C = 7.6 (0.185-0.335 m) only the resonance (13-18 Hz) runs 8 s;
+        their other points run 2 s.
       scene:
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
@@ -233,7 +235,18 @@ fidelity:
             grains and bed (experiments/length-check.yaml), whose own two
             halves differ by at most 0.028 m_p and 1.2%.
           scene: {time: {duration: 8.0}}
-          sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222]}
+          sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222], drive.f: &resonance [13, 14, 14.5, 15, 15.5, 16, 17, 18]}
+        gas-long-off:
+          description: >
+            The off-resonance points of gas-long (8, 10, 12, 22 and 30 Hz,
+            and the rigid points up to 6 Hz): the preset's 2 s runs (last
+            1 s analysed). Away from the resonance the response settles within
+            a second: against the 8 s runs at 0.185-0.335 m, 2 s runs read X
+            within 1.2% at these five frequencies and move the fits by at most
+            0.00006 m_p and 0.002%, for 45% less cost over the three 8 s
+            regimes (experiments/split-check.yaml). The same split serves
+            gas-tall-low and gas-tall (gas-tall-low-off, gas-tall-off).
+          sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222], drive.f: &off-resonance [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 22, 30]}
         gas-tall-low:
           description: >
             The lowest tall box at C = 7.6 N s/m (0.26 m), where the bed hits
@@ -250,7 +263,13 @@ fidelity:
           scene:
             material: {softening: 10}
             time: {dt: 2.198e-7, duration: 8.0}
-          sweep: {sdof.c: [7.6], box.lz: [0.26]}
+          sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *resonance}
+        gas-tall-low-off:
+          description: gas-tall-low's grains and step, 2 s runs, off the resonance (see gas-long-off).
+          scene:
+            material: {softening: 10}
+            time: {dt: 2.198e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *off-resonance}
         gas-tall:
           description: >
             Tall boxes at C = 7.6 N s/m above 0.26 m (0.30 and 0.335 m),
@@ -279,4 +298,10 @@ fidelity:
           scene:
             material: {softening: 100}
             time: {dt: 5.521e-7, duration: 8.0}
-          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335]}
+          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *resonance}
+        gas-tall-off:
+          description: gas-tall's grains and step, 2 s runs, off the resonance (see gas-long-off).
+          scene:
+            material: {softening: 100}
+            time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *off-resonance}

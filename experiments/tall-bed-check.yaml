@@ -10,7 +10,9 @@
 # - `paper-8s-seed2`: the same from the bed of seed 2, against `paper-8s`
 #   (the paper model's bed-to-bed scatter, which widens the goals);
 # - `rest-8s`: the published runs (regime gas-tall of the preset fast: their
-#   cache keys are paper.yaml's), against `paper-8s`;
+#   cache keys are paper.yaml's; since 2026-12-19 the published runs at 8,
+#   10, 12, 22 and 30 Hz are 2 s long, within 0.0001 m_p and 0.002% of
+#   these in the fit: experiments/split-check.yaml), against `paper-8s`;
 # - `rest-8s-seed2`: the same grains and step from the bed of seed 2, against
 #   `paper-8s` (the paper's model from bed 2 is within 0.1% of bed 1's here);
 # - `e10-8s`, `e10-8s-seed2`: E/10 at its scaled step (the grains of 0.26 m)
@@ -81,7 +83,7 @@ compare:
         time: {dt: 8.75e-8}
         deposition: {seed: 2}
     rest-8s:
-      description: the published runs (E/100 at 5.521e-7 s, 8 s, bed of seed 1) against the paper's model from the same bed
+      description: the published runs (E/100 at 5.521e-7 s, 8 s at every point, bed of seed 1; since 2026-12-19 2 s off the resonance) against the paper's model from the same bed
       against: paper-8s
     rest-8s-seed2:
       description: E/100 at 5.521e-7 s, 8 s, from the bed of seed 2, against the paper's model (bed 1; its bed 2 reads the same within 0.1%)

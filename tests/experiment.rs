@@ -659,7 +659,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-c26-check.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "step-check.yaml", "tall-bed-check.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-c26-check.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "speed-vs-error.yaml", "split-check.yaml", "step-check.yaml", "tall-bed-check.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
@@ -682,7 +682,9 @@ fn the_paper_experiment_declares_the_whole_study() {
     // at C = 7.6 2 s from the linear orbit), the chaotic middle 2 s at E/10
     // (4 s at its onset), gases 2 s at E/1000 (8 s below 0.372 m at C = 7.6,
     // E/100 in the tall boxes); all but the tightest box start from rest
-    let at = |c: f64, lz: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.rigid.is_none()).unwrap();
+    let at_f = |c: f64, lz: f64, f: f64| d.points.iter().find(|p| p.scene.params.sdof.c == c && p.scene.params.geom.lz == lz && p.f == f && p.rigid.is_none()).unwrap();
+    // each curve's regime as its resonance (15 Hz) runs
+    let at = |c: f64, lz: f64| at_f(c, lz, 15.0);
     for (c, lz, start) in [(7.6, 0.042, Some(1.0)), (7.6, 0.057, None), (26.3, 0.042, None), (7.6, 0.087, None), (7.6, 0.372, None)] {
         assert_eq!(at(c, lz).scene.params.linear_start, start, "C = {c}, Lz = {lz}");
     }
@@ -711,6 +713,19 @@ fn the_paper_experiment_declares_the_whole_study() {
     ] {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
+    }
+    // in the 8 s regimes only the resonance (13-18 Hz) runs 8 s; the other
+    // DEM points run 2 s with the same grains and step (experiments/split-check.yaml)
+    for lz in [0.185, 0.222, 0.26, 0.30, 0.335] {
+        let on = at(7.6, lz);
+        for f in [8.0, 10.0, 12.0, 22.0, 30.0] {
+            let off = at_f(7.6, lz, f);
+            assert_eq!(off.regime.as_deref().map(|r| r.strip_suffix("-off")), Some(on.regime.as_deref()), "Lz = {lz}, f = {f}");
+            assert_eq!((off.scene.run.duration, off.scene.params.material, off.scene.params.dt), (2.0, on.scene.params.material, on.scene.params.dt), "Lz = {lz}, f = {f}");
+        }
+        for f in [13.0, 14.0, 14.5, 15.5, 16.0, 17.0, 18.0] {
+            assert_eq!((at_f(7.6, lz, f).regime.as_deref(), at_f(7.6, lz, f).scene.run.duration), (on.regime.as_deref(), 8.0), "Lz = {lz}, f = {f}");
+        }
     }
     assert_eq!(d.curves.len(), 27);
     // one group: the regimes split the sweep, they make no groups
