@@ -7,26 +7,28 @@
 # within 27% at 14-16 Hz. Those five frequencies carry half of the 8 s
 # regimes' cost (the bed rests on the floor for part of each cycle there,
 # with many enduring contacts). Here:
-# - `published` (the reference): the published runs, each height's grains
-#   and step, 8 s runs, last 4 s analysed (cache hits of paper.yaml);
+# - `all-8s` (the reference): each height's grains and step, 8 s runs at
+#   every DEM point, last 4 s analysed (the published runs until
+#   2026-12-19);
 # - `split`: the same, but 8, 10, 12, 22 and 30 Hz run 2 s (last 1 s
-#   analysed, as the preset's 2 s regimes), against `published`: the
-#   run length's error alone;
+#   analysed, as the preset's 2 s regimes), against `all-8s`: the run
+#   length's error alone (the published runs since 2026-12-19: cache hits of
+#   paper.yaml);
 # - `paper-8s`, `paper-8s-seed2` (0.335 m): the paper's grains and step,
 #   8 s runs, from the beds of seeds 1 and 2 (cache hits of
 #   tall-bed-check.yaml); `paper-8s-seed2` is the paper model's bed-to-bed
 #   scatter, which widens the goals;
-# - `published-vs-paper`, `split-vs-paper` (0.335 m): the published runs and
-#   the split against the paper's model: the whole error of each. (At 0.26
-#   and 0.30 m experiments/length-check.yaml has the published runs against
-#   the paper's model; the split's error adds to theirs.)
+# - `all-8s-vs-paper`, `split-vs-paper` (0.335 m): both against the paper's
+#   model: the whole error of each. (At 0.26 and 0.30 m
+#   experiments/length-check.yaml has the 8 s runs against the paper's
+#   model; the split's error adds to theirs.)
 # The base scene, grid, record window, analysis and rigid points are those of
 # the preset fast of paper.yaml at these heights, as in length-check.yaml.
 name: split-check
 description: >
   The 8 s regimes of the default (C = 7.6 N s/m, 0.185-0.335 m) with their
-  off-resonance points (8, 10, 12, 22, 30 Hz) run 2 s instead of 8 s,
-  against the published 8 s runs and, at 0.335 m, against 8 s runs of the
+  off-resonance points (8, 10, 12, 22, 30 Hz) run 2 s instead of 8 s (the
+  default since 2026-12-19), against 8 s runs at every point and, at 0.335 m, against 8 s runs of the
   paper's model from two beds.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
@@ -67,13 +69,13 @@ regimes:
     sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335]}
 figures: [speed-error]
 compare:
-  reference: published
+  reference: all-8s
   scatter: [paper-8s-seed2]
   settings:
-    published:
-      description: the published runs (each height's grains and step, 8 s, last 4 s analysed)
+    all-8s:
+      description: each height's grains and step, 8 s runs at every DEM point, last 4 s analysed (the published runs until 2026-12-19)
     split:
-      description: as published, but 8, 10, 12, 22 and 30 Hz (and the rigid points below 6 Hz) run 2 s, last 1 s analysed
+      description: as all-8s, but 8, 10, 12, 22 and 30 Hz (and the rigid points below 6 Hz) run 2 s, last 1 s analysed (the published runs since 2026-12-19)
       regimes:
         gas-long:
           sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222], drive.f: &resonance [13, 14, 14.5, 15, 15.5, 16, 17, 18]}
@@ -97,7 +99,7 @@ compare:
             time: {dt: 5.521e-7, duration: 2.0}
           sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *off}
     paper-8s:
-      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, bed of seed 1, at 0.335 m, against the published runs
+      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, bed of seed 1, at 0.335 m, against all-8s
       regimes:
         paper:
           scene: &paper-grains
@@ -113,8 +115,8 @@ compare:
         paper:
           scene: *paper-grains
           sweep: {sdof.c: [7.6], box.lz: *tall}
-    published-vs-paper:
-      description: the published runs at 0.335 m against the paper's model
+    all-8s-vs-paper:
+      description: all-8s at 0.335 m against the paper's model
       against: paper-8s
       regimes:
         gas-tall:
