@@ -1,0 +1,239 @@
+# The intermittent resonance of the tall boxes at C = 7.6 N s/m, at
+# Lz = 0.30 m as experiments/tall-bed-check.yaml measured it at 0.335 m.
+# At 0.30 m the paper's model's 8 s runs from two beds disagree by
+# 0.088 m_p and 37% in the fit (experiments/length-check.yaml), all of it
+# from the 15 Hz resonance, which meets the lid on some cycles and not on
+# others. Is that bed-to-bed scatter, or the window-to-window scatter of an
+# intermittent resonance that long windows would average out? Here, at
+# 0.30 m (and 0.335 m, whose runs are tall-bed-check's, cache hits, and
+# which lends its lid-free runs to 0.30 m):
+# - `paper-8s` (the reference), `paper-8s-seed2`: the paper's grains and
+#   step, 8 s runs, last 4 s analysed, beds of seeds 1 and 2;
+# - `paper-wAA-BB`, `paper-wAA-BB-seed2`: their 15 Hz points from 24 s runs
+#   analysed over the 4 s window [AA, BB] s (the window-to-window scatter,
+#   which with the second bed widens the goals);
+# - `paper-24s`, `paper-24s-seed2`: the same 24 s runs over [4, 24] s (the
+#   long-run mean);
+# - `rest-8s`, `rest-8s-seed2`: E/100 (regime gas-tall of paper.yaml), 8 s
+#   at every point, from both beds, against `paper-8s` (the published runs
+#   since 2026-12-19 run 8, 10, 12, 22 and 30 Hz for 2 s, within 0.0001 m_p
+#   and 0.002% of these: experiments/split-check.yaml);
+# - `rest-24s`, `rest-24s-seed2`: E/100 with its 15 Hz point from a 24 s run
+#   over [4, 24] s, against `paper-24s`.
+# The base scene, grid, record window, analysis and rigid points are those of
+# the preset fast of paper.yaml at these heights, as in tall-bed-check.yaml.
+name: resonance-check
+description: >
+  The tall boxes 0.30 and 0.335 m at C = 7.6 N s/m: the paper's model from
+  two beds over 8 s and, at the intermittent 15 Hz resonance, over 4 s
+  windows of 24 s runs and their long-run mean, and E/100 (the published
+  grains) against each.
+scene:
+  particles: {n: 250, radius: 0.003, density: 8030}
+  material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 100}
+  contact: {stiffness: hertz, clamp_normal: true}
+  box: {lx: 0.03675, ly: 0.03675}
+  sdof: {m: 2.37, k: 21500}
+  drive: {mode: coupled, u: 0.0045}
+  gravity: 9.8
+  time: {dt: 5.521e-7, duration: 8.0}
+  checks: {max_overlap: 0.45}
+  deposition: {seed: 1, fill_fraction: 0.3}
+  output: {sample_rate: 4000}
+sweep:
+  sdof.c: [7.6]
+  box.lz: [0.30, 0.335]
+  drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
+record: {fraction: 0.5, min_periods: 2}
+analysis:
+  window: {fraction: 0.5, min_periods: 2}
+  amplitude: first-harmonic
+  numerator: effective
+  weights: spacing          # as in experiments/paper.yaml
+shortcuts: {rigid_below_g: 0.8}
+figures: [speed-error]
+compare:
+  reference: paper-8s
+  scatter: [paper-8s-seed2, paper-w08-12, paper-w12-16, paper-w16-20, paper-w20-24,
+            paper-w08-12-seed2, paper-w12-16-seed2, paper-w16-20-seed2, paper-w20-24-seed2]
+  settings:
+    paper-8s:
+      description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, bed of seed 1 (the reference)
+      scene: &paper-grains
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+    paper-8s-seed2:
+      description: as paper-8s, from the bed of deposition seed 2 (the paper model's bed-to-bed scatter)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+    rest-8s:
+      description: E/100 at 5.521e-7 s (the grains of regime gas-tall of paper.yaml), 8 s at every point, bed of seed 1, against the paper's model from the same bed
+      against: paper-8s
+    rest-8s-seed2:
+      description: E/100 at 5.521e-7 s, 8 s, from the bed of seed 2, against the paper's model (bed 1; its bed 2 reads the same within 0.1%)
+      against: paper-8s
+      scene:
+        deposition: {seed: 2}
+    paper-w08-12:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [8, 12] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+      regimes:
+        steady: {sweep: {drive.f: &steady-f [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15.5, 16, 17, 18, 22, 30]}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.5}}
+    paper-w12-16:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [12, 16] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.3333333333333333}}
+    paper-w16-20:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [16, 20] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.16666666666666666}}
+    paper-w20-24:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [20, 24] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0}}
+    paper-w08-12-seed2:
+      description: the paper's model, bed of seed 2, as paper-8s-seed2 but its 15 Hz point from a 24 s run, analysed over [8, 12] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.5}}
+    paper-w12-16-seed2:
+      description: the paper's model, bed of seed 2, as paper-8s-seed2 but its 15 Hz point from a 24 s run, analysed over [12, 16] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.3333333333333333}}
+    paper-w16-20-seed2:
+      description: the paper's model, bed of seed 2, as paper-8s-seed2 but its 15 Hz point from a 24 s run, analysed over [16, 20] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.16666666666666666}}
+    paper-w20-24-seed2:
+      description: the paper's model, bed of seed 2, as paper-8s-seed2 but its 15 Hz point from a 24 s run, analysed over [20, 24] s (the window-to-window scatter at the intermittent resonance)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0}}
+    paper-24s:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run analysed over [4, 24] s (the long-run mean)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    paper-24s-seed2:
+      description: the paper's model, bed of seed 2, as paper-8s-seed2 but its 15 Hz point from a 24 s run analysed over [4, 24] s (the long-run mean)
+      against: paper-8s
+      scene:
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    rest-24s:
+      description: E/100 as rest-8s (bed of seed 1, the published runs) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1
+      against: paper-24s
+      scene:
+        material: {softening: 100}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    rest-24s-seed2:
+      description: E/100 as rest-8s-seed2 (bed of seed 2) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1
+      against: paper-24s
+      scene:
+        material: {softening: 100}
+        deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
