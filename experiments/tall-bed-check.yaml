@@ -108,9 +108,7 @@ compare:
     paper-w08-12:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [8, 12] s (the window-to-window scatter at the intermittent resonance)
       against: paper-8s
-      scene:
-        material: {softening: 1}
-        time: {dt: 8.75e-8}
+      scene: *paper-grains
       regimes:
         steady: {sweep: {drive.f: &steady-f [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15.5, 16, 17, 18, 22, 30]}}
         resonance:
@@ -121,9 +119,7 @@ compare:
     paper-w12-16:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [12, 16] s (the window-to-window scatter at the intermittent resonance)
       against: paper-8s
-      scene:
-        material: {softening: 1}
-        time: {dt: 8.75e-8}
+      scene: *paper-grains
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
@@ -134,9 +130,7 @@ compare:
     paper-w16-20:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [16, 20] s (the window-to-window scatter at the intermittent resonance)
       against: paper-8s
-      scene:
-        material: {softening: 1}
-        time: {dt: 8.75e-8}
+      scene: *paper-grains
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
@@ -147,9 +141,7 @@ compare:
     paper-w20-24:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [20, 24] s (the window-to-window scatter at the intermittent resonance)
       against: paper-8s
-      scene:
-        material: {softening: 1}
-        time: {dt: 8.75e-8}
+      scene: *paper-grains
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
@@ -216,9 +208,7 @@ compare:
     paper-24s:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run analysed over [4, 24] s (the long-run mean)
       against: paper-8s
-      scene:
-        material: {softening: 1}
-        time: {dt: 8.75e-8}
+      scene: *paper-grains
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
@@ -243,8 +233,6 @@ compare:
     rest-24s:
       description: E/100 as rest-8s (bed of seed 1, the published runs) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1
       against: paper-24s
-      scene:
-        material: {softening: 100}
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
@@ -256,7 +244,6 @@ compare:
       description: E/100 as rest-8s-seed2 (bed of seed 2) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1
       against: paper-24s
       scene:
-        material: {softening: 100}
         deposition: {seed: 2}
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
@@ -268,9 +255,7 @@ compare:
     e10-24s:
       description: E/10 as e10-8s (bed of seed 1) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1
       against: paper-24s
-      scene:
-        material: {softening: 10}
-        time: {dt: 2.198e-7}
+      scene: *e10
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:

@@ -724,7 +724,8 @@ fn the_paper_experiment_declares_the_whole_study() {
             assert_eq!((off.scene.run.duration, off.scene.params.material, off.scene.params.dt), (2.0, on.scene.params.material, on.scene.params.dt), "Lz = {lz}, f = {f}");
         }
         for f in [13.0, 14.0, 14.5, 15.5, 16.0, 17.0, 18.0] {
-            assert_eq!((at_f(7.6, lz, f).regime.as_deref(), at_f(7.6, lz, f).scene.run.duration), (on.regime.as_deref(), 8.0), "Lz = {lz}, f = {f}");
+            let p = at_f(7.6, lz, f);
+            assert_eq!((p.regime.as_deref(), p.scene.run.duration), (on.regime.as_deref(), 8.0), "Lz = {lz}, f = {f}");
         }
     }
     assert_eq!(d.curves.len(), 27);
