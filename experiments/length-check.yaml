@@ -83,7 +83,7 @@ compare:
   # the reference's window-to-window scatter (its two halves analysed apart)
   # and, at 0.26 and 0.30 m, its bed-to-bed scatter (two more beds) and the
   # paper's model's (a second bed against paper-8s), and the halves of E/10's
-  # runs at 0.26 m (the published runs there)
+  # runs at 0.26 m (the published runs there at 13-18 Hz)
   scatter: [rest-8s-early, rest-8s-late, rest-8s-seed2, rest-8s-seed3, paper-8s-seed2, e10-8s-early, e10-8s-late]
   settings:
     rest-8s:
@@ -103,7 +103,7 @@ compare:
       analysis:
         window: {fraction: 0.25}
     rest-2s:
-      description: 2 s runs from rest, last 1 s analysed; the published runs at 0.1095 and 0.147 m (chaotic) and at C = 26.3 (gas-c26), and elsewhere until 2026-12-14
+      description: 2 s runs from rest, last 1 s analysed; the published runs at 0.1095 and 0.147 m (chaotic), at C = 26.3 (gas-c26) and, since 2026-12-19, at 0.185, 0.222, 0.30 and 0.335 m and C = 7.6 off the resonance (8, 10, 12, 22, 30 Hz; regimes gas-long-off and gas-tall-off; at 0.26 m the published runs are E/10's, these E/100's), and at every height until 2026-12-14
     rest-3s:
       description: 3 s runs from rest, last 1.5 s analysed, at 0.087 m
       scene:
@@ -178,7 +178,7 @@ compare:
           scene: *paper-grains
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     rest-8s-vs-paper:
-      description: the reference's 8 s runs (E/100, the published runs at 0.30 and 0.335 m) at 0.26, 0.30 and 0.335 m measured against the paper's model, 8 s
+      description: the reference's 8 s runs (E/100, regime gas-tall of paper.yaml; the published runs at 0.30 and 0.335 m, since 2026-12-19 at 13-18 Hz only) at 0.26, 0.30 and 0.335 m measured against the paper's model, 8 s
       against: paper-8s
       scene:
         time: {duration: 8.0}
@@ -196,7 +196,7 @@ compare:
           scene: *e10-tall
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
     e10-8s-early:
-      description: e10-8s's runs at 0.26 m (the published runs there since 2026-12-15, regime gas-tall-low of paper.yaml) analysed over 4-6 s only, against their 4-8 s window (their window-to-window scatter)
+      description: e10-8s's runs at 0.26 m (regime gas-tall-low of paper.yaml; the published runs there since 2026-12-15, since 2026-12-19 at 13-18 Hz only) analysed over 4-6 s only, against their 4-8 s window (their window-to-window scatter)
       against: e10-8s
       scene:
         time: {duration: 8.0}
