@@ -166,8 +166,8 @@ pub struct ScaleRow {
 }
 
 /// The bed `positions` tiled over a k × k wider box: k² times N in the
-/// same packing (which relaxes where the side walls were, README "Growth
-/// with N").
+/// same packing (which relaxes where the side walls were, docs/benchmarks.md,
+/// "Growth with N").
 pub fn tiled(positions: &[[f64; 3]], geom: &BoxGeom, k: usize) -> Vec<[f64; 3]> {
     let mut pos = Vec::with_capacity(positions.len() * k * k);
     for a in 0..k {
