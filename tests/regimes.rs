@@ -139,3 +139,26 @@ fn malformed_regimes_are_clear_errors() {
     let e = err(&format!("{TINY}regimes:\n  a: {{sweeps: {{box.lz: [0.03]}}}}\n"));
     assert!(e.contains("did you mean `sweep`"), "{e}");
 }
+
+#[test]
+fn a_curve_split_by_frequency_must_cover_the_sweeps_frequencies() {
+    // the split of the paper's tall boxes: the resonance in one regime, the rest in another
+    let split = |low: &str, high: &str| format!("{TINY}regimes:\n  off: {{sweep: {{drive.f: [{low}]}}}}\n  res: {{sweep: {{drive.f: [{high}]}}, scene: {{time: {{duration: 0.4}}}}}}\n");
+    let p = from_text(&split("6.0, 18.0", "10.0, 14.0"), "tiny.yaml").unwrap();
+    assert_eq!(p.curves.iter().map(|c| (c.points.len(), c.regime.clone().unwrap())).collect::<Vec<_>>(), vec![(4, "off+res".to_string()); 2]);
+    // a frequency of the sweep in neither half would drop out of the fits unseen
+    let e = err(&split("6.0", "10.0, 14.0"));
+    assert!(e.contains("`regimes`") && e.contains("split across the regimes `off`, `res`") && e.contains("drive.f = 18 Hz") && e.contains("in none of them"), "{e}");
+    assert!(e.contains("line "), "the error points into the file: {e}");
+    // and a frequency the sweep does not list is one the user did not ask for
+    let e = err(&split("6.0, 18.0, 22.0", "10.0, 14.0"));
+    assert!(e.contains("drive.f = 22 Hz that the sweep does not list"), "{e}");
+    // in a preset, the error names the preset's regimes
+    let text = format!("{TINY}fidelity:\n  presets:\n    fast:\n      regimes:\n        off: {{sweep: {{drive.f: [6.0]}}}}\n        res: {{sweep: {{drive.f: [10.0, 14.0]}}}}\n");
+    let raw = pdlab::experiment::config::RawExperiment::parse(&text, "tiny.yaml").unwrap();
+    let e = pdlab::experiment::plan::resolve_at(raw, "tiny.yaml", &text, Some("fast")).unwrap_err().to_string();
+    assert!(e.contains("`fidelity.presets.fast.regimes`") && e.contains("drive.f = 18 Hz"), "{e}");
+    // a curve inside one regime that lists its own frequencies is that regime's choice
+    let p = from_text(&format!("{TINY}regimes:\n  low: {{sweep: {{box.lz: [0.03], drive.f: [6.0, 14.0]}}}}\n  high: {{sweep: {{box.lz: [0.04]}}}}\n"), "tiny.yaml").unwrap();
+    assert_eq!(p.curves.iter().map(|c| c.points.len()).collect::<Vec<_>>(), vec![2, 4]);
+}

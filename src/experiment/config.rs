@@ -60,12 +60,15 @@
 //! - `regimes.<name>` — the sweep split into parts that run at different
 //!   fidelity, each an overlay like a preset (`description`, `scene`,
 //!   `sweep`, `record`, `analysis.window`, `shortcuts`) applied to the
-//!   experiment on its own; the plan is the union of their sweeps. A point
-//!   must fall in exactly one regime (say, `box.lz` split into dense beds,
-//!   the chaotic middle and gases). The regime's name is published in the
-//!   `regime` column of `frf.parquet` and `fits.parquet`; it plays no part
-//!   in any key, so moving a point to a regime of the same scene reruns
-//!   nothing. A preset's `regimes` replace the experiment's.
+//!   experiment on its own; the plan is the union of their sweeps (say,
+//!   `box.lz` split into dense beds, the chaotic middle and gases). No point
+//!   may fall in two regimes; a height in none is not run (the preset `fast`
+//!   of paper.yaml runs 13 and 14 of the sweep's 22 so). A curve split
+//!   across regimes by frequency must have every `drive.f` of the sweep, no
+//!   more: one its regimes all leave out is an error, not a fit with a point
+//!   fewer. The regime's name is published in the `regime` column of
+//!   `frf.parquet` and `fits.parquet`; it plays no part in any key, so
+//!   moving a point to a regime of the same scene reruns nothing. A preset's `regimes` replace the experiment's.
 //! - `shortcuts.rigid_below_g` (unset) — skip the DEM at points where the
 //!   rigid system's (M + m_p) peak box acceleration ω²X is below this
 //!   fraction of g: the bed cannot leave the floor, and the point is the rigid

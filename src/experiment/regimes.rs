@@ -1,8 +1,9 @@
 //! Regimes: one experiment's sweep split into parts that run at different
 //! fidelity (`regimes.<name>` in the YAML, or in a preset). Each regime is an
 //! overlay like a preset, applied to the experiment on its own; the plan is
-//! the union of their points, each tagged with its regime. A point must lie
-//! in exactly one regime. [`super::plan`] expands the regimes before it
+//! the union of their points, each tagged with its regime. No point may lie
+//! in two regimes, and a curve split across regimes by frequency must cover
+//! the sweep's frequencies. [`super::plan`] expands the regimes before it
 //! resolves points; the regime's name reaches [`super::publish`] (the
 //! `regime` column) and nothing else: no key reads it.
 //!
@@ -102,6 +103,65 @@ pub(crate) fn union_axes(ctx: &Ctx, all: Vec<(Option<String>, Vec<Axis>)>) -> Re
             Axis { path, values }
         })
         .collect())
+}
+
+/// The frequencies of one variant's sweep before its regimes split it: what
+/// a curve split across regimes must cover.
+pub(crate) struct SplitFrom {
+    setting: Option<String>,
+    /// Where the regimes are written (`""`, `fidelity.presets.<name>.`,
+    /// `compare.settings.<name>.`).
+    prefix: String,
+    /// The sweep's `drive.f` values, Hz (None: it sweeps no frequency).
+    f: Option<Vec<f64>>,
+}
+
+impl SplitFrom {
+    pub(crate) fn of(ctx: &Ctx, setting: Option<String>, prefix: &str, raw: &RawExperiment) -> Result<Self, ConfigError> {
+        let f = match raw.sweep.get("drive.f") {
+            Some(v) => Some(super::sweep::axis_values(ctx, "drive.f", v)?.iter().filter_map(|a| match a {
+                AxisValue::Num(x) => Some(*x),
+                _ => None,
+            }).collect()),
+            None => None,
+        };
+        Ok(SplitFrom { setting, prefix: prefix.to_string(), f })
+    }
+}
+
+/// Checks that a curve split across regimes (by frequency: `a+b`) has every
+/// frequency of the sweep it was split from, and no other. A frequency in
+/// none of its regimes would drop out of its fit unseen: adding 19 Hz to a
+/// preset's `drive.f` while two regimes list their own halves of the grid.
+/// A curve inside one regime that sets its own `drive.f` is that regime's
+/// choice and is not checked.
+pub(crate) fn check_split_curves(ctx: &Ctx, from: &[SplitFrom], points: &[Point], curves: &[Curve]) -> Result<(), ConfigError> {
+    let show = |v: &[f64]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", ");
+    for c in curves {
+        let Some(regime) = c.regime.as_deref().filter(|r| r.contains('+')) else { continue };
+        let Some(&first) = c.points.first() else { continue };
+        let Some(s) = from.iter().find(|s| s.setting == points[first].setting) else { continue };
+        let Some(want) = &s.f else { continue };
+        let have: Vec<f64> = c.points.iter().map(|&i| points[i].f).collect();
+        let missing: Vec<f64> = want.iter().copied().filter(|x| !have.contains(x)).collect();
+        let extra: Vec<f64> = have.iter().copied().filter(|x| !want.contains(x)).collect();
+        if missing.is_empty() && extra.is_empty() {
+            continue;
+        }
+        let names = regime.replace('+', "`, `");
+        let fix = if !missing.is_empty() {
+            format!(
+                "this curve is split across the regimes `{names}`, and the sweep's drive.f = {} Hz is in none of them; add each to the drive.f of one of these regimes, or remove it from the sweep",
+                show(&missing)
+            )
+        } else {
+            format!("this curve is split across the regimes `{names}`, which run drive.f = {} Hz that the sweep does not list; add it to the sweep or remove it from the regime", show(&extra))
+        };
+        let mut at: Vec<&str> = s.prefix.trim_end_matches('.').split('.').filter(|x| !x.is_empty()).collect();
+        at.push("regimes");
+        return Err(ctx.err(&at, &format!("{}regimes", s.prefix), &c.label, &fix));
+    }
+    Ok(())
 }
 
 /// The regime of a curve: that of its points, or their names joined by `+`

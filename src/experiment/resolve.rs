@@ -249,12 +249,14 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     };
     // each variant split into its regimes
     let mut parts = Vec::new();
+    let mut split_from = Vec::new();
     for (setting, r) in variants {
         let prefix = match &setting {
             Some(n) => format!("compare.settings.{n}."),
             None if fidelity != "as-written" => format!("fidelity.presets.{fidelity}."),
             None => String::new(),
         };
+        split_from.push(super::regimes::SplitFrom::of(&ctx, setting.clone(), &prefix, &r)?);
         for (regime, e) in super::regimes::expand(&ctx, r, &prefix)? {
             parts.push((setting.clone(), regime, e));
         }
@@ -279,6 +281,9 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     for c in &mut curves {
         c.points.sort_by(|&a, &b| points[a].f.total_cmp(&points[b].f));
         c.regime = super::regimes::of_curve(&points, &c.points);
+    }
+    if has_regimes {
+        super::regimes::check_split_curves(&ctx, &split_from, &points, &curves)?;
     }
     let mut chains = chain_points(&ctx, &mut points, &curves)?;
     let mut timeseries =
