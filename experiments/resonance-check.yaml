@@ -1,12 +1,16 @@
 # The intermittent resonance of the tall boxes at C = 7.6 N s/m, at
-# Lz = 0.30 m as experiments/tall-bed-check.yaml measured it at 0.335 m.
-# At 0.30 m the paper's model's 8 s runs from two beds disagree by
+# Lz = 0.26 and 0.30 m as experiments/tall-bed-check.yaml measured it at
+# 0.335 m. At 0.30 m the paper's model's 8 s runs from two beds disagree by
 # 0.088 m_p and 37% in the fit (experiments/length-check.yaml), all of it
 # from the 15 Hz resonance, which meets the lid on some cycles and not on
 # others. Is that bed-to-bed scatter, or the window-to-window scatter of an
-# intermittent resonance that long windows would average out? Here, at
-# 0.30 m (and 0.335 m, whose runs are tall-bed-check's, cache hits, and
-# which lends its lid-free runs to 0.30 m):
+# intermittent resonance that long windows would average out? At 0.26 m
+# (added 2026-12-20) the two beds agree within 0.033 m_p and 1.9% over 8 s:
+# does that hold for the long-run mean, and does E/10, the published grains
+# there (regime gas-tall-low of paper.yaml), hold against it? Here, at
+# 0.26 and 0.30 m (and 0.335 m, whose runs are tall-bed-check's, cache
+# hits, and which lends its lid-free runs to 0.30 m; the 8 s runs at
+# 0.26 and 0.30 m are length-check's, cache hits):
 # - `paper-8s` (the reference), `paper-8s-seed2`: the paper's grains and
 #   step, 8 s runs, last 4 s analysed, beds of seeds 1 and 2;
 # - `paper-wAA-BB`, `paper-wAA-BB-seed2`: their 15 Hz points from 24 s runs
@@ -14,20 +18,24 @@
 #   which with the second bed widens the goals);
 # - `paper-24s`, `paper-24s-seed2`: the same 24 s runs over [4, 24] s (the
 #   long-run mean);
-# - `rest-8s`, `rest-8s-seed2`: E/100 (regime gas-tall of paper.yaml), 8 s
-#   at every point, from both beds, against `paper-8s` (the published runs
-#   since 2026-12-19 run 8, 10, 12, 22 and 30 Hz for 2 s, within 0.0001 m_p
-#   and 0.002% of these: experiments/split-check.yaml);
+# - `rest-8s`, `rest-8s-seed2`: E/100 (regime gas-tall of paper.yaml at 0.30
+#   and 0.335 m), 8 s at every point, from both beds, against `paper-8s`
+#   (the published runs since 2026-12-19 run 8, 10, 12, 22 and 30 Hz for
+#   2 s, within 0.0001 m_p and 0.002% of these: experiments/split-check.yaml);
 # - `rest-24s`, `rest-24s-seed2`: E/100 with its 15 Hz point from a 24 s run
-#   over [4, 24] s, against `paper-24s`.
+#   over [4, 24] s, against `paper-24s`;
+# - `e10-8s`, `e10-8s-seed2`, `e10-24s`, `e10-24s-seed2`: at 0.26 m only,
+#   E/10 at its scaled step (the published grains there) as rest-8s and
+#   rest-24s.
 # The base scene, grid, record window, analysis and rigid points are those of
 # the preset fast of paper.yaml at these heights, as in tall-bed-check.yaml.
 name: resonance-check
 description: >
-  The tall boxes 0.30 and 0.335 m at C = 7.6 N s/m: the paper's model from
-  two beds over 8 s and, at the intermittent 15 Hz resonance, over 4 s
-  windows of 24 s runs and their long-run mean, and E/100 (the published
-  grains) against each.
+  The tall boxes 0.26, 0.30 and 0.335 m at C = 7.6 N s/m: the paper's model
+  from two beds over 8 s and, at the intermittent 15 Hz resonance, over 4 s
+  windows of 24 s runs and their long-run mean, and against each E/100 (the
+  published grains at 0.30 and 0.335 m) and, at 0.26 m, E/10 (the published
+  grains there).
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 100}
@@ -42,7 +50,7 @@ scene:
   output: {sample_rate: 4000}
 sweep:
   sdof.c: [7.6]
-  box.lz: [0.30, 0.335]
+  box.lz: [0.26, 0.30, 0.335]
   drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
 record: {fraction: 0.5, min_periods: 2}
 analysis:
@@ -217,6 +225,47 @@ compare:
       against: paper-24s
       scene:
         deposition: {seed: 2}
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    e10-8s:
+      description: E/10 at its scaled step (2.198e-7 s; the grains of regime gas-tall-low of paper.yaml, published at 0.26 m), 8 s at every point, bed of seed 1, at 0.26 m, against the paper's model from the same bed
+      against: paper-8s
+      sweep: {box.lz: [0.26]}
+      scene: &e10
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+    e10-8s-seed2:
+      description: as e10-8s, from the bed of seed 2, against the paper's model (bed 1)
+      against: paper-8s
+      sweep: {box.lz: [0.26]}
+      scene: &e10-seed2
+        material: {softening: 10}
+        time: {dt: 2.198e-7}
+        # E/10's seed-2 bed still moves at 2.3 mm/s after the default 3 s
+        # (criterion 2 mm/s; experiments/length-check.yaml)
+        deposition: {seed: 2, max_time: 6.0}
+    e10-24s:
+      description: E/10 as e10-8s (bed of seed 1) but its 15 Hz point from a 24 s run analysed over [4, 24] s, at 0.26 m, against the paper model's long-run mean from bed 1
+      against: paper-24s
+      sweep: {box.lz: [0.26]}
+      scene: *e10
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    e10-24s-seed2:
+      description: E/10 as e10-8s-seed2 (bed of seed 2) but its 15 Hz point from a 24 s run analysed over [4, 24] s, at 0.26 m, against the paper model's long-run mean from bed 1
+      against: paper-24s
+      sweep: {box.lz: [0.26]}
+      scene: *e10-seed2
       regimes:
         steady: {sweep: {drive.f: *steady-f}}
         resonance:
