@@ -68,7 +68,8 @@
 //!   more: one its regimes all leave out is an error, not a fit with a point
 //!   fewer. The regime's name is published in the `regime` column of
 //!   `frf.parquet` and `fits.parquet`; it plays no part in any key, so
-//!   moving a point to a regime of the same scene reruns nothing. A preset's `regimes` replace the experiment's.
+//!   moving a point to a regime of the same scene reruns nothing. A
+//!   preset's `regimes` replace the experiment's.
 //! - `shortcuts.rigid_below_g` (unset) — skip the DEM at points where the
 //!   rigid system's (M + m_p) peak box acceleration ω²X is below this
 //!   fraction of g: the bed cannot leave the floor, and the point is the rigid
