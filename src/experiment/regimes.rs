@@ -110,14 +110,15 @@ pub(crate) fn union_axes(ctx: &Ctx, all: Vec<(Option<String>, Vec<Axis>)>) -> Re
 pub(crate) struct SplitFrom {
     setting: Option<String>,
     /// Where the regimes are written (`""`, `fidelity.presets.<name>.`,
-    /// `compare.settings.<name>.`).
+    /// `compare.settings.<name>.`), and that key's path in the YAML.
     prefix: String,
+    at: Vec<String>,
     /// The sweep's `drive.f` values, Hz (None: it sweeps no frequency).
     f: Option<Vec<f64>>,
 }
 
 impl SplitFrom {
-    pub(crate) fn of(ctx: &Ctx, setting: Option<String>, prefix: &str, raw: &RawExperiment) -> Result<Self, ConfigError> {
+    pub(crate) fn of(ctx: &Ctx, setting: Option<String>, prefix: &str, at: Vec<String>, raw: &RawExperiment) -> Result<Self, ConfigError> {
         let f = match raw.sweep.get("drive.f") {
             Some(v) => Some(super::sweep::axis_values(ctx, "drive.f", v)?.iter().filter_map(|a| match a {
                 AxisValue::Num(x) => Some(*x),
@@ -125,7 +126,7 @@ impl SplitFrom {
             }).collect()),
             None => None,
         };
-        Ok(SplitFrom { setting, prefix: prefix.to_string(), f })
+        Ok(SplitFrom { setting, prefix: prefix.to_string(), at, f })
     }
 }
 
@@ -157,8 +158,7 @@ pub(crate) fn check_split_curves(ctx: &Ctx, from: &[SplitFrom], points: &[Point]
         } else {
             format!("this curve is split across the regimes `{names}`, which run drive.f = {} Hz that the sweep does not list; add it to the sweep or remove it from the regime", show(&extra))
         };
-        let mut at: Vec<&str> = s.prefix.trim_end_matches('.').split('.').filter(|x| !x.is_empty()).collect();
-        at.push("regimes");
+        let at: Vec<&str> = s.at.iter().map(String::as_str).chain(["regimes"]).collect();
         return Err(ctx.err(&at, &format!("{}regimes", s.prefix), &c.label, &fix));
     }
     Ok(())

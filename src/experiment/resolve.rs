@@ -251,12 +251,13 @@ pub fn resolve_at(mut raw: RawExperiment, file: &str, text: &str, fidelity: Opti
     let mut parts = Vec::new();
     let mut split_from = Vec::new();
     for (setting, r) in variants {
-        let prefix = match &setting {
-            Some(n) => format!("compare.settings.{n}."),
-            None if fidelity != "as-written" => format!("fidelity.presets.{fidelity}."),
-            None => String::new(),
+        // where this variant's regimes are written: the key prefix and its YAML path
+        let (prefix, at): (String, Vec<String>) = match &setting {
+            Some(n) => (format!("compare.settings.{n}."), vec!["compare".into(), "settings".into(), n.clone()]),
+            None if fidelity != "as-written" => (format!("fidelity.presets.{fidelity}."), vec!["fidelity".into(), "presets".into(), fidelity.clone()]),
+            None => (String::new(), Vec::new()),
         };
-        split_from.push(super::regimes::SplitFrom::of(&ctx, setting.clone(), &prefix, &r)?);
+        split_from.push(super::regimes::SplitFrom::of(&ctx, setting.clone(), &prefix, at, &r)?);
         for (regime, e) in super::regimes::expand(&ctx, r, &prefix)? {
             parts.push((setting.clone(), regime, e));
         }
