@@ -1,0 +1,109 @@
+//! `pdlab archive` and `pdlab status`.
+
+use super::*;
+
+#[test]
+fn an_archive_is_self_describing_and_checked() {
+    let d = seeded("archive");
+    let out = d.join("tiny.tar");
+    let n = archive::archive(&plan(TINY), &d.join("results"), &d.join("figures"), &out).unwrap();
+    assert_eq!(archive::check(&out).unwrap() + 1, n);
+    // tamper with one byte of a member
+    let mut bytes = std::fs::read(&out).unwrap();
+    let pos = bytes.windows(8).position(|w| w == b"\"points\"").unwrap();
+    bytes[pos + 1] = b'P';
+    let bad = d.join("bad.tar");
+    std::fs::write(&bad, bytes).unwrap();
+    let e = archive::check(&bad).unwrap_err().to_string();
+    assert!(e.contains("manifest.json: hash mismatch"), "{e}");
+    // a table changed and BLAKE3SUMS redone to match: the manifest disagrees
+    let mut members: Vec<(String, Vec<u8>)> = Vec::new();
+    for e in tar::Archive::new(std::fs::File::open(&out).unwrap()).entries().unwrap() {
+        let mut e = e.unwrap();
+        let name = e.path().unwrap().to_string_lossy().into_owned();
+        let mut b = Vec::new();
+        std::io::Read::read_to_end(&mut e, &mut b).unwrap();
+        members.push((name, b));
+    }
+    let frf = members.iter().position(|(n, _)| n.ends_with("results/frf.parquet")).unwrap();
+    members[frf].1.push(0);
+    let sums: String = members
+        .iter()
+        .filter(|(n, _)| !n.ends_with("BLAKE3SUMS"))
+        .map(|(n, b)| format!("{}  {}\n", pdlab::experiment::canon::hash_bytes(b), n.split_once('/').unwrap().1))
+        .collect();
+    let resummed = d.join("resummed.tar");
+    let mut tb = tar::Builder::new(std::fs::File::create(&resummed).unwrap());
+    for (n, b) in &members {
+        let b = if n.ends_with("BLAKE3SUMS") { sums.as_bytes() } else { b.as_slice() };
+        let mut h = tar::Header::new_gnu();
+        h.set_size(b.len() as u64);
+        h.set_mode(0o644);
+        h.set_cksum();
+        tb.append_data(&mut h, n, b).unwrap();
+    }
+    tb.into_inner().unwrap();
+    let e = archive::check(&resummed).unwrap_err().to_string();
+    assert!(e.contains("results/frf.parquet: its blake3 is not the manifest's") && !e.contains("hash mismatch"), "{e}");
+    // the experiment file edited since its results were published
+    let edited = format!("# a comment\n{TINY}");
+    let e = archive::archive(&plan(&edited), &d.join("results"), &d.join("figures"), &d.join("x.tar")).unwrap_err().to_string();
+    assert!(e.contains("another version of the experiment file") && e.contains("pdlab run"), "{e}");
+    // a published table changed since: refused before a bundle is written
+    let fits = d.join("results/tiny/fits.parquet");
+    let mut b = std::fs::read(&fits).unwrap();
+    b.push(0);
+    std::fs::write(&fits, b).unwrap();
+    let e = archive::archive(&plan(TINY), &d.join("results"), &d.join("figures"), &d.join("y.tar")).unwrap_err().to_string();
+    assert!(e.contains("fits.parquet") && e.contains("not the manifest's") && !d.join("y.tar").exists(), "{e}");
+}
+
+#[test]
+fn status_says_why_entries_must_run() {
+    let d = seeded("status");
+    let store = Store::new(d.join("results/cache"));
+    let v = Versions::default();
+    let st = status::status(&plan(&TINY.replace("dt: 5.0e-7", "dt: 4.0e-7")), &store, &v, &d.join("results"));
+    // the bed is shared across time steps; the runs say what changed
+    assert_eq!(st.stages[0].to_run, 0, "{:?}", st.stages[0].reasons);
+    assert!(st.stages[1].reasons.keys().any(|r| r.contains("params.dt: 5e-7 → 4e-7")), "{:?}", st.stages[1].reasons);
+    let st = status::status(&plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]")), &store, &v, &d.join("results"));
+    assert_eq!((st.stages[1].cached, st.stages[1].to_run), (8, 4));
+    assert_eq!(st.stages[1].reasons.get("new point"), Some(&4));
+    assert!(st.calibrated_on == 8 && st.core_seconds() > 0.0);
+    // a fresh checkout: the results published, the cache empty
+    let st = status::status(&plan(TINY), &Store::new(d.join("no-cache")), &v, &d.join("results"));
+    // (the bed's key is known; the later stages' keys wait on its output)
+    let fresh = |r: &String| r.contains("published from these inputs, but the cache is empty");
+    assert!(st.stages[0].to_run == 1 && st.stages[0].reasons.keys().all(fresh), "{:?}", st.stages);
+    assert!(st.stages.iter().all(|s| s.reasons.keys().all(|r| !r.contains("removed"))), "{:?}", st.stages);
+    // one entry lost from a cache that holds the rest
+    let (_, lost) = store.entries().unwrap().into_iter().find(|(s, _)| s == "dem").unwrap();
+    store.remove("dem", &lost);
+    let st = status::status(&plan(TINY), &store, &v, &d.join("results"));
+    assert_eq!(st.stages[1].to_run, 1, "{:?}", st.stages[1].reasons);
+    assert!(st.stages[1].reasons.keys().all(|r| r.starts_with("not in the cache (removed")), "{:?}", st.stages[1].reasons);
+}
+
+#[test]
+fn status_calibrates_its_estimate_on_this_machine() {
+    // an empty cache: the estimate is scaled by a calibration run here, not
+    // left at the prior; with this CPU's runs cached, by those runs
+    let d = tmp("status-calibration");
+    let exp = write(&d, "tiny.yaml", TINY);
+    let out = |d: &Path| {
+        let o = pdlab(d, &["status", exp.to_str().unwrap()]).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let empty = out(&d);
+    let line = empty.lines().find(|l| l.starts_with("estimate:")).unwrap_or_else(|| panic!("{empty}"));
+    assert!(line.contains("calibration run") && !line.contains("the prior,"), "{line}");
+    let factor: f64 = line.split("the prior × ").nth(1).and_then(|r| r.split(',').next()).unwrap().parse().unwrap();
+    assert!(factor > 0.05 && factor < 20.0, "{line}");
+    let s = seeded("status-calibration-seeded");
+    let seeded_exp = write(&s, "tiny.yaml", &TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
+    let o = pdlab(&s, &["status", seeded_exp.to_str().unwrap()]).output().unwrap();
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("cached runs of this CPU") && !text.contains("calibration run"), "{text}");
+}

@@ -1,0 +1,310 @@
+//! What reruns after which change, from the log of executed stages;
+//! determinism across thread counts; published series and groups; rigid
+//! points and runs that stop themselves.
+
+use super::*;
+
+#[test]
+fn a_rerun_and_a_reformatted_reordered_yaml_run_nothing() {
+    let d = seeded("reformat");
+    let before = std::fs::read(d.join("results/tiny/frf.parquet")).unwrap();
+    assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+    let reformatted = r#"
+# the same experiment: keys reordered, flow and block style swapped, values reordered, comments
+publish:
+  snapshot: {f: 10, lz: 0.04, c: 7.6}
+  timeseries:
+    - {lz: 0.03, f: 14, c: 7.6}
+analysis: {window: {fraction: 0.5}}
+record:
+  fraction: 0.50
+sweep:
+  drive.f: [18.0, 6, 14.0, 10]   # out of order
+  box.lz: [0.04, 0.03]
+scene:
+  deposition: {seed: 3}
+  output: {sample_rate: 2000.0}
+  time: {duration: 0.5, dt: 5e-7}
+  material: {gamma_s: 693, gamma_n: 231, young: 2.03e9}
+  particles:
+    n: 45
+name: tiny
+"#;
+    assert_eq!(counts(&run_in(&d, reformatted, Versions::default(), 2)), (0, 0, 0, 0));
+    assert_eq!(std::fs::read(d.join("results/tiny/frf.parquet")).unwrap(), before, "the published table is the same");
+}
+
+#[test]
+fn adding_one_lz_runs_only_that_lz() {
+    let d = seeded("add-lz");
+    let r = run_in(&d, &TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 4, 4, 2), "{:?}", r.executed);
+    assert!(r.executed.iter().all(|e| e.label.contains("box.lz=0.05")), "{:?}", r.executed);
+}
+
+#[test]
+fn changing_an_analysis_option_runs_no_dem_stage() {
+    let d = seeded("analysis");
+    let r = run_in(&d, &TINY.replace("window: {fraction: 0.5}", "window: {fraction: 0.4}"), Versions::default(), 2);
+    let (dep, dem, steady, _) = counts(&r);
+    assert_eq!((dep, dem, steady), (0, 0, 8), "{:?}", r.executed);
+}
+
+#[test]
+fn without_a_record_section_an_analysis_change_reruns_dem_only_for_more_data() {
+    // the default record (the last half, ≥ 2 periods) is what tiny.yaml
+    // sets: a narrower window reuses every run, a wider one needs longer tails
+    let d = seeded("no-record");
+    let bare = TINY.replace("record: {fraction: 0.5}\n", "");
+    assert_ne!(bare, TINY);
+    let r = run_in(&d, &bare.replace("window: {fraction: 0.5}", "window: {fraction: 0.25}"), Versions::default(), 2);
+    assert_eq!(counts(&r).1, 0, "{:?}", r.executed);
+    // 0.6 of 0.5 s: longer tails, except at 6 Hz, where 0.5 and 0.6 of the
+    // run's three periods both widen to the two-period minimum
+    let r = run_in(&d, &bare.replace("window: {fraction: 0.5}", "window: {fraction: 0.6}"), Versions::default(), 2);
+    assert_eq!(counts(&r).1, 6, "{:?}", r.executed);
+    assert!(r.executed.iter().filter(|e| e.stage == "dem").all(|e| !e.label.contains("drive.f=6")), "{:?}", r.executed);
+}
+
+#[test]
+fn changing_the_frequency_list_reuses_the_depositions() {
+    let d = seeded("freq");
+    let r = run_in(&d, &TINY.replace("drive.f: [6.0, 10.0, 14.0, 18.0]", "drive.f: [6.0, 10.0, 14.0, 18.0, 22.0]"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 2, 2, 4), "{:?}", r.executed);
+}
+
+#[test]
+fn bumping_the_dem_version_reruns_dem_and_what_follows() {
+    let d = seeded("version");
+    let v = Versions::default().dem;
+    let r = run_in(&d, TINY, Versions { dem: v + 1, ..Versions::default() }, 2);
+    assert_eq!(counts(&r), (0, 8, 8, 4));
+    let st = status::status(&plan(TINY), &Store::new(d.join("results/cache")), &Versions { dem: v + 2, ..Versions::default() }, &d.join("results"));
+    let dem = &st.stages[1];
+    assert_eq!(dem.to_run, 8);
+    let why = format!("dem version {} → {}", v + 1, v + 2);
+    assert!(dem.reasons.keys().any(|r| r.contains(&why)), "{:?}", dem.reasons);
+}
+
+#[test]
+fn a_rerun_with_bit_identical_output_does_not_rerun_what_follows() {
+    // Tracking orientations changes the DEM key but no bit of the time series
+    // (issue 2's test): the DEM runs again, the analysis does not.
+    let d = seeded("identical");
+    let r = run_in(&d, &TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000, orientations: true}"), Versions::default(), 2);
+    assert_eq!(counts(&r), (0, 8, 0, 0), "{:?}", r.executed);
+}
+
+#[test]
+fn one_and_two_threads_publish_identical_bytes() {
+    let a = tmp("j1");
+    let b = seeded("j2");
+    run_in(&a, TINY, Versions::default(), 1);
+    for f in ["frf.parquet", "fits.parquet", "timeseries.parquet", "snapshot.parquet", "manifest.json"] {
+        let x = std::fs::read(a.join("results/tiny").join(f)).unwrap();
+        let y = std::fs::read(b.join("results/tiny").join(f)).unwrap();
+        assert!(x == y, "{f} differs between -j 1 and -j 2");
+    }
+}
+
+#[test]
+fn published_time_series_say_which_run_they_are() {
+    let d = seeded("tags");
+    let df = pdlab::io::read_parquet(&d.join("results/tiny/timeseries.parquet")).unwrap();
+    let one = |c: &str| {
+        let v = pdlab::io::f64_column(&df, c).unwrap();
+        assert!(!v.is_empty() && v.iter().all(|x| *x == v[0]), "{c}: {v:?}");
+        v[0]
+    };
+    // tests/fixtures/tiny.yaml: the point c = 7.6, lz = 0.03, f = 14 at E = 2.03e9 Pa, δt = 5e-7 s, 0.5 s, seed 3
+    assert_eq!([one("c"), one("lz"), one("f"), one("young"), one("dt"), one("duration")], [7.6, 0.03, 14.0, 2.03e9, 5.0e-7, 0.5]);
+    let seed = df.column("seed").unwrap().u64().unwrap().into_no_null_iter().collect::<Vec<_>>();
+    assert!(seed.iter().all(|&s| s == 3), "{seed:?}");
+}
+
+#[test]
+fn a_sweep_over_another_axis_groups_the_curves_in_the_optimum_and_the_figures() {
+    // a second deposition seed: two groups of curves, each its own M_eff(Lz)
+    // line; the seed-3 runs are reused (a key reads the scene, not the sweep)
+    let d = seeded("groups");
+    let text = TINY.replace("sweep:\n", "sweep:\n  deposition.seed: [3, 4]\n");
+    let p = plan(&text);
+    let groups: Vec<&str> = p.curves.iter().map(|c| c.group.as_str()).collect();
+    // curves in coordinate order: box.lz, then the seed
+    assert_eq!(groups, ["deposition.seed=3", "deposition.seed=4", "deposition.seed=3", "deposition.seed=4"]);
+    let r = run_in(&d, &text, Versions::default(), 2);
+    assert_eq!(counts(&r), (1, 8, 8, 4), "{:?}", r.executed);
+    let dir = d.join("results/tiny");
+    let opt = pdlab::io::read_parquet(&dir.join("optimum.parquet")).unwrap();
+    let col = |n: &str| pdlab::io::str_column(&opt, n).unwrap();
+    assert_eq!(col("group"), ["deposition.seed=3", "deposition.seed=3", "deposition.seed=4", "deposition.seed=4"]);
+    assert_eq!(col("numerator"), ["effective", "primary", "effective", "primary"]);
+    // each group's optimum sees its own two box heights, not four
+    assert!(col("note").iter().all(|n| n.contains("2 points") || n.is_empty() || n.contains("never")), "{:?}", col("note"));
+    // the figures: the first group's curves, and every group's fits
+    let g = pdlab::experiment::figures_stage::groups(&p);
+    assert_eq!(g.names, ["deposition.seed=3", "deposition.seed=4"]);
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator, p.figure_curves.clone()).unwrap();
+    assert_eq!((data.frf.len(), data.fits.len(), data.others.len(), data.others[0].fits.len()), (8, 2, 1, 2));
+    let fits = pdlab::io::read_parquet(&dir.join("fits.parquet")).unwrap();
+    let m = pdlab::io::f64_column(&fits, "m_eff").unwrap();
+    let labels = pdlab::io::str_column(&fits, "curve").unwrap();
+    let of = |seed: u64, lz: f64| m.iter().zip(&labels).find(|(_, l)| l.contains(&format!("seed={seed}")) && l.contains(&format!("lz={lz}"))).map(|(m, _)| *m);
+    assert_eq!(data.fits.iter().find(|f| f.lz == 0.04).map(|f| f.fit.m_eff), of(3, 0.04));
+    assert_eq!(data.others[0].fits.iter().find(|f| f.lz == 0.04).map(|f| f.fit.m_eff), of(4, 0.04));
+    assert_ne!(of(3, 0.04), of(4, 0.04), "two beds, two fits");
+    let files = pdlab::figures::lz::fig5(&data, &d.join("fig")).unwrap();
+    assert_eq!(files.len(), 2);
+    // the unswept experiment has one unnamed group
+    let one = pdlab::experiment::figures_stage::groups(&plan(TINY));
+    assert_eq!((one.names.as_slice(), one.of_curve.len()), ([String::new()].as_slice(), 2));
+}
+
+#[test]
+fn a_selection_that_names_its_group_publishes_that_groups_run_with_a_group_column() {
+    // two seeds at one (c, lz, f) in Fig. 6, and the second seed's snapshot
+    let d = seeded("group-series");
+    let seeds = TINY.replace("sweep:\n", "sweep:\n  deposition.seed: [3, 4]\n");
+    let text = seeds
+        .replace(
+            "timeseries: [{c: 7.6, lz: 0.03, f: 14.0}]",
+            "timeseries: [{c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 3}}, {c: 7.6, lz: 0.03, f: 14.0, group: {deposition.seed: 4}}]",
+        )
+        .replace("snapshot: {c: 7.6, lz: 0.04, f: 10.0}", "snapshot: {c: 7.6, lz: 0.04, f: 10.0, group: {deposition.seed: 4}}");
+    run_in(&d, &text, Versions::default(), 2);
+    let dir = d.join("results/tiny");
+    let ts = pdlab::io::read_parquet(&dir.join("timeseries.parquet")).unwrap();
+    let groups = pdlab::io::str_column(&ts, "group").unwrap();
+    let seed = ts.column("seed").unwrap().u64().unwrap().into_no_null_iter().collect::<Vec<_>>();
+    let n = groups.len() / 2;
+    assert!(groups[..n].iter().all(|g| g == "deposition.seed=3") && groups[n..].iter().all(|g| g == "deposition.seed=4"), "{groups:?}");
+    assert!(seed[..n].iter().all(|&s| s == 3) && seed[n..].iter().all(|&s| s == 4), "each row's group is its run's");
+    let snap = pdlab::io::read_parquet(&dir.join("snapshot.parquet")).unwrap();
+    assert!(pdlab::io::str_column(&snap, "group").unwrap().iter().all(|g| g == "deposition.seed=4"));
+    // Figs. 6 and 1b read the runs apart and draw them
+    let p = plan(&text);
+    let g = pdlab::experiment::figures_stage::groups(&p);
+    let data = pdlab::figures::FigureData::load(&dir, &g, p.numerator, p.figure_curves.clone()).unwrap();
+    let names: Vec<Option<&str>> = data.series.iter().map(|s| s.group.as_deref()).collect();
+    assert_eq!(names, [Some("deposition.seed=3"), Some("deposition.seed=4")]);
+    assert_ne!(data.series[0].z, data.series[1].z, "two beds, two motions");
+    assert_eq!(data.snapshot.as_ref().and_then(|s| s.group.as_deref()), Some("deposition.seed=4"));
+    // Fig. 1b draws the box and grains of the snapshot's own group
+    assert!(std::ptr::eq(data.consts_of(Some("deposition.seed=4")), &data.others[0].consts));
+    assert!(std::ptr::eq(data.consts_of(None), &data.consts) && std::ptr::eq(data.consts_of(Some("deposition.seed=3")), &data.consts));
+    assert_eq!(pdlab::figures::trajectories::fig6(&data, &d.join("fig")).unwrap().len(), 2);
+    assert_eq!(pdlab::figures::snapshot::fig1b(&data, &d.join("fig")).unwrap().len(), 2);
+    // without a group the first group's runs, in the tables as before: no group column
+    let x_seed4 = pdlab::io::f64_column(&snap, "x").unwrap();
+    run_in(&d, &seeds, Versions::default(), 2);
+    let snap = pdlab::io::read_parquet(&dir.join("snapshot.parquet")).unwrap();
+    assert!(snap.column("group").is_err() && pdlab::io::read_parquet(&dir.join("timeseries.parquet")).unwrap().column("group").is_err());
+    assert_ne!(pdlab::io::f64_column(&snap, "x").unwrap(), x_seed4, "the first group's run is seed 3's");
+}
+
+#[test]
+fn a_fit_that_does_not_converge_is_named_with_the_frequencies_it_lacks() {
+    // the tiny experiment at C = 7.6: four frequencies, none within 0.7 Hz of
+    // the resonance (about 14.7 Hz), and a lighter damping always fits them
+    // better: C_eff walks to zero and the fit stalls
+    let d = seeded("fit-warnings");
+    let r = run_in(&d, TINY, Versions::default(), 2);
+    assert_eq!(r.warnings.len(), 2, "{:?}", r.warnings);
+    for (w, lz) in r.warnings.iter().zip(["0.03", "0.04"]) {
+        assert!(w.starts_with(&format!("box.lz={lz}: the fit (")) && w.contains("did not converge (stalled"), "{w}");
+        assert!(w.contains("C_eff went to zero") && w.contains("between 14 and 18 Hz") && w.contains("drive.f"), "{w}");
+    }
+    // the same curves at C = 26.3 bound their damping: no warning
+    let r = run_in(&d, &TINY.replace("sweep:\n", "sweep:\n  sdof.c: [26.3]\n").replace("c: 7.6", "c: 26.3"), Versions::default(), 2);
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+}
+
+#[test]
+fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
+    let d = seeded("series");
+    let read = |n: &str| std::fs::read(d.join("results/tiny").join(n)).unwrap();
+    let (frf, fits, series) = (read("frf.parquet"), read("fits.parquet"), read("timeseries.parquet"));
+    // as long as the FRF runs (0.5 s): they serve, nothing runs, nothing changes
+    let same = format!("{TINY}  timeseries_duration: 0.5\n");
+    assert_eq!(plan(&same).points.len(), 8);
+    assert_eq!(counts(&run_in(&d, &same, Versions::default(), 2)), (0, 0, 0, 0));
+    assert_eq!(read("timeseries.parquet"), series);
+    // longer: one more DEM run and its steady entry, no fit; the FRF tables are untouched
+    let longer = format!("{TINY}  timeseries_duration: 0.8\n");
+    let p = plan(&longer);
+    assert_eq!(p.points.len(), 9);
+    let s = &p.points[8];
+    let of = s.series_of.expect("a time-series run");
+    assert_eq!((p.points[of].f, p.points[of].scene.params.geom.lz, p.timeseries.as_slice()), (14.0, 0.03, &[8][..]));
+    assert_eq!((s.scene.run.duration, s.after), (0.8, None));
+    assert!(p.curves.iter().all(|c| !c.points.contains(&8)), "in no curve");
+    assert!(p.chains.contains(&vec![8]));
+    assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 1, 1, 0));
+    assert_eq!((read("frf.parquet"), read("fits.parquet")), (frf, fits));
+    let df = pdlab::io::read_parquet(&d.join("results/tiny/timeseries.parquet")).unwrap();
+    let dur = pdlab::io::f64_column(&df, "duration").unwrap();
+    let t = pdlab::io::f64_column(&df, "t").unwrap();
+    assert!(dur.iter().all(|&x| x == 0.8), "{:?}", &dur[..3]);
+    // the last 50% recorded (record.fraction), trimmed to whole periods (5 at 14 Hz), to the end of the 0.8 s run
+    assert!((0.44..0.445).contains(&t[0]) && *t.last().unwrap() > 0.79, "{} {}", t[0], t.last().unwrap());
+    assert_eq!(pdlab::io::bool_column(&df, "steady").unwrap().len(), t.len());
+    let manifest = String::from_utf8(read("manifest.json")).unwrap();
+    assert_eq!(manifest.matches("\"series_of\": ").count(), 1);
+    assert!(manifest.contains(&format!("\"series_of\": \"{}\"", p.points[of].label)), "{}", p.points[of].label);
+    // gc keeps the longer run: it is the experiment's
+    let (removed, _) = maintenance::gc(&[plan(&longer)], &Store::new(d.join("results/cache")), &Versions::default());
+    assert!(removed.is_empty(), "{removed:?}");
+    assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 0, 0, 0));
+}
+
+
+#[test]
+fn rigid_points_skip_the_dem_and_are_the_rigid_added_mass() {
+    let d = seeded("rigid");
+    let text = format!("{TINY}shortcuts: {{rigid_below_g: 0.8}}\n");
+    let p = plan(&text);
+    let rigid: Vec<f64> = p.points.iter().filter(|q| q.rigid.is_some()).map(|q| q.f).collect();
+    // 6 Hz: ω²X = 0.78 g for the rigid system; 10 Hz and above exceed 0.8 g
+    assert_eq!(rigid, [6.0, 6.0]);
+    let r = run_in(&d, &text, Versions::default(), 2);
+    // the other 6 runs are cached; the fits read the rigid points instead of the 6 Hz runs
+    assert_eq!(counts(&r), (0, 0, 0, 4), "{:?}", r.executed);
+    let frf = pdlab::io::read_parquet(&d.join("results/tiny/frf.parquet")).unwrap();
+    let flags: Vec<bool> = frf.column("rigid").unwrap().bool().unwrap().into_no_null_iter().collect();
+    let f = pdlab::io::f64_column(&frf, "f").unwrap();
+    let m_add = pdlab::io::f64_column(&frf, "m_add").unwrap();
+    let m_p = p.points[0].scene.params.total_particle_mass();
+    for i in 0..f.len() {
+        assert_eq!(flags[i], f[i] == 6.0);
+        if flags[i] {
+            assert_eq!(m_add[i], m_p);
+        }
+    }
+    let bad = from_text(&TINY.replace("name: tiny", "name: tiny\nshortcuts: {rigid_below_g: 1.5}"), "r.yaml").unwrap_err().to_string();
+    assert!(bad.contains("shortcuts.rigid_below_g") && bad.contains("(0, 1]"), "{bad}");
+}
+
+#[test]
+fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
+    let d = tmp("stop");
+    let text = TINY.replace("time: {dt: 5.0e-7, duration: 0.5}", "time: {dt: 5.0e-7, duration: 0.5, steady_stop: {tolerance: 0.2, periods: 2}}");
+    let r = run_in(&d, &text, Versions::default(), 2);
+    assert_eq!(counts(&r), (1, 8, 8, 4));
+    let frf = pdlab::io::read_parquet(&d.join("results/tiny/frf.parquet")).unwrap();
+    assert_eq!(frf.height(), 8);
+    // at least one run stopped before 0.5 s, and its window ends where it stopped
+    let windows = pdlab::io::f64_column(&frf, "window_s").unwrap();
+    assert!(windows.iter().all(|w| *w > 0.0));
+    let store = Store::new(d.join("results/cache"));
+    let p = plan(&text);
+    let keys = pdlab::experiment::keys::plan_keys(&p, &store, &Versions::default());
+    let ends: Vec<f64> = keys
+        .dem
+        .iter()
+        .map(|k| {
+            let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
+            s["t_end"].as_f64().unwrap()
+        })
+        .collect();
+    assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
+}
