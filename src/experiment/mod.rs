@@ -3,7 +3,8 @@
 //! stages are cached by content hash.
 //!
 //! Data flow: [`config`] reads the raw YAML, [`plan`] resolves it into points
-//! and curves ([`regimes`] splits a sweep into parts at different fidelity,
+//! and curves (`fidelity` lays the chosen preset over it, `selection` finds the
+//! published runs, [`regimes`] splits a sweep into parts at different fidelity,
 //! [`chain`] the chains of runs that start from their neighbour, `series`
 //! the longer runs of published time series), [`stages`] defines each stage as a pure function of its keyed
 //! input (keys from [`canon`]), [`runner`] executes the missing ones into the
@@ -17,6 +18,7 @@ pub mod chain;
 pub mod compare;
 pub mod canon;
 pub mod config;
+mod fidelity;
 mod figure_plan;
 pub mod figures_stage;
 pub mod keys;
@@ -29,6 +31,7 @@ pub mod regimes;
 pub mod resolve;
 pub mod runner;
 mod run_windows;
+mod selection;
 mod series;
 pub mod stages;
 pub mod status;

@@ -1,17 +1,17 @@
 //! The experiment file, stage two, the work itself: a [`RawExperiment`]
 //! resolved into the validated [`Plan`] of [`super::plan`]. It applies the
-//! chosen fidelity preset, expands the sweep into points (each a resolved
+//! chosen fidelity preset (`fidelity.rs`), expands the sweep into points (each a resolved
 //! [`Scene`](crate::dem::scene::Scene) with its run length and windows), groups them into FRF curves,
 //! marks the rigid points, lays the neighbour-start chains and resolves the
-//! published selections; every error names the key, its line and column, the
+//! published selections (`selection.rs`); every error names the key, its line and column, the
 //! value and the fix.
 
 use std::path::Path;
 
-use serde_yaml::{Mapping, Value};
-
 use super::chain::chain_points;
-use super::config::{locate, ConfigError, RawExperiment, RawSelect};
+use super::fidelity::apply_fidelity;
+use super::selection::select;
+use super::config::{locate, ConfigError, RawExperiment};
 use super::plan::*;
 use super::point_scene::scene_of;
 use super::run_windows::{check_window, set_run_length};
@@ -53,70 +53,6 @@ fn drive_f(d: &Drive) -> Option<f64> {
     }
 }
 
-/// The sweep point `s` selects (`publish.timeseries[i]`, `publish.snapshot`:
-/// `key`): the FRF point at its (c, lz, f) in the group it names, else in
-/// the first group in the plan's order that has one.
-fn select(ctx: &Ctx, points: &[Point], curves: &[Curve], s: &RawSelect, key: &str) -> Result<usize, ConfigError> {
-    let what = s.describe();
-    let found: Vec<usize> = (0..points.len())
-        .filter(|&i| {
-            let p = &points[i];
-            p.scene.params.sdof.c == s.c && p.scene.params.geom.lz == s.lz && p.f == s.f
-        })
-        .collect();
-    if found.is_empty() {
-        return Err(ctx.err(&["publish"], key, &what, "no sweep point has this (c, lz, f); add it to the sweep or fix the selection"));
-    }
-    let i = match &s.group {
-        Some(group) => in_group(ctx, points, curves, group, found, key, &what)?,
-        None => found[0],
-    };
-    if points[i].rigid.is_some() {
-        return Err(ctx.err(&["publish"], key, &what, "this point skips the DEM (shortcuts.rigid_below_g), so it has no run to publish; select another"));
-    }
-    Ok(i)
-}
-
-/// The one point of `found` whose curve is in `group` (path → value over
-/// the axes that make groups), or an error that lists the groups.
-fn in_group(ctx: &Ctx, points: &[Point], curves: &[Curve], group: &Mapping, found: Vec<usize>, key: &str, what: &str) -> Result<usize, ConfigError> {
-    let grouping: Vec<&str> = {
-        let mut v: Vec<&str> = curves.iter().flat_map(|c| c.coords.iter().map(|(p, _)| p.as_str())).filter(|p| !WITHIN_GROUP.contains(p)).collect();
-        v.sort_unstable();
-        v.dedup();
-        v
-    };
-    if grouping.is_empty() {
-        return Err(ctx.err(&["publish"], key, what, "the sweep makes no groups (it sweeps no axis but sdof.c, box.lz and drive.f); remove group"));
-    }
-    let mut want = Vec::new();
-    for (k, v) in group {
-        let path = k.as_str().unwrap_or_default();
-        if !grouping.contains(&path) {
-            let hint = crate::suggest::nearest(path, grouping.iter().copied()).map(|s| format!(" — did you mean `{s}`?")).unwrap_or_default();
-            return Err(ctx.err(&["publish"], key, what, &format!("`{path}` is not a swept axis that makes groups{hint}; the sweep's are: {}", grouping.join(", "))));
-        }
-        let Some(value) = AxisValue::from_yaml(v) else {
-            return Err(ctx.err(&["publish"], key, what, &format!("the value of `{path}` is a number, a boolean or a string, as in the sweep")));
-        };
-        want.push((path, value));
-    }
-    let of = |i: usize| &curves[points[i].curve];
-    let (inside, outside): (Vec<usize>, Vec<usize>) =
-        found.into_iter().partition(|&i| want.iter().all(|(path, v)| of(i).coords.iter().any(|(p, x)| p == path && x == v)));
-    match inside.len() {
-        1 => Ok(inside[0]),
-        0 => {
-            let there: Vec<&str> = outside.iter().map(|&i| of(i).group.as_str()).collect();
-            Err(ctx.err(&["publish"], key, what, &format!("no run at this (c, lz, f) is in that group; the groups that have one: {}", there.join("; "))))
-        }
-        n => {
-            let missing: Vec<&str> = grouping.iter().copied().filter(|a| !want.iter().any(|(p, _)| p == a)).collect();
-            Err(ctx.err(&["publish"], key, what, &format!("{n} runs at this (c, lz, f) are in that group; name a value for {} too", missing.join(", "))))
-        }
-    }
-}
-
 pub(super) fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
     for ((_, x), (_, y)) in a.iter().zip(b) {
         let o = x.cmp(y);
@@ -125,68 +61,6 @@ pub(super) fn cmp_coords(a: &Coords, b: &Coords) -> std::cmp::Ordering {
         }
     }
     std::cmp::Ordering::Equal
-}
-
-fn merge(base: &mut Mapping, over: &Mapping) {
-    for (k, v) in over {
-        match (base.get_mut(k), v) {
-            (Some(Value::Mapping(b)), Value::Mapping(o)) => merge(b, o),
-            _ => {
-                base.insert(k.clone(), v.clone());
-            }
-        }
-    }
-}
-
-/// Applies the fidelity preset `choice` (or the file's default) to `raw`;
-/// returns the preset's name.
-fn apply_fidelity(ctx: &Ctx, raw: &mut RawExperiment, choice: Option<&str>) -> Result<String, ConfigError> {
-    let name = choice.map(str::to_string).or_else(|| raw.fidelity.default.clone()).unwrap_or_else(|| "as-written".into());
-    if name == "as-written" {
-        return Ok(name);
-    }
-    let Some(p) = raw.fidelity.presets.get(&name).cloned() else {
-        let known: Vec<&str> = raw.fidelity.presets.keys().map(String::as_str).chain(["as-written"]).collect();
-        let hint = crate::suggest::nearest(&name, known.iter().copied()).map(|s| format!("did you mean `{s}`? ")).unwrap_or_default();
-        // a name from the command line has no line in the file
-        let (from, at): (&str, &[&str]) = if choice.is_some() { ("--fidelity", &[]) } else { ("fidelity.default", &["fidelity", "default"]) };
-        return Err(ctx.err(
-            at,
-            from,
-            &name,
-            &format!("no such preset; {hint}this experiment's presets: {} (`as-written` runs the file as it stands)", known.join(", ")),
-        ));
-    };
-    if let Some(a) = &p.against {
-        return Err(ctx.err(&["fidelity", "presets", &name, "against"], &format!("fidelity.presets.{name}.against"), a, "only comparison settings are measured against another; remove it"));
-    }
-    if let Some(g) = p.own_grid {
-        return Err(ctx.err(&["fidelity", "presets", &name, "own_grid"], &format!("fidelity.presets.{name}.own_grid"), g, "only comparison settings compare fits across grids; remove it"));
-    }
-    overlay(raw, p);
-    Ok(name)
-}
-
-/// Applies a preset, a comparison setting or a regime: scene keys merged in;
-/// sweep axes, the record and analysis windows, the shortcuts and the
-/// regimes replaced.
-pub(super) fn overlay(raw: &mut RawExperiment, p: super::config::RawPreset) {
-    merge(&mut raw.scene, &p.scene);
-    if let Some(r) = p.regimes {
-        raw.regimes = r;
-    }
-    for (k, v) in p.sweep {
-        raw.sweep.insert(k, v);
-    }
-    if let Some(r) = p.record {
-        raw.record = r;
-    }
-    if let Some(a) = p.analysis {
-        raw.analysis.window = a.window;
-    }
-    if let Some(s) = p.shortcuts {
-        raw.shortcuts = s;
-    }
 }
 
 /// Resolves a parsed experiment at its default fidelity. `file` names it in
