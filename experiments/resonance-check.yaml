@@ -26,7 +26,20 @@
 #   over [4, 24] s, against `paper-24s`;
 # - `e10-8s`, `e10-8s-seed2`, `e10-24s`, `e10-24s-seed2`: at 0.26 m only,
 #   E/10 at its scaled step (the published grains there) as rest-8s and
-#   rest-24s.
+#   rest-24s;
+# - `paper-24s-seedN`, `paper-w04-08-seedN` (N = 3, 5; added 2026-12-20):
+#   at 0.30 m only, where the long-run means of beds 1 and 2 differ by 15%,
+#   two more beds of the paper's model, split by frequency as the published
+#   regimes are (8 s at 13-18 Hz, 2 s elsewhere) with their 15 Hz point from
+#   a 24 s run, over [4, 24] s (against paper-24s) and over [4, 8] s (what
+#   an 8 s run gives, against paper-8s). With paper-24s-seed2 they are the
+#   long-run bed-to-bed scatter (`scatter`); `paper-w04-08` is bed 1's
+#   [4, 8] s window of its 24 s run, which must read what its 8 s run does;
+# - `rest-seedN`: E/100 as published at 0.30 m from beds 3 and 5, each
+#   against the paper's model from its own bed over [4, 8] s (the error of
+#   the shortcut with the bed held fixed).
+# (Seed 4 places no dilute bed at fill_fraction 0.3 within the deposition's
+# 2.5 million attempts, so the fourth bed is seed 5.)
 # The base scene, grid, record window, analysis and rigid points are those of
 # the preset fast of paper.yaml at these heights, as in tall-bed-check.yaml.
 name: resonance-check
@@ -35,7 +48,7 @@ description: >
   from two beds over 8 s and, at the intermittent 15 Hz resonance, over 4 s
   windows of 24 s runs and their long-run mean, and against each E/100 (the
   published grains at 0.30 and 0.335 m) and, at 0.26 m, E/10 (the published
-  grains there).
+  grains there); at 0.30 m two more beds of the paper's model and of E/100.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980, softening: 100}
@@ -63,7 +76,8 @@ figures: [speed-error]
 compare:
   reference: paper-8s
   scatter: [paper-8s-seed2, paper-w08-12, paper-w12-16, paper-w16-20, paper-w20-24,
-            paper-w08-12-seed2, paper-w12-16-seed2, paper-w16-20-seed2, paper-w20-24-seed2]
+            paper-w08-12-seed2, paper-w12-16-seed2, paper-w16-20-seed2, paper-w20-24-seed2,
+            paper-24s-seed2, paper-24s-seed3, paper-24s-seed5, paper-w04-08-seed3, paper-w04-08-seed5]
   settings:
     paper-8s:
       description: the paper's grains and time step (8.75e-8 s), 8 s runs, last 4 s analysed, bed of seed 1 (the reference)
@@ -96,6 +110,18 @@ compare:
           scene: {time: {duration: 24.0}}
           record: {fraction: 1.0, min_periods: 2}
           analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.5}}
+    paper-w04-08:
+      description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [4, 8] s (the window of an 8 s run; checks that the 24 s runs' [4, 8] s windows read what 8 s runs do)
+      against: paper-8s
+      sweep: {box.lz: [0.30]}
+      scene: *paper-grains
+      regimes:
+        steady: {sweep: {drive.f: *steady-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.6666666666666666}}
     paper-w12-16:
       description: the paper's model, bed of seed 1, as paper-8s but its 15 Hz point from a 24 s run, analysed over [12, 16] s (the window-to-window scatter at the intermittent resonance)
       against: paper-8s
@@ -273,3 +299,79 @@ compare:
           scene: {time: {duration: 24.0}}
           record: {fraction: 1.0, min_periods: 2}
           analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    paper-24s-seed3:
+      description: the paper's model at 0.30 m, bed of seed 3, 8 s runs at 13-18 Hz and 2 s runs (last 1 s analysed) at 8, 10, 12, 22 and 30 Hz as the published regimes split them, its 15 Hz point from a 24 s run analysed over [4, 24] s (the long-run mean), against that of bed 1
+      against: paper-24s
+      sweep: {box.lz: [0.30]}
+      scene: &paper-seed3
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 3}
+      regimes:
+        off: {sweep: {drive.f: &off-f [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 22, 30]}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: &near-f [13, 14, 14.5, 15.5, 16, 17, 18]}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    paper-w04-08-seed3:
+      description: as paper-24s-seed3, its 15 Hz point analysed over [4, 8] s of the same 24 s run (what an 8 s run gives), against paper-8s
+      against: paper-8s
+      sweep: {box.lz: [0.30]}
+      scene: *paper-seed3
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: *near-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.6666666666666666}}
+    rest-seed3:
+      description: E/100 at 5.521e-7 s as published at 0.30 m (8 s runs at 13-18 Hz, 2 s elsewhere), bed of seed 3, against the paper's model from the same bed over [4, 8] s of its 24 s 15 Hz run (paper-w04-08-seed3)
+      against: paper-w04-08-seed3
+      sweep: {box.lz: [0.30]}
+      scene:
+        deposition: {seed: 3}
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: [13, 14, 14.5, 15, 15.5, 16, 17, 18]}}
+    paper-24s-seed5:
+      description: the paper's model at 0.30 m, bed of seed 5, 8 s runs at 13-18 Hz and 2 s runs (last 1 s analysed) at 8, 10, 12, 22 and 30 Hz as the published regimes split them, its 15 Hz point from a 24 s run analysed over [4, 24] s (the long-run mean), against that of bed 1
+      against: paper-24s
+      sweep: {box.lz: [0.30]}
+      scene: &paper-seed5
+        material: {softening: 1}
+        time: {dt: 8.75e-8}
+        deposition: {seed: 5}
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: *near-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    paper-w04-08-seed5:
+      description: as paper-24s-seed5, its 15 Hz point analysed over [4, 8] s of the same 24 s run (what an 8 s run gives), against paper-8s
+      against: paper-8s
+      sweep: {box.lz: [0.30]}
+      scene: *paper-seed5
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: *near-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.16666666666666666, min_periods: 2, skip: 0.6666666666666666}}
+    rest-seed5:
+      description: E/100 at 5.521e-7 s as published at 0.30 m (8 s runs at 13-18 Hz, 2 s elsewhere), bed of seed 5, against the paper's model from the same bed over [4, 8] s of its 24 s 15 Hz run (paper-w04-08-seed5)
+      against: paper-w04-08-seed5
+      sweep: {box.lz: [0.30]}
+      scene:
+        deposition: {seed: 5}
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: [13, 14, 14.5, 15, 15.5, 16, 17, 18]}}
