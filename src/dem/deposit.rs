@@ -60,19 +60,36 @@ pub struct Bed {
 }
 
 /// Places `n` spheres at random without overlap (gap 5% of the diameter)
-/// in Lx × Ly × height.
+/// in Lx × Ly × height: by random sequential addition, and where that stalls
+/// (near its jamming limit: at the paper's fill of 0.3 in its 36.75 mm box,
+/// 25 of seeds 1–40 do, and every seed from 0.33 on), on a jittered lattice
+/// drawn from the same stream.
+///
+/// The fallback runs only where the first method fails within its budget
+/// (10 000 attempts a sphere), so every arrangement the first method places
+/// is the one it always placed, and the deposit stage's version did not
+/// change with it (2026-12-20): no cached bed came from a seed that fails.
 pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64; 3]>, DemError> {
     let mut rng = crate::random::Stream::seeded(seed);
+    let max_attempts = 10_000 * p.n.max(1);
+    if let Some(pos) = random_sequential(p, height, &mut rng, max_attempts) {
+        return Ok(pos);
+    }
+    jittered_lattice(p, height, &mut rng).map_err(|capacity| DemError::PlacementFailed { n: p.n, attempts: max_attempts, capacity })
+}
+
+/// Random sequential addition: uniform draws, each kept if it is at least
+/// 2.1 R from every sphere kept so far; None after `max_attempts` draws.
+fn random_sequential(p: &Params, height: f64, rng: &mut crate::random::Stream, max_attempts: usize) -> Option<Vec<[f64; 3]>> {
     let r = p.radius;
     let m = 1.05 * r;
     let dmin2 = (2.1 * r).powi(2);
     let mut pos: Vec<[f64; 3]> = Vec::with_capacity(p.n);
-    let max_attempts = 10_000 * p.n.max(1);
     let mut attempts = 0;
     while pos.len() < p.n {
         attempts += 1;
         if attempts > max_attempts {
-            return Err(DemError::PlacementFailed { n: p.n, attempts });
+            return None;
         }
         let q = [
             rng.uniform(m, p.geom.lx - m),
@@ -84,7 +101,47 @@ pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64
             pos.push(q);
         }
     }
-    Ok(pos)
+    Some(pos)
+}
+
+/// `n` of the sites of the simple lattice with the most sites a line that
+/// fit the centres' range [1.05 R, L − 1.05 R] at spacing s ≥ 2.1 R with a
+/// jitter of ±(s − 2.1 R)/2 on each axis inside it, chosen at random, each
+/// moved at random within that jitter (so two sites a lattice step apart on
+/// some axis stay 2.1 R apart there, and every centre stays in its range).
+/// Err(the lattice's number of sites) where it has fewer than `n`.
+fn jittered_lattice(p: &Params, height: f64, rng: &mut crate::random::Stream) -> Result<Vec<[f64; 3]>, usize> {
+    let (m, d) = (1.05 * p.radius, 2.1 * p.radius);
+    // per axis: sites k, spacing s, the jitter's half-width a; the sites at
+    // m + a + i s, so that (k − 1) s + 2a = range exactly
+    let axis = |len: f64| -> (usize, f64, f64) {
+        let range = len - 2.0 * m;
+        if range < 0.0 {
+            return (0, 0.0, 0.0);
+        }
+        let k = (range / d).floor() as usize + 1;
+        let s = (range + d) / k as f64;
+        (k, s, 0.5 * (s - d).max(0.0))
+    };
+    let ax = [axis(p.geom.lx), axis(p.geom.ly), axis(height)];
+    let capacity = ax[0].0 * ax[1].0 * ax[2].0;
+    if capacity < p.n {
+        return Err(capacity);
+    }
+    let mut sites: Vec<usize> = (0..capacity).collect();
+    rng.shuffle(&mut sites);
+    let centre = |i: usize, (_, s, a): (usize, f64, f64)| m + a + i as f64 * s;
+    Ok(sites[..p.n]
+        .iter()
+        .map(|&site| {
+            let idx = [site % ax[0].0, (site / ax[0].0) % ax[1].0, site / (ax[0].0 * ax[1].0)];
+            std::array::from_fn(|j| {
+                let c = centre(idx[j], ax[j]);
+                let a = ax[j].2;
+                if a > 0.0 { c + rng.uniform(-a, a) } else { c }
+            })
+        })
+        .collect())
 }
 
 /// 1/50 of the shortest Hertz contact time at the free-fall speed over
@@ -136,7 +193,14 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
         Some(dt) => dt,
         None => auto_step(&q, height),
     };
-    let pos = dilute_arrangement(&q, height, dp.seed)?;
+    let pos = dilute_arrangement(&q, height, dp.seed).map_err(|e| match e {
+        DemError::PlacementFailed { n, attempts, capacity } => DemError::invalid(
+            "deposition.fill_fraction",
+            dp.fill_fraction,
+            &format!("{n} spheres fit no dilute arrangement this dense (random addition stalled after {attempts} attempts, and the jittered lattice of its height has {capacity} sites); lower it"),
+        ),
+        other => other,
+    })?;
     // the settling's step is deposition.dt, not time.dt: say so in its errors
     let mut sim = Simulation::new(q.clone(), &pos).map_err(|e| match e {
         DemError::TimeStepTooLarge { .. } | DemError::FrictionStepTooLarge { .. } => DemError::invalid(
@@ -165,3 +229,68 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     }
     Err(DemError::NotSettled { max_time: dp.max_time, max_speed: vmax, v_rest: dp.v_rest })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's box, 250 spheres, and the height of the dilute fill `fill`.
+    fn paper_fill(fill: f64) -> (Params, f64) {
+        let p = Params::paper(0.3, 7.6, Drive::Fixed);
+        let vs = 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3);
+        let h = p.n as f64 * vs / (fill * p.geom.lx * p.geom.ly) + 2.2 * p.radius;
+        (p, h)
+    }
+
+    /// The smallest centre distance / R; panics if a centre leaves its range.
+    fn min_gap(p: &Params, pos: &[[f64; 3]], h: f64) -> f64 {
+        let m = 1.05 * p.radius;
+        let mut dmin = f64::INFINITY;
+        for (i, a) in pos.iter().enumerate() {
+            for (j, hi) in [p.geom.lx, p.geom.ly, h].into_iter().enumerate() {
+                assert!(a[j] >= m * (1.0 - 1e-12) && a[j] <= hi - m * (1.0 - 1e-12), "{a:?} outside [{m}, {hi} - {m}]");
+            }
+            for b in &pos[..i] {
+                dmin = dmin.min(((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt());
+            }
+        }
+        dmin / p.radius
+    }
+
+    #[test]
+    fn a_stalled_random_addition_falls_back_to_a_jittered_lattice() {
+        // seed 4 at the paper's fill of 0.3 stalls random addition (as 25 of
+        // seeds 1-40 do); 0.35 stalls every seed
+        for (fill, seed) in [(0.3, 4), (0.35, 1), (0.35, 2)] {
+            let (p, h) = paper_fill(fill);
+            let mut rng = crate::random::Stream::seeded(seed);
+            assert!(random_sequential(&p, h, &mut rng, 10_000 * p.n).is_none(), "fill {fill}, seed {seed}: no longer stalls; pick a seed that does");
+            let pos = dilute_arrangement(&p, h, seed).unwrap();
+            assert_eq!(pos.len(), p.n);
+            let gap = min_gap(&p, &pos, h);
+            assert!(gap >= 2.1 * (1.0 - 1e-12), "fill {fill}, seed {seed}: centres {gap} R apart, under 2.1 R");
+            // random: another seed gives another arrangement
+            assert_ne!(pos, dilute_arrangement(&p, h, seed + 10).unwrap());
+        }
+    }
+
+    #[test]
+    fn an_arrangement_random_addition_places_is_unchanged_by_the_fallback() {
+        // seed 1 at 0.3 is placed by random addition: the bed every cached
+        // deposition of that seed holds
+        let (p, h) = paper_fill(0.3);
+        let mut rng = crate::random::Stream::seeded(1);
+        let direct = random_sequential(&p, h, &mut rng, 10_000 * p.n).expect("seed 1 at 0.3 places by random addition");
+        assert_eq!(dilute_arrangement(&p, h, 1).unwrap(), direct);
+        assert!(min_gap(&p, &direct, h) >= 2.1);
+    }
+
+    #[test]
+    fn a_fill_no_lattice_holds_names_the_field_and_the_fix() {
+        let p = Params::paper(0.3, 7.6, Drive::Fixed);
+        let dp = DepositionParams { fill_fraction: 0.39, ..DepositionParams::default() };
+        let e = deposit(&p, &dp).expect_err("250 spheres at fill 0.39 must not place").to_string();
+        assert!(e.contains("deposition.fill_fraction") && e.contains("0.39") && e.contains("225 sites") && e.contains("lower it"), "{e}");
+    }
+}
+

@@ -77,8 +77,8 @@ pub enum DemError {
     )]
     NotSettled { max_time: f64, max_speed: f64, v_rest: f64 },
 
-    #[error("could not place {n} spheres in a dilute arrangement after {attempts} attempts; lower deposition.fill_fraction")]
-    PlacementFailed { n: usize, attempts: usize },
+    #[error("could not place {n} spheres in a dilute arrangement: random addition stalled after {attempts} attempts, and the jittered lattice of the fill's height has only {capacity} sites; lower deposition.fill_fraction")]
+    PlacementFailed { n: usize, attempts: usize, capacity: usize },
 
     #[error("the run was cancelled at t = {t} s (nothing of it was kept)")]
     Cancelled { t: f64 },

@@ -20,7 +20,8 @@
 //! - `time.dt` 8.75e-8 s — Table 1; `time.duration` 13.12 s — Table 1;
 //!   `time.max_impact_speed` (m/s, default estimated from the drive);
 //!   `time.min_steps_per_contact` 30.
-//! - `deposition.seed` 1, `fill_fraction` 0.15, `v_rest` 2e-3 m/s,
+//! - `deposition.seed` 1, `fill_fraction` 0.15 (packing fraction of the dilute
+//!   start; up to about 0.36 in the paper's box, see `deposit.rs`), `v_rest` 2e-3 m/s,
 //!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default: 1/50 of
 //!   the contact time at the fill's free-fall speed, whatever time.dt is, so one
 //!   bed serves runs of any δt).
