@@ -38,8 +38,9 @@
 # - `rest-seedN`: E/100 as published at 0.30 m from beds 3 and 5, each
 #   against the paper's model from its own bed over [4, 8] s (the error of
 #   the shortcut with the bed held fixed).
-# (Seed 4 places no dilute bed at fill_fraction 0.3 within the deposition's
-# 2.5 million attempts, so the fourth bed is seed 5.)
+# (Seed 4 placed no dilute bed at fill_fraction 0.3 when these were added,
+# before the deposition's jittered-lattice fallback, so the fourth bed is
+# seed 5.)
 # The base scene, grid, record window, analysis and rigid points are those of
 # the preset fast of paper.yaml at these heights, as in tall-bed-check.yaml.
 name: resonance-check
