@@ -37,7 +37,9 @@
 #   [4, 8] s window of its 24 s run, which must read what its 8 s run does;
 # - `rest-seedN`: E/100 as published at 0.30 m from beds 3 and 5, each
 #   against the paper's model from its own bed over [4, 8] s (the error of
-#   the shortcut with the bed held fixed).
+#   the shortcut with the bed held fixed), and `rest-24s-seedN`, its 15 Hz
+#   point from a 24 s run over [4, 24] s (E/100's four-bed long-run mean
+#   with rest-24s and rest-24s-seed2).
 # (Seed 4 placed no dilute bed at fill_fraction 0.3 when these were added,
 # before the deposition's jittered-lattice fallback, so the fourth bed is
 # seed 5.)
@@ -376,3 +378,31 @@ compare:
       regimes:
         off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
         near: {sweep: {drive.f: [13, 14, 14.5, 15, 15.5, 16, 17, 18]}}
+    rest-24s-seed3:
+      description: E/100 as rest-seed3 (bed of seed 3) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1 (with rest-24s and rest-24s-seed2, E/100's four-bed long-run mean against the paper model's)
+      against: paper-24s
+      sweep: {box.lz: [0.30]}
+      scene:
+        deposition: {seed: 3}
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: *near-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
+    rest-24s-seed5:
+      description: E/100 as rest-seed5 (bed of seed 5) but its 15 Hz point from a 24 s run analysed over [4, 24] s, against the paper model's long-run mean from bed 1 (with rest-24s and rest-24s-seed2, E/100's four-bed long-run mean against the paper model's)
+      against: paper-24s
+      sweep: {box.lz: [0.30]}
+      scene:
+        deposition: {seed: 5}
+      regimes:
+        off: {sweep: {drive.f: *off-f}, scene: {time: {duration: 2.0}}}
+        near: {sweep: {drive.f: *near-f}}
+        resonance:
+          sweep: {drive.f: [15]}
+          scene: {time: {duration: 24.0}}
+          record: {fraction: 1.0, min_periods: 2}
+          analysis: {window: {fraction: 0.8333333333333334, min_periods: 2, skip: 0}}
