@@ -22,6 +22,7 @@ test:
 
 bench: build
 	RAYON_NUM_THREADS=1 ./target/release/pdlab bench
+	bench/schedule.sh
 
 validate: build
 	./target/release/pdlab validate

@@ -222,6 +222,58 @@ fn fits(cx: &Ctx, plan: &Plan, steady: &[(Hash, SteadyPoint)]) -> Result<Fits, R
     done.into_iter().collect()
 }
 
+/// Orders `jobs` by their estimated compute, largest first (a stable sort:
+/// ties keep the plan's order). rayon's first thread works through the
+/// front of the list and the others steal the largest pieces left, so the
+/// long runs start early and none starts last to leave a core idle at the
+/// end (an incremental rerun of a few 24 s runs among short ones, say). A
+/// job's estimate: the steps of its points' missing DEM runs times their
+/// prior cost per step ([`super::status::prior_s_per_step`]), a run shared
+/// with a job before it in the plan counted there only (the later job finds
+/// it computed, or waits on its key's lock). Outputs do not depend on the
+/// order: each run is a pure function of its key, and the report and the
+/// published tables are assembled by point.
+fn longest_first(jobs: &mut [Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) {
+    let costs = job_costs(jobs, plan, store, keys, v);
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]));
+    let sorted: Vec<Job> = order.iter().map(|&k| jobs[k]).collect();
+    jobs.copy_from_slice(&sorted);
+}
+
+/// Each job's estimated compute, s at the prior (see [`longest_first`]).
+fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) -> Vec<f64> {
+    let mut claimed: std::collections::BTreeSet<Hash> = std::collections::BTreeSet::new();
+    let mut cost = |members: &[usize]| -> f64 {
+        let mut c = 0.0;
+        for &i in members {
+            let p = &plan.points[i];
+            if p.rigid.is_some() {
+                continue;
+            }
+            let input = DemInput::of(&p.scene);
+            let id = match (&keys.dem[i], p.after) {
+                (Some(k), _) => Some(k.clone()),
+                (None, None) => Some(key(v, "dem", &input, &[&keys.deposit[i]])),
+                (None, Some(_)) => None,
+            };
+            let todo = match id {
+                Some(k) => !store.has("dem", &k) && claimed.insert(k),
+                None => true,
+            };
+            if todo {
+                c += input.steps() as f64 * super::status::prior_s_per_step(&p.scene.params);
+            }
+        }
+        c
+    };
+    jobs.iter()
+        .map(|j| match j {
+            Job::Chain(m) | Job::Family(m) => cost(m),
+        })
+        .collect()
+}
+
 /// Runs every missing stage of `plan` and publishes the results.
 pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().map_err(|e| RunError::Pool { jobs: opts.jobs, error: e })?;
@@ -264,6 +316,7 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
             None => jobs.push(Job::Chain(c)),
         }
     }
+    longest_first(&mut jobs, plan, store, &keys, &opts.versions);
     let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
         .par_iter()
         .with_max_len(1)
@@ -313,3 +366,47 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     report.published = Some(published);
     Ok(report)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jobs_run_longest_first_and_a_shared_run_counts_once() {
+        // the tiny experiment with a second run length: the 1.25 s runs cost
+        // 2.5 times the 0.5 s runs at the same point
+        let text = include_str!("../../../tests/fixtures/tiny.yaml").replace("  drive.f: [6.0, 10.0, 14.0, 18.0]", "  drive.f: [6.0, 10.0, 14.0, 18.0]\n  time.duration: [0.5, 1.25]");
+        let plan = super::super::plan::from_text(&text, "tiny.yaml").unwrap();
+        let store = Store::new(std::env::temp_dir().join(format!("pdlab-longest-first-{}", std::process::id())));
+        let v = Versions::default();
+        let keys = super::super::keys::plan_keys(&plan, &store, &v);
+        let mut jobs: Vec<Job> = plan.chains.iter().map(|c| Job::Chain(c)).collect();
+        assert_eq!(jobs.len(), 16);
+        let duration = |j: &Job| match j {
+            Job::Chain(m) | Job::Family(m) => plan.points[m[0]].scene.run.duration,
+        };
+        let costs = job_costs(&jobs, &plan, &store, &keys, &v);
+        assert!(costs.iter().all(|&c| c > 0.0), "{costs:?}");
+        // a run twice in the list (settings that differ only in their
+        // analysis share it) is counted where it comes first
+        jobs.push(jobs[0]);
+        assert_eq!(job_costs(&jobs, &plan, &store, &keys, &v)[16], 0.0);
+        jobs.pop();
+        longest_first(&mut jobs, &plan, &store, &keys, &v);
+        let sorted = job_costs(&jobs, &plan, &store, &keys, &v);
+        assert!(sorted.windows(2).all(|w| w[0] >= w[1]), "{sorted:?}");
+        // each 1.25 s run costs 2.5 times the 0.5 s run of its (lz, f), and
+        // comes before it
+        let at = |j: &Job| match j {
+            Job::Chain(m) | Job::Family(m) => (plan.points[m[0]].scene.params.geom.lz, plan.points[m[0]].f),
+        };
+        for a in 0..jobs.len() {
+            if duration(&jobs[a]) != 1.25 {
+                continue;
+            }
+            let b = (0..jobs.len()).find(|&b| duration(&jobs[b]) == 0.5 && at(&jobs[b]) == at(&jobs[a])).expect("its 0.5 s run");
+            assert!(a < b && (sorted[a] / sorted[b] - 2.5).abs() < 1e-3, "{:?}: {} and {}", at(&jobs[a]), sorted[a], sorted[b]);
+        }
+    }
+}
+
