@@ -190,7 +190,12 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         println!("lid-free {:>6} dem runs will be stored from their family's tallest box's cached run (its bed never came within reach of their lid): no compute", s.lid_free);
     }
     let cs = s.steps as f64 * s.s_per_step_at(scale);
-    println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}", s.steps as f64, human(cs), human(cs / jobs.max(1) as f64));
+    // the core-seconds shared evenly, or the longest job where that is longer
+    // (the runner starts the longest jobs first)
+    let longest = s.longest_prior_s * scale;
+    let even = cs / jobs.max(1) as f64;
+    let bound = if longest > even { " (its longest job alone)" } else { "" };
+    println!("estimate: {:.3e} DEM steps, ~{} of one core ({calib}); ~{} with -j {jobs}{bound}", s.steps as f64, human(cs), human(even.max(longest)));
     if s.lid_free_maybe > 0 {
         let saved = cs * s.maybe_share;
         println!(

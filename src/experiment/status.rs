@@ -56,7 +56,12 @@ pub struct Status {
     /// Their share of the estimated cost (0 to 1): how much the estimate
     /// may overstate.
     pub maybe_share: f64,
+    /// The prior cost, s of one core, of the longest job of the runner's
+    /// pool (a run, a chain or a family of box heights; scaled as the rest
+    /// of the estimate): no `-j` finishes the run sooner.
+    pub longest_prior_s: f64,
 }
+
 
 impl Status {
     /// Estimated core-seconds of the missing DEM runs.
@@ -293,7 +298,24 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         .collect();
     let (scale, calibrated_on, calibrated_here) = calibration(&ratios);
     let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
-    Status { stages: vec![dep, dem, st, fit], steps, s_per_step, calibrated_on, calibrated_here, scale, rigid, lid_free, lid_free_maybe, maybe_steps, maybe_share: if prior > 0.0 { maybe_prior / prior } else { 0.0 } }
+    let families = super::lid::families(plan, v);
+    let jobs = super::runner::jobs_of(plan, &families);
+    // a family's lower boxes may be stored from its tallest's run: counted, an upper bound
+    let longest_prior_s = if steps > 0 { super::runner::job_costs(&jobs, plan, store, &keys, v).into_iter().fold(0.0, f64::max) } else { 0.0 };
+    Status {
+        stages: vec![dep, dem, st, fit],
+        steps,
+        s_per_step,
+        calibrated_on,
+        calibrated_here,
+        scale,
+        rigid,
+        lid_free,
+        lid_free_maybe,
+        maybe_steps,
+        maybe_share: if prior > 0.0 { maybe_prior / prior } else { 0.0 },
+        longest_prior_s,
+    }
 }
 
 /// The machine's factor on the prior from the cached runs' (measured ÷

@@ -71,6 +71,20 @@ fn status_says_why_entries_must_run() {
     assert_eq!((st.stages[1].cached, st.stages[1].to_run), (8, 4));
     assert_eq!(st.stages[1].reasons.get("new point"), Some(&4));
     assert!(st.calibrated_on == 8 && st.core_seconds() > 0.0);
+    // the four new runs (the tallest box, each its own job or heading its
+    // family, whose lower boxes are cached): the longest job is the dearest
+    // of them at the prior, and the prior of all four adds up to the estimate
+    let p4 = plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
+    let new: Vec<f64> = p4
+        .points
+        .iter()
+        .filter(|q| q.scene.params.geom.lz == 0.05)
+        .map(|q| (q.scene.run.duration / q.scene.params.dt).round() * status::prior_s_per_step(&q.scene.params))
+        .collect();
+    assert_eq!(new.len(), 4);
+    let dearest = new.iter().copied().fold(0.0, f64::max);
+    assert!((st.longest_prior_s / dearest - 1.0).abs() < 1e-9, "{} against {dearest}", st.longest_prior_s);
+    assert!((new.iter().sum::<f64>() * st.scale / st.core_seconds() - 1.0).abs() < 1e-9);
     // a fresh checkout: the results published, the cache empty
     let st = status::status(&plan(TINY), &Store::new(d.join("no-cache")), &v, &d.join("results"));
     // (the bed's key is known; the later stages' keys wait on its output)

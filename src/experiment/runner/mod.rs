@@ -22,7 +22,8 @@ use crate::dem::deposit::Bed;
 
 mod fit_warnings;
 mod points;
-use points::{chain, family, Job, PointResult};
+pub(crate) use points::Job;
+use points::{chain, family, PointResult};
 
 /// Progress of the DEM runs, in steps (the CLI draws it as a bar).
 pub trait Progress: Send + Sync {
@@ -222,6 +223,30 @@ fn fits(cx: &Ctx, plan: &Plan, steady: &[(Hash, SteadyPoint)]) -> Result<Fits, R
     done.into_iter().collect()
 }
 
+/// The jobs of the worker pool, in plan order. One job per point: runs
+/// differ in cost by 10× (a jammed bed against a gas), and rayon does not
+/// split a chunk once a thread is working on it. The lone points of a family
+/// of box heights (`families`, from [`super::lid::families`]) run as one
+/// job, the tallest first; the rest as their chains.
+pub(crate) fn jobs_of<'a>(plan: &'a Plan, families: &'a [Vec<usize>]) -> Vec<Job<'a>> {
+    let mut in_family: Vec<Option<usize>> = vec![None; plan.points.len()];
+    for (f, m) in families.iter().enumerate() {
+        for &i in m {
+            in_family[i] = Some(f);
+        }
+    }
+    // a family's job where its first point's chain was (chains are in index order)
+    let mut jobs: Vec<Job> = Vec::with_capacity(plan.chains.len());
+    for c in &plan.chains {
+        match in_family[c[0]] {
+            Some(f) if families[f].iter().min() == Some(&c[0]) => jobs.push(Job::Family(&families[f])),
+            Some(_) => {}
+            None => jobs.push(Job::Chain(c)),
+        }
+    }
+    jobs
+}
+
 /// Orders `jobs` by their estimated compute, largest first (a stable sort:
 /// ties keep the plan's order). rayon's first thread works through the
 /// front of the list and the others steal the largest pieces left, so the
@@ -242,7 +267,7 @@ fn longest_first(jobs: &mut [Job], plan: &Plan, store: &Store, keys: &super::key
 }
 
 /// Each job's estimated compute, s at the prior (see [`longest_first`]).
-fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) -> Vec<f64> {
+pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) -> Vec<f64> {
     let mut claimed: std::collections::BTreeSet<Hash> = std::collections::BTreeSet::new();
     let mut cost = |members: &[usize]| -> f64 {
         let mut c = 0.0;
@@ -296,26 +321,8 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         (0..plan.points.len()).filter(|&i| plan.points[i].rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
     let total: u64 = missing.iter().map(|&i| DemInput::of(&plan.points[i].scene).steps()).sum();
     opts.progress.start(total, missing.len());
-    // one job per point: runs differ in cost by 10× (a jammed bed against a
-    // gas), and rayon does not split a chunk once a thread is working on it
-    // the lone points of a family of box heights run as one job, the
-    // tallest first (super::lid); the rest as their chains
     let families = super::lid::families(plan, &opts.versions);
-    let mut in_family: Vec<Option<usize>> = vec![None; plan.points.len()];
-    for (f, m) in families.iter().enumerate() {
-        for &i in m {
-            in_family[i] = Some(f);
-        }
-    }
-    // a family's job where its first point's chain was (chains are in index order)
-    let mut jobs: Vec<Job> = Vec::with_capacity(plan.chains.len());
-    for c in &plan.chains {
-        match in_family[c[0]] {
-            Some(f) if families[f].iter().min() == Some(&c[0]) => jobs.push(Job::Family(&families[f])),
-            Some(_) => {}
-            None => jobs.push(Job::Chain(c)),
-        }
-    }
+    let mut jobs = jobs_of(plan, &families);
     longest_first(&mut jobs, plan, store, &keys, &opts.versions);
     let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
         .par_iter()

@@ -21,7 +21,7 @@ use crate::experiment::stages::{self, key, DemInput, DepositInput, StageError};
 
 /// One job of the worker pool.
 #[derive(Clone, Copy)]
-pub(super) enum Job<'a> {
+pub(crate) enum Job<'a> {
     /// A chain of runs, in order (most are one point).
     Chain(&'a [usize]),
     /// A family of box heights, tallest first.
