@@ -33,6 +33,21 @@ pub struct PlanKeys {
     pub fits: Vec<FitKey>,
 }
 
+impl PlanKeys {
+    /// The identity of point `i`'s DEM run, for counting a run shared by
+    /// several points (settings that differ only in their analysis) once:
+    /// its key, or, before its bed exists, the key a run from rest will have
+    /// (its input and its bed's key); None for a run that starts from its
+    /// neighbour's end state, which is known only once that has run.
+    pub fn run_id(&self, plan: &Plan, v: &Versions, i: usize) -> Option<Hash> {
+        match (&self.dem[i], plan.points[i].after) {
+            (Some(k), _) => Some(k.clone()),
+            (None, None) => Some(key(v, "dem", &DemInput::of(&plan.points[i].scene), &[&self.deposit[i]])),
+            (None, Some(_)) => None,
+        }
+    }
+}
+
 /// Version of the rigid shortcut (bump when `analysis::rigid` changes).
 pub const RIGID_VERSION: u32 = 1;
 

@@ -80,9 +80,9 @@ impl Status {
 /// point index: `true` stored from the tallest box's cached run, `false`
 /// may be stored once the tallest box (not cached) has run. Points absent
 /// run as usual.
-fn lid_outlook(plan: &Plan, store: &Store, v: &Versions, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
+fn lid_outlook(plan: &Plan, families: &[Vec<usize>], store: &Store, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
     let mut out = BTreeMap::new();
-    for fam in super::lid::families(plan, v) {
+    for fam in families {
         let tall = fam[0];
         let top = dem_keys[tall].as_ref().and_then(|k| store.meta("dem", k)).map(|m| m.extent.top_at_builds);
         for &i in &fam[1..] {
@@ -223,7 +223,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     // the missing runs' steps weighted by their prior cost, s
     let mut prior = 0.0;
     let mut rigid = 0;
-    let outlook = lid_outlook(plan, store, v, &keys.dem);
+    let families = super::lid::families(plan, v);
+    let outlook = lid_outlook(plan, &families, store, &keys.dem);
     let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
     for (i, p) in plan.points.iter().enumerate() {
         if p.rigid.is_some() {
@@ -239,13 +240,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         let dem_input = DemInput::of(&p.scene);
         // a run shared by several points (settings that differ only in their
         // analysis) is counted once
-        // (before the bed exists, a run from rest is known by its input and its bed's key)
-        let id = match (&keys.dem[i], p.after) {
-            (Some(k), _) => Some(k.clone()),
-            (None, None) => Some(super::stages::key(v, "dem", &dem_input, &[dk])),
-            (None, Some(_)) => None,
-        };
-        let first = id.map_or(true, |k| seen_dem.insert(k));
+        let first = keys.run_id(plan, v, i).map_or(true, |k| seen_dem.insert(k));
         let copied = outlook.get(&i).copied();
         let r = match &keys.dem[i] {
             _ if copied == Some(true) => Some("stored from the tallest box's cached run: its bed never came within reach of this lid (no compute)".to_string()),
@@ -298,7 +293,6 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         .collect();
     let (scale, calibrated_on, calibrated_here) = calibration(&ratios);
     let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
-    let families = super::lid::families(plan, v);
     let jobs = super::runner::jobs_of(plan, &families);
     // a family's lower boxes may be stored from its tallest's run: counted, an upper bound
     let longest_prior_s = if steps > 0 { super::runner::job_costs(&jobs, plan, store, &keys, v).into_iter().fold(0.0, f64::max) } else { 0.0 };

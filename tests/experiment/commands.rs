@@ -79,7 +79,7 @@ fn status_says_why_entries_must_run() {
         .points
         .iter()
         .filter(|q| q.scene.params.geom.lz == 0.05)
-        .map(|q| (q.scene.run.duration / q.scene.params.dt).round() * status::prior_s_per_step(&q.scene.params))
+        .map(|q| pdlab::experiment::stages::DemInput::of(&q.scene).steps() as f64 * status::prior_s_per_step(&q.scene.params))
         .collect();
     assert_eq!(new.len(), 4);
     let dearest = new.iter().copied().fold(0.0, f64::max);

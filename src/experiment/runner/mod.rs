@@ -276,18 +276,12 @@ pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::
             if p.rigid.is_some() {
                 continue;
             }
-            let input = DemInput::of(&p.scene);
-            let id = match (&keys.dem[i], p.after) {
-                (Some(k), _) => Some(k.clone()),
-                (None, None) => Some(key(v, "dem", &input, &[&keys.deposit[i]])),
-                (None, Some(_)) => None,
-            };
-            let todo = match id {
+            let todo = match keys.run_id(plan, v, i) {
                 Some(k) => !store.has("dem", &k) && claimed.insert(k),
                 None => true,
             };
             if todo {
-                c += input.steps() as f64 * super::status::prior_s_per_step(&p.scene.params);
+                c += DemInput::of(&p.scene).steps() as f64 * super::status::prior_s_per_step(&p.scene.params);
             }
         }
         c
