@@ -30,13 +30,23 @@ fn spec(snapshot: bool) -> RunSpec {
     RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot, steady_stop: None, keep_end: false }
 }
 
-fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>) {
+/// The bytes of the three tables `pdlab sim` writes: time series, snapshot
+/// (empty without one) and summary.
+fn parquet_bytes(out: &RunOutput, tag: &str) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
     let dir = common::tmp(tag);
     let ts = dir.join("run.parquet");
     let sn = dir.join("run.snapshot.parquet");
+    let su = dir.join("run.summary.parquet");
     io::write_parquet(&ts, &mut io::timeseries_frame(&out.series).unwrap()).unwrap();
-    io::write_parquet(&sn, &mut io::snapshot_frame(out.snapshot.as_ref().unwrap()).unwrap()).unwrap();
-    (std::fs::read(&ts).unwrap(), std::fs::read(&sn).unwrap())
+    io::write_parquet(&su, &mut io::summary_frame(&out.summary).unwrap()).unwrap();
+    let snap = match &out.snapshot {
+        Some(s) => {
+            io::write_parquet(&sn, &mut io::snapshot_frame(s).unwrap()).unwrap();
+            std::fs::read(&sn).unwrap()
+        }
+        None => Vec::new(),
+    };
+    (std::fs::read(&ts).unwrap(), snap, std::fs::read(&su).unwrap())
 }
 
 #[test]
@@ -44,7 +54,7 @@ fn parquet_output_is_bit_identical_on_one_and_two_threads() {
     use rayon::prelude::*;
     let b = &quick_bed().1;
     let freqs = [12.0, 15.0, 18.0];
-    let go = |threads: usize| -> Vec<(Vec<u8>, Vec<u8>)> {
+    let go = |threads: usize| -> Vec<(Vec<u8>, Vec<u8>, Vec<u8>)> {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
             freqs
@@ -78,9 +88,14 @@ fn the_run_summary_is_a_one_row_table() {
     assert_eq!(get("list_builds"), out.summary.list_builds.to_string());
     let e = df.column("e_dissipated_contacts").unwrap().f64().unwrap().get(0).unwrap();
     assert_eq!(e.to_bits(), out.summary.e_dissipated_contacts.to_bits());
-    for c in ["max_overlap_rel", "max_impact_speed", "e_dissipated_dashpot", "w_drive", "energy_residual", "wall_time_s"] {
+    for c in ["max_overlap_rel", "max_impact_speed", "e_dissipated_dashpot", "w_drive", "energy_residual"] {
         assert!(df.column(c).is_ok(), "{c}");
     }
+    // the clock stays out of the table, so the same run writes the same bytes
+    assert!(df.column("wall_time_s").is_err());
+    let again = run_scene(&coupled(15.0), &b.positions, &spec(false), |_| {}).unwrap();
+    assert_ne!(out.summary.wall_time_s.to_bits(), 0);
+    assert_eq!(parquet_bytes(&out, "sum-a").2, parquet_bytes(&again, "sum-b").2);
 }
 
 #[test]
@@ -90,6 +105,9 @@ fn orientations_change_no_other_output_bit() {
     let mut p = coupled(15.0);
     p.orientations = true;
     let on = run_scene(&p, &b.positions, &spec(true), |_| {}).unwrap();
+    // bit for bit as written: the time series and the summary tables
+    let (bo, bn) = (parquet_bytes(&off, "orient-off"), parquet_bytes(&on, "orient-on"));
+    assert_eq!((bo.0, bo.2), (bn.0, bn.2));
     assert_eq!(off.series, on.series);
     let (so, sn) = (off.snapshot.unwrap(), on.snapshot.unwrap());
     assert!(so.q.is_none());

@@ -88,9 +88,12 @@ fn tallest_box_gas() {
     assert!(top > 2.0 * soft_bed().top, "the bed flew to {top} m (rests at {} m)", soft_bed().top);
 }
 
-/// At the resonance of C = 7.6 the impacts are fastest: the measured largest
-/// impact speed stays below the bound the time step is checked against, and
-/// the contact is resolved by at least the required steps at that speed.
+/// At the resonance of C = 7.6 the impacts are fastest: here (Lz = 0.1225 m)
+/// the measured largest impact speed stays below the expected speed the time
+/// step is checked against, so the contact is resolved by at least the
+/// required steps. That speed is an estimate, not a bound (README: in the
+/// default's gas at 0.222 m a run met 26.65 m/s against 17.45 m/s
+/// expected); there the run-time guards, tested below, are the safety net.
 #[test]
 fn resonance_impacts_stay_inside_the_time_step_bound() {
     let s = scene(250, 0.1225, 7.6, 14.5, "time: {dt: 1.387e-6}\n");

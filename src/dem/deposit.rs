@@ -28,11 +28,36 @@ pub struct DepositionParams {
     /// Give up after this long, s (default 3).
     pub max_time: f64,
     /// Time step of the settling, s. `None`: 1/50 of the Hertz contact time
-    /// at the free-fall speed from the top of the dilute fill (1/
-    /// `checks.min_steps_per_contact` where that asks for more), within the
-    /// friction guard; the run's δt plays no part. The settled bed is a static
-    /// equilibrium, which does not depend on δt.
+    /// at the free-fall speed from the top of the dilute fill, within the
+    /// friction guard; neither the run's δt nor its guards
+    /// (`time.min_steps_per_contact`, a check on the run) play a part, so the
+    /// deposit stage's key holds everything the settling reads. The settled
+    /// bed is a static equilibrium, which does not depend on δt.
     pub dt: Option<f64>,
+}
+
+impl DepositionParams {
+    /// The ranges of every field, checked when a scene is read (so `pdlab
+    /// status` and `--dry-run` catch them) and again by [`deposit`].
+    pub fn validate(&self) -> Result<(), DemError> {
+        if !(self.fill_fraction > 0.0 && self.fill_fraction < 0.4) {
+            return Err(DemError::invalid("deposition.fill_fraction", self.fill_fraction, "use a packing fraction of the dilute start in (0, 0.4), e.g. 0.15 (the default)"));
+        }
+        for (f, v) in [("deposition.v_rest", self.v_rest), ("deposition.check_interval", self.check_interval), ("deposition.max_time", self.max_time)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(DemError::invalid(f, v, "must be a finite number > 0"));
+            }
+        }
+        if self.hold == 0 {
+            return Err(DemError::invalid("deposition.hold", self.hold, "must be at least 1 (consecutive checks at rest; default 5)"));
+        }
+        if let Some(dt) = self.dt {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(DemError::invalid("deposition.dt", dt, "must be a finite number > 0 s, or left out to choose one"));
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Default for DepositionParams {
@@ -144,16 +169,22 @@ fn jittered_lattice(p: &Params, height: f64, rng: &mut crate::random::Stream) ->
         .collect())
 }
 
-/// 1/50 of the shortest Hertz contact time at the free-fall speed over
-/// `height` (sphere–sphere and sphere–wall), capped by the tangential damping
-/// time; the default settling step.
+/// Steps per Hertz contact time of the default settling step: 50, above the
+/// runs' guard (`time.min_steps_per_contact`, default 30). Fixed, not read
+/// from the guard: until 2026-12-20 a guard above 50 set this step without
+/// entering the deposit key (every shipped experiment leaves it at 30).
+const SETTLE_STEPS_PER_CONTACT: f64 = 50.0;
+
+/// 1/[`SETTLE_STEPS_PER_CONTACT`] of the shortest Hertz contact time at the
+/// free-fall speed over `height` (sphere–sphere and sphere–wall), capped by
+/// the tangential damping time; the default settling step.
 fn auto_step(p: &Params, height: f64) -> f64 {
     use super::checks::{hertz_contact_time, hertz_peak_overlap};
     let v = (2.0 * p.gravity * height).sqrt().max(1e-3);
     let m = p.particle_mass();
     let mut dt = f64::INFINITY;
     for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
-        dt = dt.min(hertz_contact_time(m_eff, kn, v) / p.guards.min_steps_per_contact.max(50.0));
+        dt = dt.min(hertz_contact_time(m_eff, kn, v) / SETTLE_STEPS_PER_CONTACT);
         let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {
             dt = dt.min(0.5 * 2.0 / 7.0 * m_eff / gs);
@@ -165,22 +196,7 @@ fn auto_step(p: &Params, height: f64) -> f64 {
 /// Deposits the particles of `p` (its box height, drive and orientation
 /// options are ignored) and returns the settled bed.
 pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
-    if !(dp.fill_fraction > 0.0 && dp.fill_fraction < 0.4) {
-        return Err(DemError::invalid("deposition.fill_fraction", dp.fill_fraction, "must lie in (0, 0.4)"));
-    }
-    for (f, v) in [("deposition.v_rest", dp.v_rest), ("deposition.check_interval", dp.check_interval), ("deposition.max_time", dp.max_time)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(DemError::invalid(f, v, "must be a finite number > 0"));
-        }
-    }
-    if dp.hold == 0 {
-        return Err(DemError::invalid("deposition.hold", dp.hold, "must be at least 1 (consecutive checks at rest; default 5)"));
-    }
-    if let Some(dt) = dp.dt {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(DemError::invalid("deposition.dt", dt, "must be a finite number > 0 s, or left out to choose one"));
-        }
-    }
+    dp.validate()?;
     let vs = 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3);
     let height = p.n as f64 * vs / (dp.fill_fraction * p.geom.lx * p.geom.ly) + 2.2 * p.radius;
     let mut q = p.clone();

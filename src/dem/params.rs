@@ -268,7 +268,7 @@ impl Params {
         pos("time.dt", self.dt)?;
         pos("neighbor.skin", self.skin)?;
         pos("checks.max_overlap", self.guards.max_overlap)?;
-        pos("checks.min_steps_per_contact", self.guards.min_steps_per_contact)?;
+        pos("time.min_steps_per_contact", self.guards.min_steps_per_contact)?;
         if let Some(v) = self.guards.max_impact_speed {
             pos("time.max_impact_speed", v)?;
         }

@@ -2,7 +2,8 @@
 //! [`Snapshot`] and the [`Summary`]. [`run_scene`] drives a
 //! [`Simulation`] over a [`RunSpec`] and collects all three; the Parquet
 //! writing lives in [`crate::io`]. The summary's wall time is the only
-//! clock-dependent number and is kept out of the Parquet tables.
+//! clock-dependent number and is kept out of the Parquet tables (it is in
+//! `pdlab sim`'s JSON summary and on stdout only).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -292,7 +293,7 @@ pub fn run_scene_cancellable(
 /// Runs `params` from `start` over `spec`: the window, the steady stop and
 /// the duration count from the run's own start time.
 pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<RunOutput, DemError> {
-    for (f, v) in [("run.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
+    for (f, v) in [("time.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(DemError::invalid(f, v, "must be a finite number > 0"));
         }

@@ -284,6 +284,14 @@ impl RawScene {
         let drive = match mode {
             "coupled" => Drive::Coupled { f, u: self.drive.u.unwrap_or(0.0045) },
             "empty" => {
+                if self.particles.n.is_some_and(|n| n > 0) || self.particles.positions.is_some() {
+                    return Err(DemError::invalid(
+                        "particles.n",
+                        n,
+                        "drive.mode `empty` runs the box without particles; remove the particles section (or use mode `coupled`)",
+                    )
+                    .into());
+                }
                 n = 0;
                 Drive::Coupled { f, u: self.drive.u.unwrap_or(0.0045) }
             }
@@ -356,14 +364,35 @@ impl RawScene {
             max_time: r.max_time.unwrap_or(dd.max_time),
             dt: r.dt,
         };
+        deposition.validate()?;
         let duration = self.time.duration.unwrap_or(13.12);
+        if !(duration.is_finite() && duration > 0.0) {
+            return Err(DemError::invalid("time.duration", duration, "use a run length > 0 s, e.g. 13.12 (the paper's)").into());
+        }
         let window = self.output.window.unwrap_or([0.0, duration]);
-        if !(window[0] <= window[1]) {
-            return Err(DemError::invalid("output.window", format!("{window:?}"), "use [start, end] with start <= end").into());
+        if !(window[0] >= 0.0 && window[0] <= window[1]) {
+            return Err(DemError::invalid("output.window", format!("{window:?}"), "use [start, end] with 0 <= start <= end").into());
+        }
+        if window[0] >= duration || window[1] > duration {
+            return Err(DemError::invalid(
+                "output.window",
+                format!("{window:?}"),
+                &format!("must lie within the run, [0, time.duration = {duration}] s; shorten it or lengthen the run"),
+            )
+            .into());
+        }
+        let sample_rate = self.output.sample_rate.unwrap_or(2000.0);
+        if !(sample_rate.is_finite() && sample_rate > 0.0 && sample_rate * params.dt <= 1.0 + 1e-9) {
+            return Err(DemError::invalid(
+                "output.sample_rate",
+                sample_rate,
+                &format!("use a rate > 0 Hz and at most one sample per time step (1/time.dt = {:.6e} Hz)", 1.0 / params.dt),
+            )
+            .into());
         }
         let run = RunSpec {
             duration,
-            sample_rate: self.output.sample_rate.unwrap_or(2000.0),
+            sample_rate,
             window: (window[0], window[1]),
             snapshot: self.output.snapshot.unwrap_or(false),
             steady_stop: self.time.steady_stop.map(|s| s.resolve()).transpose()?,
@@ -412,6 +441,13 @@ mod tests {
             ("time: {adaptive: {max_factor: 0}}", "time.adaptive.max_factor"),
             ("time: {adaptive: {margin: 1.5}}", "time.adaptive.margin"),
             ("time: {adaptive: {margin: 0}}", "time.adaptive.margin"),
+            ("time: {min_steps_per_contact: -1}", "time.min_steps_per_contact"),
+            ("time: {duration: -1}", "time.duration"),
+            ("time: {duration: 0.01}\noutput: {window: [5, 6]}", "within the run"),
+            ("time: {duration: 1}\noutput: {window: [0.5, 2]}", "within the run"),
+            ("output: {sample_rate: 0}", "output.sample_rate"),
+            ("time: {dt: 1.0e-6}\noutput: {sample_rate: 1.0e7}", "one sample per time step"),
+            ("drive: {mode: empty}\nparticles: {n: 5}", "mode `empty`"),
         ] {
             let e = parse_scene(y).unwrap_err().to_string();
             assert!(e.contains(field), "{y}: {e}");

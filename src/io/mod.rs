@@ -43,8 +43,9 @@ pub fn timeseries_frame(s: &TimeSeries) -> PolarsResult<DataFrame> {
 
 /// A run's summary as a one-row table: one column per field of
 /// [`crate::dem::record::Summary`] (counts UInt64, the rest Float64), the
-/// adaptive step's fields as `adaptive_*` where present, in name order. The
-/// one non-deterministic column is `wall_time_s`.
+/// adaptive step's fields as `adaptive_*` where present, in name order,
+/// except `wall_time_s`: the one clock-dependent field stays in the JSON
+/// summary and on stdout, so the same run writes the same bytes.
 pub fn summary_frame(s: &crate::dem::record::Summary) -> PolarsResult<DataFrame> {
     fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<Column>) {
         match v {
@@ -63,6 +64,7 @@ pub fn summary_frame(s: &crate::dem::record::Summary) -> PolarsResult<DataFrame>
     let v = serde_json::to_value(s).map_err(|e| PolarsError::ComputeError(e.to_string().into()))?;
     let mut cols = Vec::new();
     flatten("", &v, &mut cols);
+    cols.retain(|c| c.name().as_str() != "wall_time_s");
     DataFrame::new(cols)
 }
 

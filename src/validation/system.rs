@@ -56,8 +56,9 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
     let e0 = sim.energy();
     let scale = e0.kinetic + e0.elastic + e0.box_kinetic + e0.spring;
     let mut worst = 0.0f64;
-    sim.run(100_000, 1000, |s| worst = worst.max((s.energy().total() - e0.total()).abs()))?;
-    out.push(Check::abs("conservative bouncing bed, 1e5 steps: max |dE| / E_kin+el(0)", worst / scale, 0.0, 1e-5));
+    // every step, so no peak between samples escapes the check
+    sim.run(100_000, 1, |s| worst = worst.max((s.energy().total() - e0.total()).abs()))?;
+    out.push(Check::abs("conservative bouncing bed, 1e5 steps (every step): max |dE| / E_kin+el(0)", worst / scale, 0.0, 1e-5));
 
     // dissipative and driven, paper δt, 0.1 s
     let mut p = p0.clone();
