@@ -72,6 +72,34 @@ fn standard_errors_cover_the_truth_90_to_99_percent() {
 }
 
 #[test]
+fn standard_errors_cover_the_truth_over_2000_draws_for_both_numerators() {
+    // The 200-draw test above reads 198/200 for M_eff, at its upper bound; its
+    // band is the issue's. Over 2000 draws a correct SE gives 95.45% ± 0.47%
+    // (binomial), so 93.5–97.0% (-4 σ, +3.3 σ) tells a right SE from one 10%
+    // too narrow or too wide (which gives 92.5% or 97.3%), for both numerators.
+    for numerator in [Numerator::Effective, Numerator::Primary] {
+        let m = model(numerator);
+        let clean = synthetic(&m, 2.6, 12.0, &grid());
+        let mut rng = Stream::seeded(29);
+        let (mut hit_m, mut hit_c) = (0u32, 0u32);
+        for _ in 0..2000 {
+            let mut d = clean.clone();
+            for x in &mut d.x {
+                *x = (*x + 2e-4 * rng.normal()).abs();
+            }
+            let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
+            assert!(r.converged);
+            hit_m += ((r.m_eff - 2.6).abs() <= 2.0 * r.m_eff_se) as u32;
+            hit_c += ((r.c_eff - 12.0).abs() <= 2.0 * r.c_eff_se) as u32;
+        }
+        eprintln!("{numerator:?}: coverage of ±2 SE over 2000 draws: M_eff {hit_m}, C_eff {hit_c}");
+        for (name, hits) in [("M_eff", hit_m), ("C_eff", hit_c)] {
+            assert!((1870..=1940).contains(&hits), "{numerator:?} {name}: {hits}/2000 within 2 SE");
+        }
+    }
+}
+
+#[test]
 fn weighted_standard_errors_mean_what_they_say() {
     // The published fits weight points by spacing on the uneven grid: the
     // weights are not inverse variances, so the SE must be the sandwich form.
@@ -239,6 +267,21 @@ fn bad_frf_input_is_named() {
     let e = fit(vec![1.0, 2.0, 1.0], vec![0.1; 3]);
     assert_eq!(e, AnalysisError::DuplicateFrequency { value: 1.0, first: 0, second: 2 });
     assert!(e.to_string().contains("appears twice"));
+    // every message names the input, its value and the fix
+    let says = |f: Vec<f64>, x: Vec<f64>, words: &[&str]| {
+        let e = fit(f, x).to_string();
+        for w in words {
+            assert!(e.contains(w), "`{w}` not in: {e}");
+        }
+    };
+    says(vec![1.0, 2.0], vec![0.1, 0.2], &["2 points", "at least 3", "add frequencies"]);
+    says(vec![1.0, 2.0, 3.0], vec![0.0; 3], &["all amplitudes are zero", "drive"]);
+    says(vec![1.0, f64::NAN, 3.0], vec![0.1; 3], &["f[1] = NaN", "not a finite number"]);
+    says(vec![1.0, 2.0, 3.0], vec![0.1, f64::INFINITY, 0.1], &["x[1] = inf", "not a finite number"]);
+    says(vec![1.0, -2.0, 3.0], vec![0.1; 3], &["f[1] = -2", "> 0"]);
+    says(vec![0.0, 2.0, 3.0], vec![0.1; 3], &["f[0] = 0", "> 0"]);
+    says(vec![1.0, 2.0, 3.0], vec![0.1, -0.2, 0.1], &["amplitude x[1] = -0.2", "≥ 0"]);
+    says(vec![1.0, 2.0, 3.0], vec![0.1, 0.2], &["3 f, 2 x", "one amplitude per frequency"]);
 }
 
 /// z = X(t) cos(ωt − φ) + z0 with X(t) = X (1 + growth t), and F_part stored as
@@ -292,6 +335,18 @@ fn a_growing_response_is_flagged_not_dropped() {
 }
 
 #[test]
+fn a_one_period_window_is_flagged_not_dropped() {
+    // min_periods 1 at 0.5 Hz: the paper's 1.312 s window widens to one
+    // 2 s period, which has no halves to compare: spread NaN, not steady
+    let s = series(0.5, 13.12, 5000.0, 0.0, (0.227, 3.0));
+    let opts = SteadyOptions { window: WindowSpec { min_periods: 1, ..WindowSpec::default() }, ..Default::default() };
+    let p = steady_point(&s, 13.12, 0.5, &opts).unwrap();
+    assert_eq!((p.n_periods, p.widened), (1, true));
+    assert!(p.spread.is_nan() && !p.steady, "{p:?}");
+    assert!(rel(p.x_h1, 0.004) < 1e-9, "{p:?}");
+}
+
+#[test]
 fn windows_below_two_periods_are_widened() {
     let w = window(13.12, 0.5, &WindowSpec::default()).unwrap();
     assert_eq!((w.n_periods, w.widened), (2, true));
@@ -299,7 +354,7 @@ fn windows_below_two_periods_are_widened() {
     let w = window(13.12, 30.0, &WindowSpec::default()).unwrap();
     assert_eq!((w.n_periods, w.widened), (39, false));
     let e = window(3.0, 0.5, &WindowSpec::default()).unwrap_err().to_string();
-    assert!(e.contains("run.duration") && e.contains("run at least"), "{e}");
+    assert!(e.contains("time.duration") && e.contains("run at least"), "{e}");
 }
 
 #[test]
@@ -353,7 +408,8 @@ fn empty_box_dem_frf_fits_to_m_and_c() {
         let m = FrfModel { k: K, u: U, c_primary: c, numerator };
         let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
         eprintln!("empty box DEM fit ({numerator:?}): M_eff {:.3e} rel, C_eff {:.3e} rel", rel(r.m_eff, 2.37), rel(r.c_eff, c));
-        assert!(rel(r.m_eff, 2.37) < 1e-4 && rel(r.c_eff, c) < 1e-4, "{numerator:?}: {r:?}");
+        // measured 2.1e-7 (README); the bound is ten times that
+        assert!(rel(r.m_eff, 2.37) < 2e-6 && rel(r.c_eff, c) < 2e-6, "{numerator:?}: {r:?}");
     }
 }
 
@@ -361,7 +417,7 @@ fn empty_box_dem_frf_fits_to_m_and_c() {
 fn a_sphere_riding_the_floor_adds_its_mass() {
     // One sphere on the floor, U = 0.5 mm so that even the start-up transient
     // (K U / M = 4.5 m/s²) stays below g: it moves with the box, F_part =
-    // −m (z̈ + g), and m_add = m within 1e-3, c_add ≈ 0. (At the paper's U the
+    // −m (z̈ + g), and m_add = m within 2e-5, c_add ≈ 0. (At the paper's U the
     // start kicks the sphere off and, nearly elastic, it keeps bouncing.)
     let mut p = Params::paper(0.1225, 26.3, Drive::Coupled { f: 5.0, u: 5e-4 });
     p.n = 1;
@@ -369,7 +425,8 @@ fn a_sphere_riding_the_floor_adds_its_mass() {
     let r = p.radius;
     let s = coupled_run(&p, &[[0.018, 0.018, r]], 3.0, 5.0, &SteadyOptions { window: WindowSpec::last(0.3, 2), ..Default::default() });
     eprintln!("riding sphere: m_add/m - 1 = {:.3e}, c_add = {:.3e} N s/m", s.m_add / mass - 1.0, s.c_add);
-    assert!(rel(s.m_add, mass) < 1e-3, "m_add {} vs {mass}", s.m_add);
+    // measured 1.9e-6 (README); the bound is ten times that
+    assert!(rel(s.m_add, mass) < 2e-5, "m_add {} vs {mass}", s.m_add);
     let w = 2.0 * PI * 5.0;
     assert!(s.c_add.abs() * w < 1e-3 * mass * w * w, "c_add {}", s.c_add);
 }

@@ -21,6 +21,9 @@ pub enum AnalysisError {
     #[error("frequency {value} Hz appears twice (f[{first}] and f[{second}]); keep one point per frequency")]
     DuplicateFrequency { value: f64, first: usize, second: usize },
 
+    #[error("bad FRF data: {what} = {value}: {fix}")]
+    BadData { what: String, value: String, fix: String },
+
     #[error("all amplitudes are zero: the response carries no information to fit; check that the drive is on (drive.u or drive.a > 0)")]
     AllZero,
 

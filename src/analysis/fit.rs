@@ -12,8 +12,10 @@
 //! - The start, unless given: M_eff from the peak frequency (parabola through
 //!   the largest point and its neighbours), C_eff from the peak height
 //!   (Eq. 5 at resonance), then the best of a coarse log grid around it.
-//! - Standard errors: s²(JᵀWJ)⁻¹ in (M_eff, C_eff) at the optimum,
-//!   s² = Σ w r²/(n−2), the weights w of mean 1 (all 1 when uniform).
+//! - Standard errors in (M_eff, C_eff) at the optimum, the sandwich
+//!   σ̂² A⁻¹BA⁻¹ with A = JᵀWJ, B = JᵀW²J and σ̂² = Σ r²/ν, ν = n − 4 +
+//!   tr(A⁻¹BA⁻¹ JᵀJ); with uniform weights (all 1) this is s²(JᵀJ)⁻¹,
+//!   s² = SSR/(n−2), the asymptotic form.
 //!
 //! Input: an [`FrfData`] curve (the `frf` table of one (C, Lz)); output: a
 //! [`FitResult`], one row of the `fits` table.
@@ -123,7 +125,11 @@ pub struct FitResult {
 /// Checks a curve: ≥ 3 points, finite, f > 0 and distinct, x ≥ 0, not all zero.
 pub fn check_data(d: &FrfData) -> Result<(), AnalysisError> {
     if d.f.len() != d.x.len() {
-        return Err(AnalysisError::option("frf", format!("{} f, {} x", d.f.len(), d.x.len()), "give one amplitude per frequency"));
+        return Err(AnalysisError::BadData {
+            what: "the lengths of f and x".into(),
+            value: format!("{} f, {} x", d.f.len(), d.x.len()),
+            fix: "give one amplitude per frequency".into(),
+        });
     }
     if d.f.len() < 3 {
         return Err(AnalysisError::TooFewPoints {
@@ -142,7 +148,7 @@ pub fn check_data(d: &FrfData) -> Result<(), AnalysisError> {
         return Err(AnalysisError::NonPositiveFrequency { index: i, value: d.f[i] });
     }
     if let Some(i) = d.x.iter().position(|&x| x < 0.0) {
-        return Err(AnalysisError::option(&format!("x[{i}]"), d.x[i], "amplitudes are ≥ 0; pass |X|"));
+        return Err(AnalysisError::BadData { what: format!("amplitude x[{i}]"), value: d.x[i].to_string(), fix: "amplitudes are ≥ 0; pass |X|".into() });
     }
     if d.x.iter().all(|&x| x == 0.0) {
         return Err(AnalysisError::AllZero);

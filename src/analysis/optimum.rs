@@ -127,6 +127,28 @@ mod tests {
     }
 
     #[test]
+    fn the_maximums_uncertainty_matches_a_monte_carlo() {
+        // The linear propagation against the scatter of the vertex over
+        // 20000 draws of the three values with their standard errors: small
+        // errors (the vertex is nearly linear in them) so the two agree within
+        // 3% (the scatter of a 20000-draw standard deviation is 0.5%).
+        let p = pts(|lz| 30.0 - 2000.0 * (lz - 0.1) * (lz - 0.1), 0.01);
+        let e = lz_of_maximum(&p).unwrap();
+        let mut rng = crate::random::Stream::seeded(5);
+        let n = 20_000;
+        let draws: Vec<f64> = (0..n)
+            .map(|_| {
+                let q: Vec<CurvePoint> = p.iter().map(|c| CurvePoint { value: c.value + c.se * rng.normal(), ..*c }).collect();
+                lz_of_maximum(&q).unwrap().lz
+            })
+            .collect();
+        let mean = draws.iter().sum::<f64>() / n as f64;
+        let sd = (draws.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+        assert!((e.se / sd - 1.0).abs() < 0.03, "linear {} vs Monte Carlo {sd}", e.se);
+        assert!((mean - e.lz).abs() < 0.1 * sd, "bias {} of sd {sd}", mean - e.lz);
+    }
+
+    #[test]
     fn crossing_of_a_line_and_its_uncertainty() {
         let p = pts(|lz| 2.8 - 4.0 * lz, 0.01);
         let c = lz_of_crossing(&p, 2.37).unwrap().unwrap();

@@ -113,7 +113,7 @@ pub fn window_in(span: (f64, f64), f: f64, spec: &WindowSpec) -> Result<Window, 
         return Err(AnalysisError::option("drive.f", f, "the drive frequency must be > 0 Hz"));
     }
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(AnalysisError::option("run.duration", duration, "must be > 0 s"));
+        return Err(AnalysisError::option("time.duration", duration, "must be > 0 s"));
     }
     let end = span.1 - duration * spec.skip;
     let period = 1.0 / f;
@@ -122,7 +122,7 @@ pub fn window_in(span: (f64, f64), f: f64, spec: &WindowSpec) -> Result<Window, 
     n = n.max(spec.min_periods);
     if n as f64 * period > (end - span.0) * (1.0 + 1e-12) {
         return Err(AnalysisError::option(
-            "run.duration",
+            "time.duration",
             duration,
             &format!("the steady window needs {n} periods of {period} s at {f} Hz; run at least {} s", 2.0 * n as f64 * period),
         ));

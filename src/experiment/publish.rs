@@ -322,6 +322,15 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         .collect();
     let mut ft = with_str(fits_frame(&fit_rows)?, "curve", fits.keys().map(|&(ci, _)| plan.curves[ci].label.clone()).collect())?;
     ft = with_str(ft, "regime", fits.keys().map(|&(ci, _)| plan.curves[ci].regime.clone().unwrap_or_default()).collect())?;
+    // how many of the curve's fitted points were flagged not steady (they
+    // are fitted all the same: never dropped silently), and the weighting
+    let mut unsteady = vec![0u32; plan.curves.len()];
+    for (p, r) in frf_points.iter().zip(&rows) {
+        unsteady[p.curve] += u32::from(!r.point.steady);
+    }
+    ft.with_column(Column::new("n_unsteady".into(), fits.keys().map(|&(ci, _)| unsteady[ci]).collect::<Vec<u32>>()))?;
+    let weights = serde_json::to_value(plan.weights).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default();
+    ft = with_str(ft, "weights", vec![weights; fits.len()])?;
     files.push(("fits.parquet".into(), io::parquet_bytes(&mut ft)?));
     let keys = plan_keys(plan, store, versions);
     if plan.compare.is_some() {
