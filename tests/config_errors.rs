@@ -42,6 +42,24 @@ fn bad_experiments_get_clear_errors() {
     assert!(e.contains("line"), "{e}");
     let e = err("sweep:\n  drive.f: [1, 2, 1]\n");
     assert!(e.contains("appears twice"), "{e}");
+    // an axis given twice is refused, not the last one kept
+    let e = err("sweep:\n  drive.f: [1, 2, 3]\n  box.lz: [0.03]\n  drive.f: [4]\n");
+    assert!(e.contains("`drive.f` is given twice") && e.contains("line"), "{e}");
+    let e = err("fidelity:\n  presets:\n    fast: {}\n    fast: {}\n");
+    assert!(e.contains("`fast` is given twice"), "{e}");
+    // a top-level key twice, a document that is not a mapping, a wrong type:
+    // the place, and the YAML's words rather than the Rust types'
+    let e = err("name: a\nsweep: {drive.f: [1, 2, 3]}\nname: b\n");
+    assert!(e.contains("duplicate field `name`") && e.contains("line 3"), "{e}");
+    let e = err("- 1\n- 2\n");
+    assert!(e.contains("a mapping of sections") && !e.contains("RawExperiment"), "{e}");
+    let e = err("sweep: {drive.f: [1, 2, 3]}\nrecord: {fraction: lots}\n");
+    assert!(e.contains("expected a number") && e.contains("line 2") && !e.contains("f64"), "{e}");
+    // no sweep at all: one point and no fit, refused with the fix
+    for doc in ["name: x\n", "name: x\nsweep: {}\n"] {
+        let e = err(doc);
+        assert!(e.contains("without sweep axes") && e.contains("drive.f"), "{doc}: {e}");
+    }
     // a typo in the base scene is the scene's, not the first swept value's,
     // and points at its own line
     let e = err("scene:\n  box: {lx: 0.03675}\n  particles:\n    radus: 0.003\nsweep:\n  box.lz: [0.03, 0.04]\n");
@@ -58,7 +76,7 @@ fn bad_experiments_get_clear_errors() {
     // the run length of the published time series
     let e = err(&format!("{TINY}  timeseries_duration: -1\n"));
     assert!(e.contains("publish.timeseries_duration") && e.contains("-1") && e.contains("> 0") && e.contains(&format!("line {}", TINY.lines().count() + 1)), "{e}");
-    let e = err("figures: [fig7]\n");
+    let e = err("sweep: {drive.f: [1, 2, 3]}\nfigures: [fig7]\n");
     assert!(e.contains("known figures"), "{e}");
     let out = Command::new(BIN).args(["run", "no/such.yaml"]).output().unwrap();
     let msg = String::from_utf8_lossy(&out.stderr);
@@ -219,4 +237,18 @@ fn a_selection_names_its_group_or_is_told_which_groups_there_are() {
     // a sweep without groups has nothing to name
     let e = err(&TINY.replace("{c: 7.6, lz: 0.04, f: 10.0}", "{c: 7.6, lz: 0.04, f: 10.0, group: {deposition.seed: 3}}"));
     assert!(e.contains("publish.snapshot") && e.contains("makes no groups") && e.contains("remove group"), "{e}");
+}
+
+#[test]
+fn every_preset_is_checked_when_the_file_is_read() {
+    // a typo in a preset nobody asked for is still an error of the file
+    let dir = common::tmp("presets-checked");
+    let path = dir.join("p.yaml");
+    let text = format!("{TINY}fidelity:\n  default: fast\n  presets:\n    fast: {{}}\n    slow:\n      scene: {{time: {{durtion: 1.0}}}}\n");
+    std::fs::write(&path, &text).unwrap();
+    let e = pdlab::experiment::plan::load(&path).unwrap_err().to_string();
+    assert!(e.contains("durtion") && e.contains("did you mean `duration`") && e.contains("line"), "{e}");
+    // and a bad deposition value is refused on reading, not by the deposit stage
+    let e = err(&edited("deposition: {seed: 3}", "deposition: {seed: 3, fill_fraction: 0.5}"));
+    assert!(e.contains("deposition.fill_fraction") && e.contains("0.5") && e.contains("(0, 0.4)"), "{e}");
 }

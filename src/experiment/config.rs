@@ -127,7 +127,7 @@ pub struct RawExperiment {
     pub description: Option<String>,
     #[serde(default)]
     pub scene: serde_yaml::Mapping,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "unique_keys")]
     pub sweep: BTreeMap<String, serde_yaml::Value>,
     #[serde(default)]
     pub record: RawRecord,
@@ -144,7 +144,7 @@ pub struct RawExperiment {
     #[serde(default)]
     pub shortcuts: RawShortcuts,
     /// The sweep split into parts at different fidelity (see the module doc).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "unique_keys")]
     pub regimes: BTreeMap<String, RawPreset>,
 }
 
@@ -179,6 +179,7 @@ pub struct RawCompare {
     pub reference: String,
     #[serde(default)]
     pub scatter: Vec<String>,
+    #[serde(deserialize_with = "unique_keys")]
     pub settings: BTreeMap<String, RawPreset>,
 }
 
@@ -189,7 +190,7 @@ pub struct RawCompare {
 #[serde(deny_unknown_fields)]
 pub struct RawFidelity {
     pub default: Option<String>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "unique_keys")]
     pub presets: BTreeMap<String, RawPreset>,
 }
 
@@ -199,7 +200,7 @@ pub struct RawPreset {
     pub description: Option<String>,
     #[serde(default)]
     pub scene: serde_yaml::Mapping,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "unique_keys")]
     pub sweep: BTreeMap<String, serde_yaml::Value>,
     pub record: Option<RawRecord>,
     pub analysis: Option<RawWindowOnly>,
@@ -213,6 +214,7 @@ pub struct RawPreset {
     /// (else fits are compared only over the same frequencies).
     pub own_grid: Option<bool>,
     /// Presets and settings only: the regimes that replace the experiment's.
+    #[serde(default, deserialize_with = "unique_keys_opt")]
     pub regimes: Option<BTreeMap<String, RawPreset>>,
 }
 
@@ -315,8 +317,33 @@ pub struct RawFigureCurves {
 impl RawExperiment {
     /// Parses the text of `file` (the name is only for messages).
     pub fn parse(text: &str, file: &str) -> Result<Self, ConfigError> {
-        serde_yaml::from_str(text).map_err(|e| ConfigError::Yaml { file: file.into(), message: crate::suggest::improve(&e.to_string()) })
+        serde_yaml::from_str(text).map_err(|e| {
+            let mut message = crate::suggest::improve(&plain_types(&e.to_string()));
+            // serde reports a top-level key given twice without a place: find
+            // its second occurrence at the start of a line
+            if !message.contains(" at line ") {
+                if let Some(k) = message.strip_prefix("duplicate field `").and_then(|r| r.split('`').next()).map(str::to_string) {
+                    let key = format!("{k}:");
+                    if let Some(line) = text.lines().enumerate().filter(|(_, l)| l.starts_with(&key)).nth(1).map(|(i, _)| i + 1) {
+                        message = format!("{message} at line {line} column 1; keep one `{k}`");
+                    }
+                }
+            }
+            ConfigError::Yaml { file: file.into(), message }
+        })
     }
+}
+
+/// serde's names of the Rust types in a message, as a user reads the YAML:
+/// `struct RawExperiment` is the experiment file's top level, any other
+/// `struct Raw…` a section (a mapping), `f64` a number.
+fn plain_types(msg: &str) -> String {
+    let mut out = msg.replace("expected struct RawExperiment", "expected an experiment: a mapping of sections (name, scene, sweep, …)");
+    while let Some(i) = out.find("struct Raw") {
+        let end = out[i + 10..].find(|c: char| !c.is_alphanumeric()).map_or(out.len(), |j| i + 10 + j);
+        out.replace_range(i..end, "a mapping (a section of keys)");
+    }
+    out.replace("expected f64", "expected a number").replace("expected u64", "expected a whole number ≥ 0").replace("expected u32", "expected a whole number ≥ 0")
 }
 
 /// Line and column (1-based) of a dotted key in YAML text, found by
@@ -352,6 +379,47 @@ pub fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
     Some((line, col))
 }
 
+/// A name → value map that rejects a key given twice (a sweep axis, a
+/// regime, a preset, a setting): a plain `BTreeMap` would keep the last one
+/// silently, so `drive.f: [1, 2]` followed by `drive.f: [3]` would sweep 3
+/// alone. serde_yaml's own mappings (`scene`) reject duplicates already.
+fn unique_keys<'de, D, V>(d: D) -> Result<BTreeMap<String, V>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    V: Deserialize<'de>,
+{
+    struct Unique<V>(std::marker::PhantomData<V>);
+    impl<'de, V: Deserialize<'de>> serde::de::Visitor<'de> for Unique<V> {
+        type Value = BTreeMap<String, V>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a mapping of names to values")
+        }
+        fn visit_map<A: serde::de::MapAccess<'de>>(self, mut a: A) -> Result<Self::Value, A::Error> {
+            let mut out = BTreeMap::new();
+            while let Some(k) = a.next_key::<String>()? {
+                if out.contains_key(&k) {
+                    return Err(serde::de::Error::custom(format!(
+                        "`{k}` is given twice; keep one entry (merge the lists of a sweep axis into one)"
+                    )));
+                }
+                let v = a.next_value()?;
+                out.insert(k, v);
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_map(Unique(std::marker::PhantomData))
+}
+
+/// [`unique_keys`] for an optional map.
+fn unique_keys_opt<'de, D, V>(d: D) -> Result<Option<BTreeMap<String, V>>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    V: Deserialize<'de>,
+{
+    unique_keys(d).map(Some)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -372,3 +440,4 @@ mod tests {
         assert_eq!(locate(t, &["nothing"]), None);
     }
 }
+

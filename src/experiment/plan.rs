@@ -180,7 +180,13 @@ pub fn load(path: &Path) -> Result<Plan, ConfigError> {
 pub fn load_at(path: &Path, fidelity: Option<&str>) -> Result<Plan, ConfigError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Read { file: file.clone(), error: e })?;
-    resolve_at(RawExperiment::parse(&text, &file)?, &file, &text, fidelity)
+    let raw = RawExperiment::parse(&text, &file)?;
+    // every preset must resolve, not only the one asked for: a typo in
+    // another is an error of the file now, not when someone picks it
+    for other in raw.fidelity.presets.keys().filter(|p| Some(p.as_str()) != fidelity) {
+        resolve_at(raw.clone(), &file, &text, Some(other))?;
+    }
+    resolve_at(raw, &file, &text, fidelity)
 }
 
 /// Every fidelity of an experiment file: "as-written" and each preset, in

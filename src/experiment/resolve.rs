@@ -221,6 +221,14 @@ fn points_of(
     for (path, v) in &raw.sweep {
         axes.push(Axis { path: path.clone(), values: axis_values(ctx, path, v)? });
     }
+    if axes.is_empty() {
+        return Err(ctx.err(
+            &["sweep"],
+            "sweep",
+            "{}",
+            "an experiment without sweep axes runs one point and fits nothing; give at least `drive.f` (e.g. `sweep: {drive.f: {from: 0.5, to: 30, step: 0.5}}`), or run one scene with `pdlab sim`",
+        ));
+    }
     // the product, each point resolved
     let mut coords_list: Vec<Coords> = vec![Vec::new()];
     for a in &axes {

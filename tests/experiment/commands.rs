@@ -121,3 +121,70 @@ fn status_calibrates_its_estimate_on_this_machine() {
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("cached runs of this CPU") && !text.contains("calibration run"), "{text}");
 }
+
+/// The `to run` count of `stage` in a status table.
+fn to_run(status: &str, stage: &str) -> usize {
+    let line = status.lines().find(|l| l.split_whitespace().next() == Some(stage)).unwrap_or_else(|| panic!("no {stage} row in:\n{status}"));
+    line.split_whitespace().nth(2).unwrap().parse().unwrap()
+}
+
+fn files_under(d: &Path) -> usize {
+    std::fs::read_dir(d).map(|r| r.count()).unwrap_or(0)
+}
+
+#[test]
+fn the_commands_work_from_the_command_line() {
+    let d = seeded("cli");
+    let out = |args: &[&str]| {
+        let o = pdlab(&d, args).output().unwrap();
+        (o.status.code(), String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    // run --dry-run prints the plan status prints, and runs nothing
+    let bigger = write(&d, "bigger.yaml", &TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
+    let bigger = bigger.to_str().unwrap();
+    let dem_dir = d.join("results/cache/dem");
+    let before = files_under(&dem_dir);
+    let (code, status_out, _) = out(&["status", bigger]);
+    assert_eq!(code, Some(0));
+    assert_eq!(to_run(&status_out, "dem"), 4, "{status_out}");
+    let (code, dry, _) = out(&["run", bigger, "--dry-run"]);
+    assert_eq!(code, Some(0));
+    assert_eq!(dry, status_out);
+    assert_eq!(files_under(&dem_dir), before, "a dry run wrote cache entries");
+    // gc keeps what the listed experiment uses: nothing of it to run after
+    let tiny = write(&d, "tiny.yaml", TINY);
+    let tiny = tiny.to_str().unwrap();
+    let (code, _, err) = out(&["gc", tiny]);
+    assert_eq!(code, Some(0), "{err}");
+    let (_, st, _) = out(&["status", tiny]);
+    assert_eq!((to_run(&st, "dem"), to_run(&st, "fit")), (0, 0), "{st}");
+    // verify: 0 when every entry checks, 2 (and the entry removed) when one does not
+    let (code, v, _) = out(&["verify"]);
+    assert_eq!(code, Some(0), "{v}");
+    assert!(v.contains(" 0 corrupted"), "{v}");
+    let series = std::fs::read_dir(&dem_dir).unwrap().map(|e| e.unwrap().path()).find(|p| p.to_string_lossy().ends_with("series.parquet")).unwrap();
+    let mut b = std::fs::read(&series).unwrap();
+    let n = b.len();
+    b[n / 2] ^= 0xff;
+    std::fs::write(&series, b).unwrap();
+    let (code, v, _) = out(&["verify"]);
+    assert_eq!(code, Some(2), "{v}");
+    assert!(v.contains("corrupted (removed; the next run recomputes it)") && v.contains(" 1 corrupted"), "{v}");
+    let (_, st, _) = out(&["status", tiny]);
+    assert_eq!(to_run(&st, "dem"), 1, "{st}");
+    // archive and archive --check: 0 on the bundle, non-zero and the member named on a tampered one
+    let (code, _, err) = out(&["run", tiny, "-j", "2"]);
+    assert_eq!(code, Some(0), "{err}");
+    let tar = d.join("t.tar");
+    let (code, _, err) = out(&["archive", tiny, "-o", tar.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let (code, _, err) = out(&["archive", "--check", tar.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let mut bytes = std::fs::read(&tar).unwrap();
+    let pos = bytes.windows(8).position(|w| w == b"\"points\"").unwrap();
+    bytes[pos + 1] = b'P';
+    std::fs::write(&tar, bytes).unwrap();
+    let (code, o, err) = out(&["archive", "--check", tar.to_str().unwrap()]);
+    assert_ne!(code, Some(0));
+    assert!(format!("{o}{err}").contains("manifest.json: hash mismatch"), "{o}{err}");
+}

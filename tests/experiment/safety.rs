@@ -189,6 +189,13 @@ fn two_processes_on_one_cache_do_not_corrupt_each_other() {
     let v = maintenance::verify(&store).unwrap();
     assert!(v.corrupt.is_empty() && v.ok == 1 + 8 + 8 + 4, "{v:?}");
     assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+    // and what they published (both wrote the same directory) is what one
+    // process alone publishes, byte for byte
+    let alone = seeded("two-alone");
+    for t in ["frf.parquet", "fits.parquet", "manifest.json", "timeseries.parquet"] {
+        let (a, b) = (std::fs::read(d.join("results/tiny").join(t)).unwrap(), std::fs::read(alone.join("results/tiny").join(t)).unwrap());
+        assert!(a == b, "{t} differs from a run alone");
+    }
 }
 
 #[test]
