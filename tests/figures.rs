@@ -76,6 +76,7 @@ fn fixture() -> FigureData {
     let n = 60;
     let snapshot = Some(Particles {
         lz: 0.1225,
+        f: 15.0,
         group: None,
         x: (0..n).map(|i| 0.004 + 0.006 * (i % 5) as f64).collect(),
         y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
@@ -150,6 +151,51 @@ fn every_figure_writes_png_and_svg_with_data() {
     let img = image::open(&files[0]).unwrap();
     check(&dir, "fig1b", (img.width(), img.height()));
     assert_eq!(img.height(), 800);
+}
+
+/// The pixels that differ between two renderings of `figure`.
+fn changed_pixels(figure: &str, a: &FigureData, b: &FigureData) -> usize {
+    let (da, db) = (tmp(&format!("{figure}-a")), tmp(&format!("{figure}-b")));
+    let fa = figures::draw(&[figure.to_string()], a, &da).unwrap();
+    let fb = figures::draw(&[figure.to_string()], b, &db).unwrap();
+    let (ia, ib) = (image::open(&fa[0]).unwrap().to_rgb8(), image::open(&fb[0]).unwrap().to_rgb8());
+    assert_eq!(ia.dimensions(), ib.dimensions());
+    ia.pixels().zip(ib.pixels()).filter(|(p, q)| p != q).count()
+}
+
+#[test]
+fn every_figure_draws_its_data() {
+    // Each figure twice: from the fixture, and with one curve's (or run's)
+    // data moved inside the axes' ranges, so titles, legends, axes and ticks
+    // stay the same. Only drawn data can make the images differ; the counts
+    // of coloured pixels in `check` would also be met by a legend alone.
+    let base = fixture();
+    let moved = |edit: &dyn Fn(&mut FigureData)| {
+        let mut d = fixture();
+        edit(&mut d);
+        d
+    };
+    let cases: Vec<(&str, FigureData)> = vec![
+        // the Lz = 0.1225 m curve's amplitudes 20% lower (its peak is below the 0.057 m curve's)
+        ("fig2", moved(&|d| d.frf.iter_mut().filter(|r| r.lz == 0.1225).for_each(|r| r.point.x *= 0.8))),
+        ("fig3", moved(&|d| d.frf.iter_mut().filter(|r| r.lz == 0.1225).for_each(|r| r.point.x *= 0.8))),
+        // one interior height's fit moved between its neighbours
+        ("fig4", moved(&|d| d.fits.iter_mut().filter(|f| f.lz == 0.087).for_each(|f| f.fit.c_eff *= 0.9))),
+        ("fig5", moved(&|d| d.fits.iter_mut().filter(|f| f.lz == 0.087).for_each(|f| f.fit.m_eff += 0.02))),
+        ("added-mass", moved(&|d| d.frf.iter_mut().filter(|r| r.lz == 0.1225).for_each(|r| r.point.m_add += 0.01))),
+        // the first run's force a quarter period later (the same values)
+        ("fig6", moved(&|d| d.series[0].f_part.rotate_left(34))),
+        // half the particles 2 mm along x
+        ("fig1b", moved(&|d| d.snapshot.as_mut().unwrap().x.iter_mut().step_by(2).for_each(|x| *x += 0.002))),
+        ("speed-error", moved(&|d| d.comparison.as_mut().unwrap()[2].dc_rel = 0.045)),
+    ];
+    for (figure, other) in &cases {
+        let n = changed_pixels(figure, &base, other);
+        eprintln!("{figure}: {n} pixels change");
+        assert!(n > 100, "{figure}: only {n} pixels change when its data moves");
+    }
+    // and the same data draws the same pixels
+    assert_eq!(changed_pixels("fig2", &base, &fixture()), 0);
 }
 
 #[test]

@@ -113,7 +113,10 @@ pub struct Series {
 /// The final particles of one run (Fig. 1b), box frame.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Particles {
+    /// Box height, m.
     pub lz: f64,
+    /// Drive frequency of the run, Hz (NaN where the table has none).
+    pub f: f64,
     /// The run's group, where the table names it (`publish.snapshot` with
     /// `group`).
     pub group: Option<String>,
@@ -220,7 +223,8 @@ impl FigureData {
                 Ok(_) => crate::io::str_column(&df, "group").map_err(|x| e(x.to_string()))?.into_iter().next(),
                 Err(_) => None,
             };
-            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), group, x: col("x")?, y: col("y")?, z: col("z")? })
+            let first = |n: &str| df.column(n).ok().and_then(|_| col(n).ok()).and_then(|v| v.first().copied()).unwrap_or(f64::NAN);
+            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), f: first("f"), group, x: col("x")?, y: col("y")?, z: col("z")? })
         } else {
             None
         };

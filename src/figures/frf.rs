@@ -70,9 +70,10 @@ fn glyph<DB: DrawingBackend>(m: Marker, at: (i32, i32), st: ShapeStyle) -> DynEl
 }
 
 /// The two strokes of the cross over an unsteady point's marker, half-size
-/// `k` pixels, about (0, 0).
+/// `k` pixels, about (0, 0): white, inside the filled marker, so the
+/// marker's colour and shape still say which curve the point is on.
 fn cross(k: i32) -> (PathElement<(i32, i32)>, PathElement<(i32, i32)>) {
-    let st = BLACK.stroke_width(2);
+    let st = WHITE.stroke_width(2);
     (PathElement::new(vec![(-k, -k), (k, k)], st), PathElement::new(vec![(-k, k), (k, -k)], st))
 }
 
@@ -102,7 +103,7 @@ where
             ann.label(label.clone()).legend(move |(x, y)| glyph::<DB>(m, (x + 12, y), fill));
         }
         if kind == Kind::Unsteady {
-            let k = s + 1;
+            let k = s - 1;
             chart.draw_series(these.iter().map(|&p| {
                 let (a, b) = cross(k);
                 EmptyElement::at(p) + a + b
@@ -130,7 +131,7 @@ where
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
             .label("crossed: run not steady")
             .legend(move |(x, y)| {
-                let (a, b) = cross(s + 1);
+                let (a, b) = cross(s - 1);
                 EmptyElement::at((x + 12, y)) + Circle::new((0, 0), s, g.filled()) + a + b
             });
     }
@@ -321,7 +322,7 @@ impl Figure for AddedMass<'_> {
             let (cap, ydesc) = if pi == 0 {
                 (format!("Frequency-by-frequency M + m_add (markers) and the fitted M_eff (lines), C = {c0} N s/m{}", d.group_note()), "effective mass (kg)")
             } else {
-                ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)".to_string(), "effective damping / C")
+                ("(C + c_add)/C (markers) and the fitted C_eff/C (lines)".to_string(), "C_eff / C")
             };
             let mut chart = ChartBuilder::on(area)
                 .caption(&cap, (style::FAMILY, style::LABEL))

@@ -83,7 +83,9 @@ fn levels(d: &FigureData) -> (Vec<(f64, String)>, Vec<(f64, String)>) {
 
 /// One panel of a quantity against Lz for every group and dashpot; `marks`
 /// are (Lz, letter) arrows of Fig. 6(h) on the first line.
-fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureData, q: Quantity, caption: &str, marks: &[(f64, String)]) -> DrawResult
+/// `title`: the caption's size, [`style::CAPTION`] for a figure of its own,
+/// [`style::LABEL`] for a panel of one.
+fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureData, q: Quantity, caption: &str, title: u32, marks: &[(f64, String)]) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -134,7 +136,7 @@ where
         yr.end += frac / (1.0 - frac) * (yr.end - yr.start);
     }
     let mut chart = ChartBuilder::on(area)
-        .caption(caption, (style::FAMILY, style::LABEL))
+        .caption(caption, (style::FAMILY, title))
         .margin(14)
         .x_label_area_size(48)
         .y_label_area_size(75)
@@ -206,7 +208,7 @@ pub fn meff_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, d: &FigureD
 where
     DB::ErrorType: 'static,
 {
-    panel(area, d, Quantity::Mass, caption, marks)
+    panel(area, d, Quantity::Mass, caption, style::LABEL, marks)
 }
 
 struct LzFigure<'a> {
@@ -220,7 +222,7 @@ impl Figure for LzFigure<'_> {
     where
         DB::ErrorType: 'static,
     {
-        panel(root, self.d, self.q, self.caption, &[])
+        panel(root, self.d, self.q, self.caption, style::CAPTION, &[])
     }
 }
 

@@ -89,7 +89,7 @@ where
     let hi = costs.iter().copied().fold(0.0, f64::max).max(lo * 4.0) * 1.6;
     let ymax = shown.iter().map(|p| err(p)).fold(2.0 * goal, f64::max) * 1.15;
     let mut chart = ChartBuilder::on(area)
-        .caption(caption, (style::FAMILY, style::LABEL))
+        .caption(caption, (style::FAMILY, style::CAPTION))
         .margin(14)
         .x_label_area_size(48)
         .y_label_area_size(75)

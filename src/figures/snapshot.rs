@@ -28,7 +28,8 @@ impl Figure for Fig1b<'_> {
             "" => String::new(),
             g => format!(" ({g})"),
         };
-        let root = root.titled(&format!("Particles at the end of the run (Lz = {} m){group}", p.lz), (style::FAMILY, style::LABEL))?;
+        let at = if p.f.is_finite() { format!("Lz = {} m, f = {} Hz", p.lz, p.f) } else { format!("Lz = {} m", p.lz) };
+        let root = root.titled(&format!("Particles at the end of the run, {at}{group} (colour: height)"), (style::FAMILY, style::LABEL))?;
         let views = root.split_evenly((1, 2));
         for (vi, area) in views.iter().enumerate() {
             let (hor, width, name) = if vi == 0 { (&p.x, k.lx, "x (m)") } else { (&p.y, k.ly, "y (m)") };
@@ -50,7 +51,7 @@ impl Figure for Fig1b<'_> {
                 .y_desc("z above the floor (m)")
                 .disable_mesh()
                 .label_style((style::FAMILY, style::TICK))
-                .axis_desc_style((style::FAMILY, style::TICK))
+                .axis_desc_style((style::FAMILY, style::LABEL))
                 .x_labels(3)
                 .draw()?;
             let r_px = (k.radius * scale).round().max(1.0) as i32;

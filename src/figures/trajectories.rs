@@ -2,7 +2,8 @@
 //! run (`publish.timeseries`, in its order: the paper's seven runs near
 //! resonance at C = 7.6 in `experiments/paper.yaml`), the floor and ceiling
 //! of the box, the granular bed as a band between its lowest and highest
-//! particle centre, and F_part; the last panel is M_eff against Lz with the
+//! particle (their surfaces: centres ∓ r, so a bed at rest touches the
+//! floor line), and F_part; the last panel is M_eff against Lz with the
 //! runs' heights marked ((h) for the paper's seven).
 
 use std::path::{Path, PathBuf};
@@ -35,7 +36,7 @@ fn steadiness(d: &FigureData, s: &Series) -> Option<(bool, f64)> {
     s.steady.or_else(|| d.frf.iter().find(|r| r.c == s.c && r.lz == s.lz && r.point.f == s.f).map(|r| (r.point.steady, r.point.spread)))
 }
 
-fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, letter: &str, steady: Option<(bool, f64)>, with_c: bool, group: &str) -> DrawResult
+fn run_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Series, radius: f64, letter: &str, steady: Option<(bool, f64)>, with_c: bool, group: &str) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -72,8 +73,8 @@ where
         .draw()?;
     let band: Vec<(f64, f64)> = idx
         .iter()
-        .map(|&i| (s.t[i] - t0, s.z[i] + s.z_high[i]))
-        .chain(idx.iter().rev().map(|&i| (s.t[i] - t0, s.z[i] + s.z_low[i])))
+        .map(|&i| (s.t[i] - t0, s.z[i] + s.z_high[i] + radius))
+        .chain(idx.iter().rev().map(|&i| (s.t[i] - t0, s.z[i] + s.z_low[i] - radius)))
         .collect();
     c.draw_series([Polygon::new(band, BED.mix(0.85).filled())])?;
     c.draw_series(LineSeries::new(idx.iter().map(|&i| (s.t[i] - t0, s.z[i])), BLACK.stroke_width(style::LINE)))?;
@@ -109,7 +110,7 @@ impl Figure for Fig6<'_> {
         // a key line above the grid says what every run panel draws
         let (key, grid) = root.split_vertically(KEY);
         let items: [(&str, RGBColor); 3] =
-            [("floor and ceiling of the box", BLACK), ("the bed: lowest to highest particle centre", BED), ("F_part, the particles' force on the box", BLUE_)];
+            [("floor and ceiling of the box", BLACK), ("the bed: lowest to highest particle (surfaces)", BED), ("F_part, the particles' force on the box", BLUE_)];
         let mut x = 80;
         for (text, colour) in items {
             key.draw(&Rectangle::new([(x, 14), (x + 30, 24)], colour.filled()))?;
@@ -118,7 +119,7 @@ impl Figure for Fig6<'_> {
         }
         let cells = grid.split_evenly((rows(present.len()), 2));
         for (k, (letter, s)) in present.iter().enumerate() {
-            run_panel(&cells[k], s, letter, steadiness(self.d, s), with_c, self.d.run_group(s.group.as_deref()))?;
+            run_panel(&cells[k], s, self.d.consts.radius, letter, steadiness(self.d, s), with_c, self.d.run_group(s.group.as_deref()))?;
         }
         let marks = marks(&self.d.series);
         // (h) in the cell after the last run panel, so no cell stays empty
