@@ -83,7 +83,7 @@ fidelity:
         times softer, at 2.198e-7 s). In the gas and the tall boxes at
         C = 7.6 (0.185-0.335 m) only the resonance (13-18 Hz) runs 8 s;
         their other points run 2 s.
-      scene:
+      scene: &fast-scene
         material: {softening: 1000}
         time: {dt: 2.774e-6, duration: 2.0}
         # E/1000 grains overlap by up to 0.37 R in the checked runs and 0.42 R
@@ -91,12 +91,12 @@ fidelity:
         checks: {max_overlap: 0.45}
         deposition: {dt: null, fill_fraction: 0.3}
         output: {sample_rate: 4000}
-      sweep:
+      sweep: &fast-sweep
         drive.f: [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 8, 10, 12, 13, 14, 14.5, 15, 15.5, 16, 17, 18, 22, 30]
-      record: {fraction: 0.5, min_periods: 2}
-      analysis:
+      record: &fast-record {fraction: 0.5, min_periods: 2}
+      analysis: &fast-analysis
         window: {fraction: 0.5, min_periods: 2}
-      shortcuts: {rigid_below_g: 0.8}
+      shortcuts: &fast-shortcuts {rigid_below_g: 0.8}
       regimes:
         # The regime moves with the dashpot: the bed turns chaotic where M_eff
         # falls from the overshoot through M, near 0.09 m for C = 26.3 and
@@ -113,7 +113,7 @@ fidelity:
             (experiments/linear-start.yaml); started on the orbit, 2 s runs are
             within 0.001 m_p and 0.9%, 0.001 m_p and 1.5%, and within 0.021
             m_p and 2.1% of the paper's model started the same way.
-          scene: {time: {linear_start: 1.0}}
+          scene: &dense-tight-scene {time: {linear_start: 1.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.042]}
         dense:
           description: >
@@ -133,7 +133,7 @@ fidelity:
             overshoot, E/1000 (3 s) reads M_eff 0.145 m_p high and C_eff 10.4%
             low against the 2 s reference, E/10 (2 s) 0.026 m_p and 3.3%
             (experiments/regime-check.yaml), so 0.087 m is in chaotic-onset (the chaotic grains, 4 s runs).
-          scene: {time: {duration: 3.0}}
+          scene: &dense-scene {time: {duration: 3.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.057, 0.072]}
         dense-c26:
           description: >
@@ -147,7 +147,7 @@ fidelity:
             paper-c26-dense057). The transient decays within 0.15 s at this
             dashpot, so the linear start changes little (within 0.0003 m_p
             and 0.15% at 0.042 m; experiments/linear-start.yaml) and is not used.
-          scene: {time: {duration: 3.0}}
+          scene: *dense-scene
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:
           description: >
@@ -169,7 +169,7 @@ fidelity:
             2.1% at 0.087 m and 0.002 m_p and 0.5% at 0.1225 m, where the
             scaled step is within 0.026 m_p and 3.3%, 0.017 m_p and 0.7%
             (experiments/step-check.yaml), at 0.36-0.45 of its cost.
-          scene:
+          scene: &chaotic-scene
             material: {softening: 10}
             time: {dt: 6.594e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.1095, 0.1225, 0.147]}
@@ -182,7 +182,7 @@ fidelity:
             the same grains and bed, 2 s runs read C_eff 5.6% high (X at
             14.5 Hz 7.0% low), 3 s runs 1.9%, 4 s runs 0.8% and 0.001 m_p
             (experiments/length-check.yaml).
-          scene:
+          scene: &onset-scene
             material: {softening: 10}
             time: {dt: 6.594e-7, duration: 4.0}
           sweep: {sdof.c: [7.6], box.lz: [0.087]}
@@ -202,9 +202,7 @@ fidelity:
             brackets the optimum at C = 26.3: with 0.087 and 0.1095 m alone
             M_eff crossed M within a fifth of a standard error of 0.087 m, and
             the crossing read 0.0902 ± 0.0149 m.
-          scene:
-            material: {softening: 10}
-            time: {dt: 6.594e-7}
+          scene: *chaotic-scene
           sweep: {sdof.c: [26.3], box.lz: [0.072, 0.087, 0.095, 0.1095, 0.1225, 0.147]}
         gas:
           description: >
@@ -234,7 +232,7 @@ fidelity:
             runs read C_eff 5.3% high at 0.185 m against 8 s runs of the same
             grains and bed (experiments/length-check.yaml), whose own two
             halves differ by at most 0.028 m_p and 1.2%.
-          scene: {time: {duration: 8.0}}
+          scene: &long-scene {time: {duration: 8.0}}
           sweep: {sdof.c: [7.6], box.lz: [0.185, 0.222], drive.f: &resonance [13, 14, 14.5, 15, 15.5, 16, 17, 18]}
         gas-long-off:
           description: >
@@ -260,13 +258,13 @@ fidelity:
             of it (README, "The tall boxes at 8 s";
             experiments/length-check.yaml), at about twice E/100's cost per
             run.
-          scene:
+          scene: &tall-low-scene
             material: {softening: 10}
             time: {dt: 2.198e-7, duration: 8.0}
           sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *resonance}
         gas-tall-low-off:
           description: gas-tall-low's grains and step, 2 s runs, off the resonance (see gas-long-off).
-          scene:
+          scene: &tall-low-off-scene
             material: {softening: 10}
             time: {dt: 2.198e-7}
           sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *off-resonance}
@@ -295,13 +293,72 @@ fidelity:
             the paper model's own bed-to-bed scatter there (0.088 m_p and
             37%: at 15 Hz its two beds settle on different shares of lid
             contacts, X 0.098 and 0.069 m; README, "The tall boxes at 8 s").
-          scene:
+          scene: &tall-scene
             material: {softening: 100}
             time: {dt: 5.521e-7, duration: 8.0}
           sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *resonance}
         gas-tall-off:
           description: gas-tall's grains and step, 2 s runs, off the resonance (see gas-long-off).
-          scene:
+          scene: &tall-off-scene
             material: {softening: 100}
             time: {dt: 5.521e-7}
+          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *off-resonance}
+    all-heights:
+      description: >
+        The default preset (fast) at all 22 box heights of the study as
+        written, at both C: the heights fast leaves out (0.047, 0.052, 0.065,
+        0.080, 0.1025, 0.135, 0.165, 0.202 m, and 0.095 m at C = 7.6) each
+        run at the fidelity of the regime whose bed state they share, the
+        heights between two regimes at the stiffer or longer of the two
+        (0.080 and 0.095 m at C = 7.6 in chaotic-onset, 0.065 m at C = 26.3
+        in chaotic-c26, 0.165 m at C = 7.6 in gas-long). Those assignments
+        are not checked against the paper's model one by one. Publishes to
+        results/paper-all-heights/; the heights fast runs share its cache
+        entries, so after `make figures` this preset runs only the added
+        heights. What leaving them out costs the default: README, "The box
+        heights of the default".
+      scene: *fast-scene
+      sweep: *fast-sweep
+      record: *fast-record
+      analysis: *fast-analysis
+      shortcuts: *fast-shortcuts
+      regimes:
+        dense-tight:
+          scene: *dense-tight-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.042]}
+        dense:
+          scene: *dense-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.047, 0.052, 0.057, 0.065, 0.072]}
+        dense-c26:
+          scene: *dense-scene
+          sweep: {sdof.c: [26.3], box.lz: [0.042, 0.047, 0.052, 0.057]}
+        chaotic:
+          scene: *chaotic-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.1025, 0.1095, 0.1225, 0.135, 0.147]}
+        chaotic-onset:
+          scene: *onset-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.080, 0.087, 0.095]}
+        chaotic-c26:
+          scene: *chaotic-scene
+          sweep: {sdof.c: [26.3], box.lz: [0.065, 0.072, 0.080, 0.087, 0.095, 0.1025, 0.1095, 0.1225, 0.135, 0.147]}
+        gas:
+          sweep: {sdof.c: [7.6, 26.3], box.lz: [0.372]}
+        gas-c26:
+          sweep: {sdof.c: [26.3], box.lz: [0.165, 0.185, 0.202, 0.222, 0.26, 0.30, 0.335]}
+        gas-long:
+          scene: *long-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.165, 0.185, 0.202, 0.222], drive.f: *resonance}
+        gas-long-off:
+          sweep: {sdof.c: [7.6], box.lz: [0.165, 0.185, 0.202, 0.222], drive.f: *off-resonance}
+        gas-tall-low:
+          scene: *tall-low-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *resonance}
+        gas-tall-low-off:
+          scene: *tall-low-off-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.26], drive.f: *off-resonance}
+        gas-tall:
+          scene: *tall-scene
+          sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *resonance}
+        gas-tall-off:
+          scene: *tall-off-scene
           sweep: {sdof.c: [7.6], box.lz: [0.30, 0.335], drive.f: *off-resonance}
