@@ -11,7 +11,8 @@ description: >
   Sánchez & Pugnaloni, Effective mass overshoot in single degree of freedom
   mechanical systems with a particle damper: FRFs of the SDoF system with a
   particle damper for 22 box heights as written (13 at C = 7.6 and 14 at
-  C = 26.3 in the default preset `fast`) and C = 7.6 and 26.3 N s/m.
+  C = 26.3 in the default preset `fast`, all 22 in the preset
+  `all-heights`) and C = 7.6 and 26.3 N s/m.
 scene:
   particles: {n: 250, radius: 0.003, density: 8030}
   material: {young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3660, gamma_s: 10980}

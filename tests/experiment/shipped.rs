@@ -200,13 +200,16 @@ fn every_committed_result_is_current_with_its_experiment_file_and_figures() {
     let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("experiments")).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "yaml") && !p.file_name().unwrap().to_string_lossy().starts_with("scene-")).collect();
     files.sort();
     for f in files {
-        let p = pdlab::experiment::plan::load(&f).unwrap();
-        if !root.join("results").join(&p.name).join("manifest.json").is_file() {
-            continue;
+        // every fidelity that has published results (paper-all-heights too)
+        for fid in pdlab::experiment::plan::fidelities(&f).unwrap() {
+            let p = pdlab::experiment::plan::load_at(&f, Some(&fid)).unwrap();
+            if checked.contains(&p.name) || !root.join("results").join(&p.name).join("manifest.json").is_file() {
+                continue;
+            }
+            let pubd = Published::find(&p, &root.join("results")).unwrap_or_else(|e| panic!("{} ({fid}): {e}", f.display()));
+            assert!(up_to_date(&p, &pubd, &root.join("figures")), "{} ({fid}): figures/{}/ is not drawn from these tables by this figures version; run `pdlab figures {}`", f.display(), p.name, f.display());
+            checked.push(p.name);
         }
-        let pubd = Published::find(&p, &root.join("results")).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
-        assert!(up_to_date(&p, &pubd, &root.join("figures")), "{}: figures/{}/ is not drawn from these tables by this figures version; run `pdlab figures {}`", f.display(), p.name, f.display());
-        checked.push(p.name);
     }
-    assert!(checked.len() >= 10 && checked.contains(&"paper".to_string()), "{checked:?}");
+    assert!(checked.len() >= 11 && checked.contains(&"paper".to_string()) && checked.contains(&"paper-all-heights".to_string()), "{checked:?}");
 }
