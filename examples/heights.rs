@@ -11,7 +11,10 @@
 
 use std::path::Path;
 
-fn fits(dir: &str) -> anyhow::Result<Vec<(f64, f64, f64, f64, f64, f64)>> {
+/// One fit: C (N s/m), Lz (m), M_eff and its SE (kg), C_eff and its SE (N s/m).
+type Fit = (f64, f64, f64, f64, f64, f64);
+
+fn fits(dir: &str) -> anyhow::Result<Vec<Fit>> {
     let df = pdlab::io::read_parquet(&Path::new(dir).join("fits.parquet"))?;
     let num: Vec<String> = pdlab::io::str_column(&df, "numerator")?;
     let col = |c: &str| pdlab::io::f64_column(&df, c);
