@@ -66,6 +66,29 @@ fn rigid_shortcut_matches_the_dem_below_g() {
     assert!((dem.m_add - sys.m_p).abs() <= 5e-3 * sys.m_p, "m_add: DEM {} vs m_p {}", dem.m_add, sys.m_p);
 }
 
+/// At the default's edge the bed still rests on the floor: at 6 Hz and
+/// C = 7.6 the rigid system's peak box acceleration is 0.79 g, just under
+/// the default's `shortcuts.rigid_below_g` = 0.8. Started on the rigid orbit
+/// (`time.linear_start: 1`, so no start-up transient tosses it), the DEM of
+/// 250 spheres at the default's E/1000 and step keeps the rigid added mass's
+/// X and m_add.
+#[test]
+fn rigid_shortcut_holds_at_the_defaults_edge() {
+    let s = scene(250, 0.1225, 7.6, 6.0, "time: {dt: 2.774e-6, linear_start: 1.0}\n");
+    let p = &s.params;
+    let Drive::Coupled { u, .. } = p.drive else { panic!("coupled") };
+    let sys = RigidSystem { m: p.sdof.m, m_p: p.total_particle_mass(), k: p.sdof.k, c: p.sdof.c, u };
+    let a = sys.peak_acceleration(6.0) / p.gravity;
+    assert!(a > 0.75 && a < 0.8, "peak box acceleration {a} g");
+    let out = run(&s, soft_bed(), 1.0).unwrap();
+    let dem = steady_point(&out.series, 1.0, 6.0, &SteadyOptions { window: WindowSpec::last(0.5, 2), ..SteadyOptions::default() }).unwrap();
+    let rigid = rigid_point(&sys, 6.0);
+    eprintln!("rigid shortcut at 6 Hz ({a:.3} g): X DEM {:.6e} rigid {:.6e} ({:+.2e}); m_add DEM {:.5} m_p {:.5}", dem.x, rigid.x, dem.x / rigid.x - 1.0, dem.m_add, sys.m_p);
+    // measured: X +1.05e-4, m_add 0.47% high (the soft bed's own compliance)
+    assert!((dem.x - rigid.x).abs() <= 5e-4 * rigid.x, "X: DEM {} vs rigid {}", dem.x, rigid.x);
+    assert!((dem.m_add - sys.m_p).abs() <= 1e-2 * sys.m_p, "m_add: DEM {} vs m_p {}", dem.m_add, sys.m_p);
+}
+
 /// The tightest box of the paper (Lz = 0.042 m): the lid presses on the bed
 /// (a jammed bed); the run is stable and balances its energy.
 #[test]

@@ -17,7 +17,7 @@ pub enum DemError {
     TooManyParticles { n: usize, radius: f64, capacity: usize, what: String },
 
     #[error(
-        "box.lz = {lz} m is lower than the top of the deposited bed ({bed_top} m); \
+        "box.lz = {lz} m is lower than the top of the bed (the deposited bed or the given particles.positions: {bed_top} m); \
          use box.lz > {bed_top} or fewer particles"
     )]
     LidBelowBed { lz: f64, bed_top: f64 },

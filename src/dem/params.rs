@@ -317,8 +317,9 @@ impl Params {
         Ok(())
     }
 
-    /// How many spheres fit in a box of height `lz` at random close packing
-    /// (φ = 0.64 of the volume the centres can reach, plus the wall shell).
+    /// How many spheres fit in a box of height `lz` at random close packing:
+    /// φ = 0.64 of the box's volume Lx Ly lz (an upper bound on what a
+    /// random bed reaches, as the walls lower the packing near them).
     pub fn capacity(&self, lz: f64) -> usize {
         let v = self.geom.lx * self.geom.ly * lz;
         let vs = 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3);

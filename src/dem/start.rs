@@ -17,6 +17,12 @@ impl Simulation {
     /// A run starting from `pos` (box frame: floor at z = 0), particles at
     /// rest; the box starts at its static equilibrium under the bed's weight
     /// (coupled drive) or at z = 0. Checks parameters, positions and δt.
+    /// `pos` is taken as a settled bed: overlaps up to 1% of R pass
+    /// ([`check_positions`]), which at the paper's stiffness store about
+    /// 0.01 J a pair, a kick of several m/s. Positions that are an
+    /// arrangement rather than a bed should pass
+    /// [`check_positions_within`] with [`given_overlap_tolerance`] first, as
+    /// scene files do.
     pub fn new(params: Params, pos: &[[f64; 3]]) -> Result<Self, DemError> {
         Self::with_velocities(params, pos, None)
     }

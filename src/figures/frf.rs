@@ -337,9 +337,6 @@ impl Figure for AddedMass<'_> {
                 .label_style((style::FAMILY, style::TICK))
                 .axis_desc_style((style::FAMILY, style::LABEL))
                 .draw()?;
-            if pi == 0 {
-                style::mass_levels(&mut chart, fr.clone(), m, mp)?;
-            }
             for &(lz, mk, c) in &curves {
                 let cp = d.curve(c0, lz);
                 let xy: Vec<(f64, f64, Kind)> = cp.iter().map(|r| (r.point.f, value(r), kind(r))).collect();
@@ -348,6 +345,16 @@ impl Figure for AddedMass<'_> {
                     let v = fitted(f);
                     chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
                 }
+            }
+            let g = style::GREY;
+            chart
+                .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+                .label(if pi == 0 { "lines: fitted M_eff (Eq. 5), Lz's colour" } else { "lines: fitted C_eff / C (Eq. 5), Lz's colour" })
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], g.stroke_width(style::LINE)));
+            // the levels over the fitted lines, so M stays visible where a
+            // fitted M_eff lies on it
+            if pi == 0 {
+                style::mass_levels(&mut chart, fr.clone(), m, mp)?;
             }
             if pi == 0 {
                 let rows: Vec<&FrfRow> = curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();

@@ -84,7 +84,7 @@ where
     let fdec = style::decimals_for((fr.end - fr.start) / 6.0);
     let mut c = ChartBuilder::on(&bottom).margin(8).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(tr, fr)?;
     c.configure_mesh()
-        .x_desc("t − t₀ (s), t₀ three periods before the end")
+        .x_desc("t − t_0 (s), t_0 three periods before the end")
         .y_desc("F_part (N)")
         .y_labels(6)
         .y_label_formatter(&|v| style::tick(*v, fdec))
