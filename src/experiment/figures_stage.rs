@@ -31,7 +31,11 @@ use crate::figures::{draw, FigureData, FigureError};
 /// Groups of curves and `figure_curves`
 /// enter the key only where an experiment has them (`group`, `others`,
 /// `frf_curves`), so the key of one without them did not change for them.
-pub const FIGURES_VERSION: u32 = 7;
+/// 8 (2026-12-20): unsteady points crossed in white inside their marker;
+/// Fig. 6's bed band between the particles' surfaces; Figs. 4, 5 and the
+/// Pareto figure titled at the caption size; Fig. 1b's title gives f and
+/// its colours; the added-mass figure's key names its fitted lines.
+pub const FIGURES_VERSION: u32 = 8;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {
