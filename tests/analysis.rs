@@ -46,16 +46,14 @@ fn exact_frf_is_recovered_to_1e_8() {
     }
 }
 
-#[test]
-fn standard_errors_cover_the_truth_90_to_99_percent() {
-    // 200 noisy draws (σ = 0.2 mm, 0.2% of the peak, 5σ below the smallest X):
-    // ±2 SE should hold the truth in ~95% of draws (2000 draws give 94–96%);
-    // 90–99% is what a correct SE gives with 200 draws.
-    let m = model(Numerator::Effective);
+/// How many of `draws` noisy copies (σ = 0.2 mm, seeded) of the FRF with
+/// M_eff = 2.6 kg, C_eff = 12 N s/m hold the truth within ±2 SE: (M_eff, C_eff).
+fn coverage(numerator: Numerator, seed: u64, draws: usize) -> (u32, u32) {
+    let m = model(numerator);
     let clean = synthetic(&m, 2.6, 12.0, &grid());
-    let mut rng = Stream::seeded(11);
+    let mut rng = Stream::seeded(seed);
     let (mut hit_m, mut hit_c) = (0, 0);
-    for _ in 0..200 {
+    for _ in 0..draws {
         let mut d = clean.clone();
         for x in &mut d.x {
             *x = (*x + 2e-4 * rng.normal()).abs();
@@ -65,6 +63,15 @@ fn standard_errors_cover_the_truth_90_to_99_percent() {
         hit_m += ((r.m_eff - 2.6).abs() <= 2.0 * r.m_eff_se) as u32;
         hit_c += ((r.c_eff - 12.0).abs() <= 2.0 * r.c_eff_se) as u32;
     }
+    (hit_m, hit_c)
+}
+
+#[test]
+fn standard_errors_cover_the_truth_90_to_99_percent() {
+    // 200 noisy draws (σ = 0.2 mm, 0.2% of the peak, 5σ below the smallest X):
+    // ±2 SE should hold the truth in ~95% of draws; 90–99% is what a correct
+    // SE gives with 200 draws.
+    let (hit_m, hit_c) = coverage(Numerator::Effective, 11, 200);
     eprintln!("coverage of ±2 SE over 200 draws: M_eff {hit_m}, C_eff {hit_c}");
     for (name, hits) in [("M_eff", hit_m), ("C_eff", hit_c)] {
         assert!((180..=198).contains(&hits), "{name}: {hits}/200 within 2 SE");
@@ -78,20 +85,7 @@ fn standard_errors_cover_the_truth_over_2000_draws_for_both_numerators() {
     // (binomial), so 93.5–97.0% (-4 σ, +3.3 σ) tells a right SE from one 10%
     // too narrow or too wide (which gives 92.5% or 97.3%), for both numerators.
     for numerator in [Numerator::Effective, Numerator::Primary] {
-        let m = model(numerator);
-        let clean = synthetic(&m, 2.6, 12.0, &grid());
-        let mut rng = Stream::seeded(29);
-        let (mut hit_m, mut hit_c) = (0u32, 0u32);
-        for _ in 0..2000 {
-            let mut d = clean.clone();
-            for x in &mut d.x {
-                *x = (*x + 2e-4 * rng.normal()).abs();
-            }
-            let r = fit_frf(&d, &FitOptions::new(m)).unwrap();
-            assert!(r.converged);
-            hit_m += ((r.m_eff - 2.6).abs() <= 2.0 * r.m_eff_se) as u32;
-            hit_c += ((r.c_eff - 12.0).abs() <= 2.0 * r.c_eff_se) as u32;
-        }
+        let (hit_m, hit_c) = coverage(numerator, 29, 2000);
         eprintln!("{numerator:?}: coverage of ±2 SE over 2000 draws: M_eff {hit_m}, C_eff {hit_c}");
         for (name, hits) in [("M_eff", hit_m), ("C_eff", hit_c)] {
             assert!((1870..=1940).contains(&hits), "{numerator:?} {name}: {hits}/2000 within 2 SE");

@@ -90,25 +90,32 @@ fn rigid_shortcut_holds_at_the_defaults_edge() {
 }
 
 /// The tightest box of the paper (Lz = 0.042 m): the lid presses on the bed
-/// (a jammed bed); the run is stable and balances its energy.
+/// (a jammed bed); the run is stable and balances its energy, at E/1000's
+/// scaled step and at the default's (`dense-tight`: twice that step, started
+/// on the linear orbit).
 #[test]
 fn tightest_box_jammed_bed() {
-    let s = scene(250, 0.042, 7.6, 14.5, "time: {dt: 1.387e-6}\n");
-    let out = run(&s, soft_bed(), 0.1).unwrap();
-    balanced(&out, "Lz 0.042");
-    // at least one contact per sphere on average: the bed never comes apart
-    assert!(out.summary.contacts_per_step > 250.0, "a jammed bed keeps its contacts: {}", out.summary.contacts_per_step);
+    for time in ["time: {dt: 1.387e-6}\n", "time: {dt: 2.774e-6, linear_start: 1.0}\n"] {
+        let s = scene(250, 0.042, 7.6, 14.5, time);
+        let out = run(&s, soft_bed(), 0.1).unwrap();
+        balanced(&out, &format!("Lz 0.042, {time}"));
+        // at least one contact per sphere on average: the bed never comes apart
+        assert!(out.summary.contacts_per_step > 250.0, "{time}: a jammed bed keeps its contacts: {}", out.summary.contacts_per_step);
+    }
 }
 
 /// The tallest box (Lz = 0.372 m) at the resonance: a gas that spreads far
-/// above the bed's resting height, with the energy balanced.
+/// above the bed's resting height, with the energy balanced, at E/1000's
+/// scaled step and at the default's (`gas`: twice that step).
 #[test]
 fn tallest_box_gas() {
-    let s = scene(250, 0.372, 7.6, 15.0, "time: {dt: 1.387e-6}\n");
-    let out = run(&s, soft_bed(), 0.3).unwrap();
-    balanced(&out, "Lz 0.372");
-    let top = out.series.z_high.iter().copied().fold(f64::MIN, f64::max);
-    assert!(top > 2.0 * soft_bed().top, "the bed flew to {top} m (rests at {} m)", soft_bed().top);
+    for time in ["time: {dt: 1.387e-6}\n", "time: {dt: 2.774e-6}\n"] {
+        let s = scene(250, 0.372, 7.6, 15.0, time);
+        let out = run(&s, soft_bed(), 0.3).unwrap();
+        balanced(&out, &format!("Lz 0.372, {time}"));
+        let top = out.series.z_high.iter().copied().fold(f64::MIN, f64::max);
+        assert!(top > 2.0 * soft_bed().top, "{time}: the bed flew to {top} m (rests at {} m)", soft_bed().top);
+    }
 }
 
 /// At the resonance of C = 7.6 the impacts are fastest: here (Lz = 0.1225 m)

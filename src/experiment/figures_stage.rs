@@ -34,7 +34,8 @@ use crate::figures::{draw, FigureData, FigureError};
 /// 8 (2026-12-20): unsteady points crossed in white inside their marker;
 /// Fig. 6's bed band between the particles' surfaces; Figs. 4, 5 and the
 /// Pareto figure titled at the caption size; Fig. 1b's title gives f and
-/// its colours; the added-mass figure's key names its fitted lines.
+/// its colours; the added-mass figure's key names its fitted lines; the Lz
+/// ticks of Figs. 4 and 5 with one number of decimals.
 pub const FIGURES_VERSION: u32 = 8;
 
 #[derive(Serialize)]

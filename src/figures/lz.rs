@@ -142,10 +142,13 @@ where
         .y_label_area_size(75)
         .build_cartesian_2d(xr.clone(), yr)?;
     let ydesc = if q == Quantity::Mass { "effective mass M_eff (kg)" } else { "C_eff / C" };
+    // one number of decimals for every Lz tick (plotters' ten or so ticks)
+    let xdec = style::decimals_for((xr.end - xr.start) / 10.0);
     chart
         .configure_mesh()
         .x_desc("box height Lz (m)")
         .y_desc(ydesc)
+        .x_label_formatter(&|v| style::tick(*v, xdec))
         .label_style((style::FAMILY, style::TICK))
         .axis_desc_style((style::FAMILY, style::LABEL))
         .draw()?;
