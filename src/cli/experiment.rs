@@ -103,6 +103,10 @@ pub struct ArchiveArgs {
     /// Verify a bundle instead of writing one.
     #[arg(long, value_name = "FILE")]
     pub check: Option<PathBuf>,
+    /// The fidelity preset whose published results to bundle (default: the
+    /// experiment's `fidelity.default`).
+    #[arg(long)]
+    pub fidelity: Option<String>,
     #[command(flatten)]
     pub dirs: Dirs,
 }
@@ -119,10 +123,6 @@ pub struct FiguresArgs {
     pub force: bool,
     #[command(flatten)]
     pub dirs: Dirs,
-}
-
-fn plan(path: &Path) -> anyhow::Result<Plan> {
-    plan_at(path, None)
 }
 
 fn plan_at(path: &Path, fidelity: Option<&str>) -> anyhow::Result<Plan> {
@@ -332,7 +332,7 @@ pub fn archive(a: ArchiveArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     let Some(exp) = &a.experiment else { bail!("give an experiment file to archive, or --check FILE to verify a bundle") };
-    let plan = plan(exp)?;
+    let plan = plan_at(exp, a.fidelity.as_deref())?;
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}-archive.tar", plan.name)));
     let n = archive::archive(&plan, &a.dirs.results, &a.dirs.figures, &out)?;
     println!("wrote {} ({n} members)", out.display());

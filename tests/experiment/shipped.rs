@@ -213,3 +213,20 @@ fn every_committed_result_is_current_with_its_experiment_file_and_figures() {
     }
     assert!(checked.len() >= 11 && checked.contains(&"paper".to_string()) && checked.contains(&"paper-all-heights".to_string()), "{checked:?}");
 }
+
+#[test]
+fn a_presets_published_results_are_archived_and_checked() {
+    // `pdlab archive --fidelity`: the committed paper-all-heights dataset
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let d = tmp("archive-preset");
+    let tar = d.join("ah.tar");
+    let run = |args: &[&str]| Command::new(BIN).args(args).current_dir(root).output().unwrap();
+    let o = run(&["archive", "experiments/paper.yaml", "--fidelity", "all-heights", "-o", tar.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&["archive", "--check", tar.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let names: Vec<String> = tar::Archive::new(std::fs::File::open(&tar).unwrap()).entries().unwrap().map(|e| e.unwrap().path().unwrap().to_string_lossy().into_owned()).collect();
+    assert!(names.iter().any(|n| n.ends_with("results/fits.parquet")) && names.iter().any(|n| n.ends_with("figures/fig5.png")), "{names:?}");
+    let m = String::from_utf8_lossy(&std::fs::read(root.join("results/paper-all-heights/manifest.json")).unwrap()).into_owned();
+    assert!(m.contains("all-heights"), "the manifest names its preset");
+}
