@@ -300,8 +300,17 @@ pub fn gc(a: GcArgs) -> anyhow::Result<()> {
             plans.push(plan_at(p, Some(&f)).with_context(|| format!("{} at fidelity {f}", p.display()))?);
         }
     }
-    let (files, bytes) = maintenance::gc(&plans, &a.dirs.store(), &Versions::default());
-    println!("removed {} files ({:.1} MB) that no listed experiment uses", files.len(), bytes as f64 / 1e6);
+    let c = maintenance::gc(&plans, &a.dirs.store(), &Versions::default());
+    println!("removed {} files ({:.1} MB) that no listed experiment uses", c.removed.len(), c.bytes as f64 / 1e6);
+    if c.kept_pending > 0 {
+        println!("kept {} DEM runs whose beds are missing: a rerun recomputes the bed and reuses them", c.kept_pending);
+    }
+    if !c.kept_unknown.is_empty() {
+        println!(
+            "kept every {} entry: some of the listed experiments' keys there are not known until an entry they depend on is recomputed; run them, then gc again",
+            c.kept_unknown.join(", ")
+        );
+    }
     Ok(())
 }
 

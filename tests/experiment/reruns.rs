@@ -252,7 +252,7 @@ fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
     assert_eq!(manifest.matches("\"series_of\": ").count(), 1);
     assert!(manifest.contains(&format!("\"series_of\": \"{}\"", p.points[of].label)), "{}", p.points[of].label);
     // gc keeps the longer run: it is the experiment's
-    let (removed, _) = maintenance::gc(&[plan(&longer)], &Store::new(d.join("results/cache")), &Versions::default());
+    let removed = maintenance::gc(&[plan(&longer)], &Store::new(d.join("results/cache")), &Versions::default()).removed;
     assert!(removed.is_empty(), "{removed:?}");
     assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 0, 0, 0));
 }

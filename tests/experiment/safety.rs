@@ -211,9 +211,41 @@ fn gc_keeps_what_listed_experiments_use() {
     let alive = d.join(format!("results/cache/dem/.k.parquet.{}.0.tmp", std::process::id()));
     std::fs::write(&dead, b"half").unwrap();
     std::fs::write(&alive, b"half").unwrap();
-    let (removed, _) = maintenance::gc(&[plan(TINY)], &store, &Versions::default());
+    let removed = maintenance::gc(&[plan(TINY)], &store, &Versions::default()).removed;
     // 4 DEM runs (meta, series, summary), 4 steady and 2 fits (meta + table), two stray files
     assert_eq!(removed.len(), 4 * 3 + 4 * 2 + 2 * 2 + 2, "{removed:?}");
     assert!(removed.contains(&dead) && !removed.contains(&alive) && alive.exists(), "{removed:?}");
     assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (0, 0, 0, 0));
+}
+
+#[test]
+fn gc_keeps_the_entries_it_cannot_name_until_their_inputs_are_back() {
+    // the deposition gone: the DEM keys hash its content, so gc cannot tell
+    // which DEM entries the experiment uses; it keeps them all, and the
+    // rerun recomputes the bed (bit-identical) and reuses every run
+    let d = seeded("gc-unknown");
+    let store = Store::new(d.join("results/cache"));
+    let (stage, key) = store.entries().unwrap().into_iter().find(|(s, _)| s == "deposit").unwrap();
+    store.remove(&stage, &key);
+    // a stray DEM run of another scene is still collected
+    let other = seeded("gc-unknown-other");
+    let bigger = TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]");
+    run_in(&other, &bigger, Versions::default(), 2);
+    let ours = store.entries().unwrap();
+    let theirs: Vec<(String, String)> =
+        Store::new(other.join("results/cache")).entries().unwrap().into_iter().filter(|e| e.0 == "dem" && !ours.contains(e)).collect();
+    assert_eq!(theirs.len(), 4);
+    for (s, k) in &theirs {
+        for f in std::fs::read_dir(other.join("results/cache").join(s)).unwrap().flatten().filter(|f| f.file_name().to_string_lossy().starts_with(k.as_str())) {
+            std::fs::copy(f.path(), d.join("results/cache").join(s).join(f.file_name())).unwrap();
+        }
+    }
+    let c = maintenance::gc(&[plan(TINY)], &store, &Versions::default());
+    assert_eq!(c.kept_pending, 8, "{c:?}");
+    assert!(c.kept_unknown == ["fit", "steady"], "{c:?}");
+    assert!(c.removed.len() == 3 * theirs.len() && c.removed.iter().all(|f| theirs.iter().any(|(_, k)| f.to_string_lossy().contains(k.as_str()))), "{c:?}");
+    assert_eq!(counts(&run_in(&d, TINY, Versions::default(), 2)), (1, 0, 0, 0));
+    // with the bed back, every key is known again and nothing is kept blindly
+    let c = maintenance::gc(&[plan(TINY)], &store, &Versions::default());
+    assert!(c.removed.is_empty() && c.kept_unknown.is_empty(), "{c:?}");
 }
