@@ -440,4 +440,3 @@ mod tests {
         assert_eq!(locate(t, &["nothing"]), None);
     }
 }
-

@@ -50,6 +50,8 @@ pub struct Live {
     pub pending_dem: Vec<serde_json::Value>,
 }
 
+/// What `plans` use of `store`, and what they may use once their missing
+/// inputs are recomputed ([`Live`]).
 pub fn live(plans: &[Plan], store: &Store, versions: &Versions) -> Live {
     let mut l = Live::default();
     for plan in plans {

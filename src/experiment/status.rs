@@ -62,7 +62,6 @@ pub struct Status {
     pub longest_prior_s: f64,
 }
 
-
 impl Status {
     /// Estimated core-seconds of the missing DEM runs.
     pub fn core_seconds(&self) -> f64 {
