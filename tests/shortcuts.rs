@@ -211,6 +211,47 @@ fn steady_stop_ends_the_run_at_the_steady_state() {
     assert!(e.contains("time.steady_stop.periods"), "{e}");
 }
 
+/// The `transient` stop rule on the empty box at C = 7.6 N s/m, the lightest
+/// damping of the paper (τ = 2M/C = 0.62 s), around its resonance
+/// (15.16 Hz), where the free oscillation beats against the drive: X over
+/// the judged window (the last half of the run) is within the tolerance (1%)
+/// of paper Eq. 5, with a margin of half of it, at every frequency, and the
+/// run stops before its 10 s limit (measured: 14, 15, 15.5, 16 Hz stop at
+/// 3.07, 4.20, 3.94, 3.31 s, X off by −0.73, +0.74, −0.43, +0.56%). The
+/// `blocks` rule at 2% over 5 periods stops on a beat at 15.5 Hz after 1.42 s
+/// and misses by 10.6% (the reason for the second rule); that miss is
+/// asserted too (> 5%), so that this test notices if the comparison it
+/// documents stops holding.
+#[test]
+fn transient_stop_ends_a_lightly_damped_run_at_its_steady_state() {
+    let w_of = |f: f64| 2.0 * std::f64::consts::PI * f;
+    let run = |f: f64, stop: &str| {
+        let s = parse_scene(&format!(
+            "drive: {{mode: empty, f: {f}}}\nsdof: {{c: 7.6}}\ntime: {{dt: 2.0e-5, duration: 10.0, steady_stop: {stop}}}\noutput: {{sample_rate: 4000}}\n"
+        ))
+        .unwrap();
+        let out = run_scene(&s.params, &[], &s.run, |_| {}).unwrap();
+        let t_end = out.summary.t_end;
+        let x = steady_point(&out.series, t_end, f, &SteadyOptions { window: WindowSpec::last(0.5, 1), ..SteadyOptions::default() }).unwrap().x;
+        let want = 0.0045 * pdlab::dem::checks::sdof_transmissibility(2.37, 21500.0, 7.6, w_of(f));
+        (t_end, x / want - 1.0)
+    };
+    for f in [14.0, 15.0, 15.5, 16.0] {
+        let (t_end, err) = run(f, "{rule: transient, tolerance: 0.01, periods: 10, window: 0.5}");
+        assert!(t_end < 9.9, "{f} Hz: ran to {t_end} s");
+        assert!(err.abs() < 0.015, "{f} Hz: X off by {:.3}% (stopped at {t_end:.2} s)", 100.0 * err);
+    }
+    let blocks = [15.0, 15.5].map(|f| run(f, "{tolerance: 0.02, periods: 5, min_time: 0.3}"));
+    let worst = blocks.iter().map(|b| b.1.abs()).fold(0.0, f64::max);
+    assert!(worst > 0.05, "the blocks rule erred by {:.3}% at most", 100.0 * worst);
+    let e = parse_scene("time: {steady_stop: {rule: transient, window: 1.5}}\n").unwrap_err().to_string();
+    assert!(e.contains("time.steady_stop.window") && e.contains("(0, 1]"), "{e}");
+    let e = parse_scene("time: {steady_stop: {window: 0.5}}\n").unwrap_err().to_string();
+    assert!(e.contains("time.steady_stop.window") && e.contains("rule: transient"), "{e}");
+    let e = parse_scene("time: {steady_stop: {rule: linear}}\n").unwrap_err().to_string();
+    assert!(e.contains("time.steady_stop.rule") && e.contains("transient"), "{e}");
+}
+
 /// `time.linear_start` on the empty box (the linear system itself): started
 /// on the orbit the run stays on it from the first step, within 1e-6 of the
 /// amplitude at 14.5 Hz near the resonance, where from rest the transient is

@@ -5,7 +5,7 @@
 //! tall as it); [`engine::Simulation`] integrates spheres and the primary mass
 //! together with velocity Verlet, its [`forces`] evaluating the [`contact`]
 //! law over [`neighbor`] lists; [`handoff`] carries a run's end state to the next
-//! frequency; [`record`] samples the time series and the summary that
+//! frequency; [`record`] samples the time series (and [`steady_stop`] may end the run once steady) and the summary that
 //! [`crate::io`] writes as Parquet.
 
 pub mod checks;
@@ -23,6 +23,7 @@ pub mod record;
 pub mod scene;
 pub mod start;
 pub mod state;
+pub mod steady_stop;
 
 pub use diagnostics::{Energy, Velocities};
 pub use engine::Simulation;

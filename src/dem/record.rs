@@ -13,6 +13,8 @@ use super::engine::Simulation;
 use super::error::DemError;
 use super::handoff::{end_state, resume_time, EndState};
 use super::params::Params;
+pub use super::steady_stop::{SteadyStop, StopRule};
+use super::steady_stop::StopWatch;
 
 /// How long to run and what to record.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -34,59 +36,6 @@ pub struct RunSpec {
     /// it. Not serialised when false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub keep_end: bool,
-}
-
-/// The automatic steady-state stop (`time.steady_stop`): at each drive
-/// period the box's half peak-to-peak over that period is recorded; the run
-/// stops at the first period end, after `min_time`, where the mean of the last
-/// `periods` amplitudes differs from the mean of the `periods` before them by
-/// at most `tolerance` of it. `duration` stays the upper limit. The recorded
-/// tail keeps the length of the planned window [start, duration], ending at
-/// the stop.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct SteadyStop {
-    /// Relative tolerance on the amplitude.
-    pub tolerance: f64,
-    /// Periods in each of the two compared blocks.
-    pub periods: u32,
-    /// Earliest stop, s.
-    pub min_time: f64,
-}
-
-/// Per-period amplitudes of the box and the stop test of [`SteadyStop`].
-struct StopWatch {
-    rule: SteadyStop,
-    period: f64,
-    next: f64,
-    lo: f64,
-    hi: f64,
-    amps: Vec<f64>,
-}
-
-impl StopWatch {
-    fn new(rule: SteadyStop, f: f64) -> Self {
-        StopWatch { rule, period: 1.0 / f, next: 1.0 / f, lo: f64::INFINITY, hi: f64::NEG_INFINITY, amps: Vec::new() }
-    }
-
-    /// Feeds the box position z at time t; true when the run may stop.
-    fn feed(&mut self, t: f64, z: f64) -> bool {
-        self.lo = self.lo.min(z);
-        self.hi = self.hi.max(z);
-        if t + 1e-12 < self.next {
-            return false;
-        }
-        self.amps.push(0.5 * (self.hi - self.lo));
-        self.next += self.period;
-        (self.lo, self.hi) = (z, z);
-        let p = self.rule.periods as usize;
-        let n = self.amps.len();
-        if t < self.rule.min_time || n < 2 * p {
-            return false;
-        }
-        let last = self.amps[n - p..].iter().sum::<f64>() / p as f64;
-        let before = self.amps[n - 2 * p..n - p].iter().sum::<f64>() / p as f64;
-        (last - before).abs() <= self.rule.tolerance * last
-    }
 }
 
 /// Time series at the sample rate. `f_part` is the mean over the interval

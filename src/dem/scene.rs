@@ -32,10 +32,16 @@
 //!   - `time.steps_per_contact` N (unset) — δt = t_c/N, with t_c the Hertz
 //!     contact time at the expected impact speed (the one the δt check uses);
 //!     replaces `time.dt`. With softening, the same N gives δt × s^(2/5).
-//!   - `time.steady_stop` (unset) `{tolerance: 0.01, periods: 5, min_time: 0}`
-//!     — stop once the box's per-period amplitude is steady (the mean of the
-//!     last `periods` within `tolerance` of the `periods` before); `duration`
-//!     is then the upper limit (see `record::SteadyStop`).
+//!   - `time.steady_stop` (unset) `{rule: blocks, tolerance: 0.01, periods: 5,
+//!     min_time: 0}` — stop once the box's motion is steady; `duration` is
+//!     then the upper limit (see `steady_stop`). `rule: blocks`: the mean of
+//!     the last `periods` per-period amplitudes within `tolerance` of the
+//!     `periods` before (stops early near resonance: kept for its cached
+//!     runs); `rule: transient`: the analysis window's remaining transient
+//!     plus two standard errors within `tolerance` of the steady first
+//!     harmonic, the window (`window`, a fraction of the run so far: the
+//!     experiment's `analysis.window.fraction`, 0.5 alone) holding at least
+//!     `periods` periods.
 //!   - `time.adaptive` (unset) `{max_factor: 64, margin: 0.5}` — while no
 //!     contact is active, steps of up to `max_factor` δt, as long as no
 //!     contact can begin within `margin` of the guaranteed contact-free
@@ -56,7 +62,7 @@ use serde::Deserialize;
 use super::deposit::DepositionParams;
 use super::error::DemError;
 use super::params::{Adaptive, BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
-use super::record::{RunSpec, SteadyStop};
+use super::record::{RunSpec, SteadyStop, StopRule};
 
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -165,17 +171,34 @@ impl RawAdaptive {
     }
 }
 
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSteadyStop {
+    pub rule: Option<String>,
     pub tolerance: Option<f64>,
     pub periods: Option<u32>,
     pub min_time: Option<f64>,
+    pub window: Option<f64>,
 }
 
 impl RawSteadyStop {
     fn resolve(self) -> Result<SteadyStop, DemError> {
-        let s = SteadyStop { tolerance: self.tolerance.unwrap_or(0.01), periods: self.periods.unwrap_or(5), min_time: self.min_time.unwrap_or(0.0) };
+        let rule = match self.rule.as_deref() {
+            None | Some("blocks") => {
+                if let Some(w) = self.window {
+                    return Err(DemError::invalid("time.steady_stop.window", w, "the window belongs to rule: transient; remove it or set that rule"));
+                }
+                StopRule::Blocks
+            }
+            Some("transient") => {
+                if let Some(w) = self.window.filter(|w| !(w.is_finite() && *w > 0.0 && *w <= 1.0)) {
+                    return Err(DemError::invalid("time.steady_stop.window", w, "use a fraction of the run in (0, 1], e.g. 0.5"));
+                }
+                StopRule::Transient { window: self.window }
+            }
+            Some(other) => return Err(DemError::invalid("time.steady_stop.rule", other, "use `blocks` or `transient`")),
+        };
+        let s = SteadyStop { tolerance: self.tolerance.unwrap_or(0.01), periods: self.periods.unwrap_or(5), min_time: self.min_time.unwrap_or(0.0), rule };
         if !(s.tolerance.is_finite() && s.tolerance > 0.0) {
             return Err(DemError::invalid("time.steady_stop.tolerance", s.tolerance, "use a fraction > 0, e.g. 0.01"));
         }

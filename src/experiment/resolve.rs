@@ -14,7 +14,7 @@ use super::selection::select;
 use super::config::{locate, ConfigError, RawExperiment};
 use super::plan::*;
 use super::point_scene::scene_of;
-use super::run_windows::{check_window, set_run_length};
+use super::run_windows::{check_window, judge_the_analysis_window, set_run_length};
 use super::sweep::axis_values;
 use crate::analysis::rigid::{rigid_point, RigidSystem};
 use crate::analysis::{FrfModel, Numerator, SteadyOptions, WindowSpec};
@@ -304,6 +304,7 @@ fn points_of(
                 "a continued run has a fixed length; remove time.steady_stop or the neighbour start",
             ));
         }
+        judge_the_analysis_window(ctx, &mut scene, &window)?;
         let label = coords_label(&coords);
         let Some(f) = drive_f(&scene.params.drive) else {
             return Err(ctx.err(&["scene", "drive"], "drive.mode", "fixed", "an experiment analyses driven runs; use coupled, empty or shaker"));

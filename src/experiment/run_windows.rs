@@ -42,3 +42,29 @@ pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &Wind
     scene.run = RunSpec { duration, window: (t0, duration), snapshot: false, ..scene.run };
     Ok(())
 }
+
+/// A run that stops itself by the `transient` rule judges the window the
+/// analysis reads: the rule's `window` is `analysis.window.fraction`, set
+/// here where the scene leaves it unset, and refused where it differs or the
+/// analysis skips the run's end (the rule judges the last periods).
+pub(super) fn judge_the_analysis_window(ctx: &Ctx, scene: &mut Scene, analysis: &WindowSpec) -> Result<(), ConfigError> {
+    use crate::dem::record::StopRule;
+    let Some(stop) = scene.run.steady_stop.as_mut() else { return Ok(()) };
+    let StopRule::Transient { window } = &mut stop.rule else { return Ok(()) };
+    let at = ["scene", "time", "steady_stop", "window"];
+    if analysis.skip > 0.0 {
+        return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", analysis.skip, "the transient stop judges the run's last periods; remove the skip or the stop"));
+    }
+    match *window {
+        Some(w) if w != analysis.fraction => Err(ctx.err(
+            &at,
+            "time.steady_stop.window",
+            w,
+            &format!("the stop must judge the analysis window, analysis.window.fraction = {}; remove time.steady_stop.window", analysis.fraction),
+        )),
+        _ => {
+            *window = Some(analysis.fraction);
+            Ok(())
+        }
+    }
+}

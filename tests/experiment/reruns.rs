@@ -308,3 +308,33 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
         .collect();
     assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
 }
+
+/// The `transient` stop in an experiment judges the analysis window: its
+/// `window` is set from `analysis.window.fraction`, enters the DEM key (so
+/// the rule's runs are not the `blocks` rule's), and a window that differs,
+/// or an analysis that skips the run's end, is refused naming the key.
+#[test]
+fn the_transient_stop_judges_the_analysis_window() {
+    let with = |stop: &str| TINY.replace("time: {dt: 5.0e-7, duration: 0.5}", &format!("time: {{dt: 5.0e-7, duration: 0.5, steady_stop: {stop}}}"));
+    let p = plan(&with("{rule: transient, tolerance: 0.05}"));
+    for pt in &p.points {
+        let stop = pt.scene.run.steady_stop.unwrap();
+        assert_eq!(stop.rule, pdlab::dem::record::StopRule::Transient { window: Some(0.5) }, "{}", pt.label);
+    }
+    let store = Store::new(tmp("transient-keys").join("cache"));
+    // the runs' identities (their keys once the bed is in the store)
+    let dem = |text: &str| {
+        let (p, v) = (plan(text), Versions::default());
+        let k = pdlab::experiment::keys::plan_keys(&p, &store, &v);
+        (0..p.points.len()).map(|i| k.run_id(&p, &v, i).unwrap()).collect::<Vec<_>>()
+    };
+    let (transient, blocks) = (dem(&with("{rule: transient, tolerance: 0.05}")), dem(&with("{tolerance: 0.05}")));
+    assert!(transient.iter().zip(&blocks).all(|(a, b)| a != b));
+    // the `blocks` rule written out keeps the key of the rule left implicit
+    assert_eq!(blocks, dem(&with("{rule: blocks, tolerance: 0.05}")));
+    let e = from_text(&with("{rule: transient, window: 0.25}"), "tiny.yaml").unwrap_err().to_string();
+    assert!(e.contains("time.steady_stop.window") && e.contains("analysis.window.fraction = 0.5") && e.contains("tiny.yaml line 6"), "{e}");
+    let skip = with("{rule: transient}").replace("window: {fraction: 0.5}", "window: {fraction: 0.25, skip: 0.25}");
+    let e = from_text(&skip, "tiny.yaml").unwrap_err().to_string();
+    assert!(e.contains("analysis.window.skip"), "{e}");
+}
