@@ -247,3 +247,7 @@ compare:
         gas-tall:
           scene: *e100
           sweep: {sdof.c: [7.6], box.lz: [0.26, 0.30]}
+    stop-1pct:
+      description: each regime's grains, step and bed from rest, stopped by the transient rule (the last half's remaining transient plus two standard errors within 1% of the steady first harmonic, at least 10 periods, after 0.5 s; at most 8 s), its last half analysed, against the reference's 8 s runs (added 2026-12-20)
+      scene:
+        time: {duration: 8.0, steady_stop: {rule: transient, tolerance: 0.01, periods: 10, min_time: 0.5}}
