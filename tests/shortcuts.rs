@@ -217,7 +217,7 @@ fn steady_stop_ends_the_run_at_the_steady_state() {
 /// the judged window (the last half of the run) is within the tolerance (1%)
 /// of paper Eq. 5, with a margin of half of it, at every frequency, and the
 /// run stops before its 10 s limit (measured: 14, 15, 15.5, 16 Hz stop at
-/// 3.07, 4.20, 3.94, 3.31 s, X off by −0.73, +0.74, −0.43, +0.56%). The
+/// 3.29, 4.40, 4.00, 3.50 s, X off by −0.42, +0.65, −0.41, +0.28%). The
 /// `blocks` rule at 2% over 5 periods stops on a beat at 15.5 Hz after 1.42 s
 /// and misses by 10.6% (the reason for the second rule); that miss is
 /// asserted too (> 5%), so that this test notices if the comparison it

@@ -205,6 +205,13 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
             human(saved / jobs.max(1) as f64)
         );
     }
+    if s.self_stopping > 0 {
+        println!(
+            "         an upper bound: {} of these runs ({:.0}% of it) stop themselves once steady (time.steady_stop) and are counted at their full duration",
+            s.self_stopping,
+            100.0 * s.stopping_share
+        );
+    }
 }
 
 /// Seconds as s, min, h or days.

@@ -39,9 +39,10 @@
 //!     `periods` before (stops early near resonance: kept for its cached
 //!     runs); `rule: transient`: the analysis window's remaining transient
 //!     plus two standard errors within `tolerance` of the steady first
-//!     harmonic, the window (`window`, a fraction of the run so far: the
-//!     experiment's `analysis.window.fraction`, 0.5 alone) holding at least
-//!     `periods` periods.
+//!     harmonic (one harmonic per `cycle` drive periods, default 2), the
+//!     window (`window`, a fraction of the run so far: the experiment's
+//!     `analysis.window.fraction`, 0.5 alone) holding at least `periods`
+//!     periods.
 //!   - `time.adaptive` (unset) `{max_factor: 64, margin: 0.5}` — while no
 //!     contact is active, steps of up to `max_factor` δt, as long as no
 //!     contact can begin within `margin` of the guaranteed contact-free
@@ -179,6 +180,7 @@ pub struct RawSteadyStop {
     pub periods: Option<u32>,
     pub min_time: Option<f64>,
     pub window: Option<f64>,
+    pub cycle: Option<u32>,
 }
 
 impl RawSteadyStop {
@@ -188,13 +190,19 @@ impl RawSteadyStop {
                 if let Some(w) = self.window {
                     return Err(DemError::invalid("time.steady_stop.window", w, "the window belongs to rule: transient; remove it or set that rule"));
                 }
+                if let Some(c) = self.cycle {
+                    return Err(DemError::invalid("time.steady_stop.cycle", c, "the cycle belongs to rule: transient; remove it or set that rule"));
+                }
                 StopRule::Blocks
             }
             Some("transient") => {
                 if let Some(w) = self.window.filter(|w| !(w.is_finite() && *w > 0.0 && *w <= 1.0)) {
                     return Err(DemError::invalid("time.steady_stop.window", w, "use a fraction of the run in (0, 1], e.g. 0.5"));
                 }
-                StopRule::Transient { window: self.window }
+                if self.cycle == Some(0) {
+                    return Err(DemError::invalid("time.steady_stop.cycle", 0, "use at least 1 drive period per harmonic, e.g. 2"));
+                }
+                StopRule::Transient { window: self.window, cycle: self.cycle.unwrap_or(crate::dem::steady_stop::DEFAULT_CYCLE) }
             }
             Some(other) => return Err(DemError::invalid("time.steady_stop.rule", other, "use `blocks` or `transient`")),
         };

@@ -14,12 +14,13 @@
 //!   one that decays slowly, and stops early on both: on the paper's dense bed
 //!   at 2% over 5 periods it missed C_eff by 33% (docs/speed-vs-error.md).
 //! - `transient`: estimates how far the analysis window's first harmonic
-//!   still is from the steady state. Per period j the first harmonic of the
-//!   box motion, Z_j (z ≈ m + Re Z_j e^(iωt), least squares over the
-//!   period's samples), follows Z_j = Z∞ + B r^j for a linear system started
-//!   anywhere: the free oscillation, sampled once a drive period, decays and
-//!   turns by the same complex factor r every period. Over the window (the last `window`
-//!   fraction of the periods so far, as the analysis takes it) r is
+//!   still is from the steady state. Per cycle j of `cycle` drive periods
+//!   ([`DEFAULT_CYCLE`]) the first harmonic of the box motion, Z_j
+//!   (z ≈ m + Re Z_j e^(iωt), least squares over the cycle's samples),
+//!   follows Z_j = Z∞ + B r^j for a linear system started anywhere: the free
+//!   oscillation, sampled once a cycle, decays and turns by the same
+//!   complex factor r every cycle. Over the window (the last `window`
+//!   fraction of the cycles so far, as the analysis takes it) r is
 //!   estimated from successive differences, Z∞ and B by least squares; the
 //!   transient's share of the window mean, |B Σr^j|/n, plus two standard
 //!   errors of the window mean from the residual scatter (the chaotic bed's
@@ -33,6 +34,13 @@ use serde::Serialize;
 /// Successive period ends at which the `transient` rule must hold before the
 /// run stops: one pass can be a coincidence of the residual scatter.
 pub const CONFIRM: u32 = 3;
+
+/// Drive periods per harmonic of the `transient` rule: 2, so that a bed that
+/// hits the box every other period (period doubling, common in particle
+/// dampers: at Lz = 0.087 m and 10 Hz the per-period harmonic alternates in
+/// phase by ±0.15 rad) averages out within each harmonic, where one period
+/// per harmonic reads the alternation as a transient that never decays.
+pub const DEFAULT_CYCLE: u32 = 2;
 
 /// The `transient` rule's window where nothing sets it: the last half, the
 /// window of the experiments' 2–8 s runs.
@@ -68,6 +76,8 @@ pub enum StopRule {
         /// experiment, the analysis window's `fraction` (set there when
         /// unset); alone (`pdlab sim`), [`DEFAULT_WINDOW`] when unset.
         window: Option<f64>,
+        /// Drive periods per harmonic Z_j ([`DEFAULT_CYCLE`]).
+        cycle: u32,
     },
 }
 
@@ -149,7 +159,9 @@ pub struct StopWatch {
     lo: f64,
     hi: f64,
     amps: Vec<f64>,
-    /// This period's least-squares sums for z = m + a cos ωt + b sin ωt:
+    /// Periods in the current cycle (`transient`: `cycle` per harmonic).
+    in_cycle: u32,
+    /// This cycle's least-squares sums for z = m + a cos ωt + b sin ωt:
     /// the normal matrix of (1, cos, sin) and its right-hand side.
     normal: Matrix3<f64>,
     rhs: Vector3<f64>,
@@ -168,6 +180,7 @@ impl StopWatch {
             lo: f64::INFINITY,
             hi: f64::NEG_INFINITY,
             amps: Vec::new(),
+            in_cycle: 0,
             normal: Matrix3::zeros(),
             rhs: Vector3::zeros(),
             harmonics: Vec::new(),
@@ -188,14 +201,23 @@ impl StopWatch {
             return false;
         }
         self.amps.push(0.5 * (self.hi - self.lo));
-        // a period holds a whole number of samples only by chance: the least
-        // squares sinusoid, unlike a lock-in sum, does not leak the mean or
-        // the e^(+iωt) part into the harmonic where it does not
-        let h = self.normal.lu().solve(&self.rhs).map_or(Complex::new(f64::NAN, f64::NAN), |x| Complex::new(x[1], -x[2]));
-        self.harmonics.push(h);
         self.next += self.period;
         (self.lo, self.hi) = (z, z);
-        (self.normal, self.rhs) = (Matrix3::zeros(), Vector3::zeros());
+        self.in_cycle += 1;
+        let cycle = match self.rule.rule {
+            StopRule::Transient { cycle, .. } => cycle.max(1),
+            StopRule::Blocks => 1,
+        };
+        if self.in_cycle == cycle {
+            // a cycle holds a whole number of samples only by chance: the
+            // least-squares sinusoid, unlike a lock-in sum, does not leak the
+            // mean or the e^(+iωt) part into the harmonic where it does not
+            let h = self.normal.lu().solve(&self.rhs).map_or(Complex::new(f64::NAN, f64::NAN), |x| Complex::new(x[1], -x[2]));
+            self.harmonics.push(h);
+            (self.in_cycle, self.normal, self.rhs) = (0, Matrix3::zeros(), Vector3::zeros());
+        } else if matches!(self.rule.rule, StopRule::Transient { .. }) {
+            return false;
+        }
         if t < self.rule.min_time {
             return false;
         }
@@ -210,10 +232,11 @@ impl StopWatch {
                 let before = self.amps[n - 2 * p..n - p].iter().sum::<f64>() / p as f64;
                 (last - before).abs() <= self.rule.tolerance * last
             }
-            StopRule::Transient { window } => {
+            StopRule::Transient { window, cycle } => {
                 let k = self.harmonics.len();
                 let n = ((window.unwrap_or(DEFAULT_WINDOW) * k as f64 + 1e-9).floor() as usize).max(1);
-                let pass = n >= p.max(4)
+                let pass = n >= 4
+                    && n * cycle as usize >= p
                     && transient_estimate(&self.harmonics[k - n..]).is_some_and(|e| e.relative_error() <= self.rule.tolerance);
                 self.passes = if pass { self.passes + 1 } else { 0 };
                 self.passes >= CONFIRM
@@ -269,7 +292,7 @@ mod tests {
     #[test]
     fn the_watch_locks_in_on_each_period() {
         let (f, rate, zh) = (7.3, 4000.0, c(1.0e-3, -4.0e-4));
-        let rule = SteadyStop { tolerance: 1e-6, periods: 5, min_time: 0.0, rule: StopRule::Transient { window: Some(0.5) } };
+        let rule = SteadyStop { tolerance: 1e-6, periods: 5, min_time: 0.0, rule: StopRule::Transient { window: Some(0.5), cycle: 1 } };
         let mut w = StopWatch::new(rule, f);
         let om = 2.0 * std::f64::consts::PI * f;
         let mut stopped_at = None;
@@ -288,5 +311,24 @@ mod tests {
         // the rule has held CONFIRM times (10 periods + 2)
         let t = stopped_at.expect("a steady signal stops the run");
         assert!((t * f - 12.0).abs() < 0.01, "stopped at {t} s ({} periods)", t * f);
+    }
+
+    /// A bed that hits the box every other period adds a subharmonic (ω/2)
+    /// to z: one period per harmonic reads it as an alternation that never
+    /// decays (r ≈ −1) and never stops; two (the default cycle) average it
+    /// out and stop on the steady state.
+    #[test]
+    fn a_period_doubled_motion_stops_with_two_periods_a_cycle() {
+        let (f, rate) = (10.0, 4000.0);
+        let om = 2.0 * std::f64::consts::PI * f;
+        let stop_time = |cycle: u32| {
+            let rule = SteadyStop { tolerance: 0.01, periods: 10, min_time: 0.0, rule: StopRule::Transient { window: Some(0.5), cycle } };
+            let mut w = StopWatch::new(rule, f);
+            (1..(rate as usize * 8)).map(|i| i as f64 / rate).find(|&t| w.feed(t, 1.0e-3 * (om * t).cos() + 3.0e-4 * (0.5 * om * t + 0.3).sin()))
+        };
+        assert_eq!(stop_time(1), None);
+        let t = stop_time(2).expect("stops");
+        // 10 periods in the window = 5 cycles, 10 cycles run, then CONFIRM
+        assert!((t * f - 24.0).abs() < 0.01, "stopped after {} periods", t * f);
     }
 }

@@ -50,7 +50,7 @@ pub(super) fn set_run_length(ctx: &Ctx, scene: &mut Scene, f: f64, record: &Wind
 pub(super) fn judge_the_analysis_window(ctx: &Ctx, scene: &mut Scene, analysis: &WindowSpec) -> Result<(), ConfigError> {
     use crate::dem::record::StopRule;
     let Some(stop) = scene.run.steady_stop.as_mut() else { return Ok(()) };
-    let StopRule::Transient { window } = &mut stop.rule else { return Ok(()) };
+    let StopRule::Transient { window, .. } = &mut stop.rule else { return Ok(()) };
     let at = ["scene", "time", "steady_stop", "window"];
     if analysis.skip > 0.0 {
         return Err(ctx.err(&["analysis", "window", "skip"], "analysis.window.skip", analysis.skip, "the transient stop judges the run's last periods; remove the skip or the stop"));

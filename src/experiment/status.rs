@@ -56,6 +56,11 @@ pub struct Status {
     /// Their share of the estimated cost (0 to 1): how much the estimate
     /// may overstate.
     pub maybe_share: f64,
+    /// Missing DEM runs that stop themselves once steady
+    /// (`time.steady_stop`): counted in `steps` at their full duration.
+    pub self_stopping: usize,
+    /// Their share of the estimated cost (0 to 1).
+    pub stopping_share: f64,
     /// The prior cost, s of one core, of the longest job of the runner's
     /// pool (a run, a chain or a family of box heights; scaled as the rest
     /// of the estimate): no `-j` finishes the run sooner.
@@ -225,6 +230,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let families = super::lid::families(plan, v);
     let outlook = lid_outlook(plan, &families, store, &keys.dem);
     let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
+    let (mut self_stopping, mut stopping_prior) = (0, 0.0);
     for (i, p) in plan.points.iter().enumerate() {
         if p.rigid.is_some() {
             rigid += 1;
@@ -259,6 +265,10 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
                 }
                 steps += dem_input.steps();
                 prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                if p.scene.run.steady_stop.is_some() {
+                    self_stopping += 1;
+                    stopping_prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                }
             }
             tally(&mut dem, r);
         }
@@ -307,6 +317,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         lid_free_maybe,
         maybe_steps,
         maybe_share: if prior > 0.0 { maybe_prior / prior } else { 0.0 },
+        self_stopping,
+        stopping_share: if prior > 0.0 { stopping_prior / prior } else { 0.0 },
         longest_prior_s,
     }
 }

@@ -97,6 +97,12 @@ fn status_says_why_entries_must_run() {
     let st = status::status(&plan(TINY), &store, &v, &d.join("results"));
     assert_eq!(st.stages[1].to_run, 1, "{:?}", st.stages[1].reasons);
     assert!(st.stages[1].reasons.keys().all(|r| r.starts_with("not in the cache (removed")), "{:?}", st.stages[1].reasons);
+    assert_eq!((st.self_stopping, st.stopping_share), (0, 0.0));
+    // runs that stop themselves are counted, at their full length
+    let stop = TINY.replace("duration: 0.5}", "duration: 0.5, steady_stop: {rule: transient}}");
+    let st = status::status(&plan(&stop), &store, &v, &d.join("results"));
+    assert_eq!(st.self_stopping, 8);
+    assert!((st.stopping_share - 1.0).abs() < 1e-12, "{}", st.stopping_share);
 }
 
 #[test]

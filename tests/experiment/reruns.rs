@@ -319,7 +319,7 @@ fn the_transient_stop_judges_the_analysis_window() {
     let p = plan(&with("{rule: transient, tolerance: 0.05}"));
     for pt in &p.points {
         let stop = pt.scene.run.steady_stop.unwrap();
-        assert_eq!(stop.rule, pdlab::dem::record::StopRule::Transient { window: Some(0.5) }, "{}", pt.label);
+        assert_eq!(stop.rule, pdlab::dem::record::StopRule::Transient { window: Some(0.5), cycle: 2 }, "{}", pt.label);
     }
     let store = Store::new(tmp("transient-keys").join("cache"));
     // the runs' identities (their keys once the bed is in the store)
