@@ -9,7 +9,10 @@
 # length cost on the published fits; what the softening costs at 0.057 m,
 # E/1000 against the paper's grains, both run 13.12 s, is 0.011 m_p and 0.8%
 # (soft1000-dt2-long-dense in results/speed-vs-error/). The published runs
-# are cache hits here.
+# are cache hits here. `stop-1pct` (added 2026-12-20) runs from rest until the
+# transient stop holds at 1% (time.steady_stop, rule transient; at most 8 s),
+# in the regime where the first stop rule (2% over 5 periods) missed C_eff by
+# 33% (soft1000-auto in results/speed-vs-error/).
 #
 # The scene, grid, analysis and rigid points are those of
 # experiments/end-to-end.yaml (and so of the preset fast of paper.yaml).
@@ -57,3 +60,7 @@ compare:
       description: 3 s runs from rest, last 1.5 s analysed; the published runs at 0.057 and 0.072 m (regime dense), and at 0.042 m until 2026-12-14
       scene:
         time: {duration: 3.0}
+    stop-1pct:
+      description: runs from rest stopped by the transient rule (the last half's remaining transient plus two standard errors within 1% of the steady first harmonic, at least 10 periods, after 0.5 s; at most 8 s), last half analysed (added 2026-12-20)
+      scene:
+        time: {duration: 8.0, steady_stop: {rule: transient, tolerance: 0.01, periods: 10, min_time: 0.5}}
