@@ -75,9 +75,10 @@ fidelity:
         1000 times softer (material.softening: 1000: E/1000, damping x
         1000^(-3/5), the same binary restitution) at twice the time step that
         softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
-        except dense beds (3 s runs, the last 1.5 s analysed; the tightest
-        box at C = 7.6 2 s from the steady orbit of the linear system of
-        mass M + m_p, time.linear_start) and the chaotic beds near the
+        except dense beds (at C = 7.6 runs that stop themselves once steady,
+        at most 8 s, the last half analysed; at C = 26.3 3 s runs, the last
+        1.5 s analysed; the tightest box at C = 7.6 2 s from the steady orbit
+        of the linear system of mass M + m_p, time.linear_start) and the chaotic beds near the
         optimal height (grains 10 times softer, at three times the step
         that softening allows, 6.594e-7 s) and the tall boxes of C = 7.6
         (8 s runs of grains 100 times softer, at 5.521e-7 s; at 0.26 m 10
@@ -119,14 +120,20 @@ fidelity:
         dense:
           description: >
             Beds that fill the box to near its lid (the M_eff overshoot): near
-            resonance they relax over more than 2 s, so 3 s runs, last 1.5 s
-            analysed. Against the paper's 13.12 s runs at Lz = 0.057 m, 2 s
-            runs miss C_eff by 6.8%, 3 s runs come within 0.020 m_p and
-            0.04%, 4 s runs within 0.009 m_p and 0.5% at a third more cost
-            (settings soft1000-dt2-vs-long-dense, soft1000-dt2-3s-dense,
-            soft1000-dt2-4s-dense); on this grid against 8 s runs of the same
-            grains 3 s runs are within 0.009 m_p and 3.5% at 0.057 and
-            0.072 m (experiments/dense-check.yaml). The linear start does not
+            resonance they relax over more than 2 s, so each run goes on
+            until the transient stop holds (time.steady_stop, rule transient:
+            the last half's remaining transient plus two standard errors
+            within 1% of the steady first harmonic; at most 8 s), the last
+            half analysed. On this grid, against 8 s runs of the same grains,
+            those runs are within 0.002 m_p and 0.5% at 0.057 and 0.072 m, at
+            the steps of the 3 s runs they replaced (1.00-1.01 times them),
+            which were within 0.009 m_p and 3.5% (stop-1pct and rest-3s of
+            experiments/dense-check.yaml; the published runs until
+            2026-12-20 were rest-3s). Against the paper's 13.12 s runs at
+            Lz = 0.057 m, 2 s runs miss C_eff by 6.8%, 3 s runs come within
+            0.020 m_p and 0.04% on 12-18 Hz, 4 s runs within 0.009 m_p and
+            0.5% (settings soft1000-dt2-vs-long-dense, soft1000-dt2-3s-dense,
+            soft1000-dt2-4s-dense). The linear start does not
             serve here: the bed damps (C_eff = 1.2-1.6 C), so the linear
             orbit of M + m_p with C overshoots the steady response, and 2 s
             runs from it read C_eff 4.7% and 8.4% low.
@@ -134,7 +141,7 @@ fidelity:
             overshoot, E/1000 (3 s) reads M_eff 0.145 m_p high and C_eff 10.4%
             low against the 2 s reference, E/10 (2 s) 0.026 m_p and 3.3%
             (experiments/regime-check.yaml), so 0.087 m is in chaotic-onset (the chaotic grains, 4 s runs).
-          scene: &dense-scene {time: {duration: 3.0}}
+          scene: &dense-stop-scene {time: {duration: 8.0, steady_stop: {rule: transient, tolerance: 0.01, periods: 10, min_time: 0.5}}}
           sweep: {sdof.c: [7.6], box.lz: [0.057, 0.072]}
         dense-c26:
           description: >
@@ -148,7 +155,9 @@ fidelity:
             paper-c26-dense057). The transient decays within 0.15 s at this
             dashpot, so the linear start changes little (within 0.0003 m_p
             and 0.15% at 0.042 m; experiments/linear-start.yaml) and is not used.
-          scene: *dense-scene
+            Its runs last 3 s (the last 1.5 s analysed): the transient stop
+            was checked at C = 7.6 only.
+          scene: &dense-scene {time: {duration: 3.0}}
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:
           description: >
@@ -328,7 +337,7 @@ fidelity:
           scene: *dense-tight-scene
           sweep: {sdof.c: [7.6], box.lz: [0.042]}
         dense:
-          scene: *dense-scene
+          scene: *dense-stop-scene
           sweep: {sdof.c: [7.6], box.lz: [0.047, 0.052, 0.057, 0.065, 0.072]}
         dense-c26:
           scene: *dense-scene

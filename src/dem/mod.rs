@@ -5,8 +5,9 @@
 //! tall as it); [`engine::Simulation`] integrates spheres and the primary mass
 //! together with velocity Verlet, its [`forces`] evaluating the [`contact`]
 //! law over [`neighbor`] lists; [`handoff`] carries a run's end state to the next
-//! frequency; [`record`] samples the time series (and [`steady_stop`] may end the run once steady) and the summary that
-//! [`crate::io`] writes as Parquet.
+//! frequency; [`record`] samples the time series and the summary that
+//! [`crate::io`] writes as Parquet, and [`steady_stop`] may end a run once it
+//! is steady.
 
 pub mod checks;
 pub mod adaptive;

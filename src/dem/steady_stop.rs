@@ -31,7 +31,7 @@
 use nalgebra::{Complex, Matrix3, Vector3};
 use serde::Serialize;
 
-/// Successive period ends at which the `transient` rule must hold before the
+/// Successive cycle ends at which the `transient` rule must hold before the
 /// run stops: one pass can be a coincidence of the residual scatter.
 pub const CONFIRM: u32 = 3;
 
@@ -72,7 +72,7 @@ pub enum StopRule {
     Blocks,
     /// The window's remaining transient and scatter are within tolerance.
     Transient {
-        /// The judged window: this fraction of the periods run so far. In an
+        /// The judged window: this fraction of the cycles run so far. In an
         /// experiment, the analysis window's `fraction` (set there when
         /// unset); alone (`pdlab sim`), [`DEFAULT_WINDOW`] when unset.
         window: Option<f64>,
@@ -87,7 +87,7 @@ impl StopRule {
     }
 }
 
-/// What the `transient` rule makes of a window of per-period harmonics.
+/// What the `transient` rule makes of a window of per-cycle harmonics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TransientEstimate {
     /// The steady first harmonic Z∞ (complex amplitude, m).
@@ -96,7 +96,7 @@ pub struct TransientEstimate {
     pub transient: f64,
     /// Standard error of the window mean from the residual scatter, m.
     pub std_error: f64,
-    /// The per-period factor r of the transient.
+    /// The per-cycle factor r of the transient.
     pub ratio: Complex<f64>,
 }
 
@@ -108,7 +108,7 @@ impl TransientEstimate {
     }
 }
 
-/// Fits Z_j = Z∞ + B r^j to a window of per-period harmonics `z` (at least
+/// Fits Z_j = Z∞ + B r^j to a window of per-cycle harmonics `z` (at least
 /// four). None where the transient does not decay (|r| ≥ 1 − 1e-3) or the
 /// window is too short.
 pub fn transient_estimate(z: &[Complex<f64>]) -> Option<TransientEstimate> {
