@@ -17,10 +17,11 @@ use crate::analysis::WindowSpec;
 
 /// Appends to `points` a run of `duration` s, started as the FRF run is,
 /// for each published point of `timeseries` (indices into `points`) whose
-/// FRF run is shorter or continues another's, pushes each as its own chain
+/// FRF run is shorter, continues another's or stops itself once steady
+/// (its length is known only once it has run), pushes each as its own chain
 /// and makes `timeseries` point at the new runs. An FRF run not continued
-/// from a neighbour and at least `duration` long serves as it is (the
-/// preset `as-written` of the paper: 13.12 s).
+/// from a neighbour, of a fixed length and at least `duration` long serves
+/// as it is (the preset `as-written` of the paper: 13.12 s).
 pub(super) fn add_series_runs(
     ctx: &Ctx,
     points: &mut Vec<Point>,
@@ -35,7 +36,8 @@ pub(super) fn add_series_runs(
     }
     for slot in timeseries.iter_mut() {
         let i = *slot;
-        if points[i].scene.run.duration >= duration && points[i].after.is_none() {
+        let run = &points[i].scene.run;
+        if run.duration >= duration && points[i].after.is_none() && run.steady_stop.is_none() {
             continue; // the FRF run is this long already, from its own start
         }
         let mut q = points[i].clone();

@@ -255,6 +255,12 @@ fn a_longer_time_series_run_is_its_own_and_changes_no_frf_table() {
     let removed = maintenance::gc(&[plan(&longer)], &Store::new(d.join("results/cache")), &Versions::default()).removed;
     assert!(removed.is_empty(), "{removed:?}");
     assert_eq!(counts(&run_in(&d, &longer, Versions::default(), 2)), (0, 0, 0, 0));
+    // an FRF run that stops itself has no length to serve by, however long
+    // its limit: the series runs its whole duration apart, without the stop
+    let stops = same.replace("duration: 0.5}", "duration: 0.5, steady_stop: {rule: transient}}");
+    let p = plan(&stops);
+    assert_eq!(p.points.len(), 9);
+    assert_eq!((p.points[8].scene.run.duration, p.points[8].scene.run.steady_stop), (0.5, None));
 }
 
 
