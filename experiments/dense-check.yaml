@@ -12,7 +12,9 @@
 # are cache hits here. `stop-1pct` (added 2026-12-20) runs from rest until the
 # transient stop holds at 1% (time.steady_stop, rule transient; at most 8 s),
 # in the regime where the first stop rule (2% over 5 periods) missed C_eff by
-# 33% (soft1000-auto in results/speed-vs-error/).
+# 33% (soft1000-auto in results/speed-vs-error/); `rest-8s-c26`, `rest-3s-c26`
+# and `stop-1pct-c26` do the same at C = 26.3 N s/m (regime dense-c26 of the
+# default, 0.042 and 0.057 m; added 2026-12-20).
 #
 # The scene, grid, analysis and rigid points are those of
 # experiments/end-to-end.yaml (and so of the preset fast of paper.yaml).
@@ -64,3 +66,21 @@ compare:
       description: runs from rest stopped by the transient rule (the last half's remaining transient plus two standard errors within 1% of the steady first harmonic, at least 10 periods, after 0.5 s; at most 8 s), last half analysed (added 2026-12-20)
       scene:
         time: {duration: 8.0, steady_stop: {rule: transient, tolerance: 0.01, periods: 10, min_time: 0.5}}
+    rest-8s-c26:
+      description: as rest-8s at C = 26.3 N s/m, Lz = 0.042 and 0.057 m (the default's regime dense-c26), the reference of the two settings below
+      against: rest-8s-c26
+      scene:
+        time: {duration: 8.0}
+      sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
+    rest-3s-c26:
+      description: as rest-3s at C = 26.3 N s/m (the published runs of regime dense-c26), against rest-8s-c26
+      against: rest-8s-c26
+      scene:
+        time: {duration: 3.0}
+      sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
+    stop-1pct-c26:
+      description: as stop-1pct at C = 26.3 N s/m, against rest-8s-c26
+      against: rest-8s-c26
+      scene:
+        time: {duration: 8.0, steady_stop: {rule: transient, tolerance: 0.01, periods: 10, min_time: 0.5}}
+      sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
