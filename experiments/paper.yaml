@@ -75,10 +75,10 @@ fidelity:
         1000 times softer (material.softening: 1000: E/1000, damping x
         1000^(-3/5), the same binary restitution) at twice the time step that
         softening allows (2.774e-6 s), 2 s runs analysed over their last 1 s;
-        except dense beds (at C = 7.6 runs that stop themselves once steady,
-        at most 8 s, the last half analysed; at C = 26.3 3 s runs, the last
-        1.5 s analysed; the tightest box at C = 7.6 2 s from the steady orbit
-        of the linear system of mass M + m_p, time.linear_start) and the chaotic beds near the
+        except dense beds (runs that stop themselves once steady, at most
+        8 s, the last half analysed; the tightest box at C = 7.6 2 s from the
+        steady orbit of the linear system of mass M + m_p,
+        time.linear_start) and the chaotic beds near the
         optimal height (grains 10 times softer, at three times the step
         that softening allows, 6.594e-7 s) and the tall boxes of C = 7.6
         (8 s runs of grains 100 times softer, at 5.521e-7 s; at 0.26 m 10
@@ -155,9 +155,12 @@ fidelity:
             paper-c26-dense057). The transient decays within 0.15 s at this
             dashpot, so the linear start changes little (within 0.0003 m_p
             and 0.15% at 0.042 m; experiments/linear-start.yaml) and is not used.
-            Its runs last 3 s (the last 1.5 s analysed): the transient stop
-            was checked at C = 7.6 only.
-          scene: &dense-scene {time: {duration: 3.0}}
+            Its runs stop themselves as the dense regime's do: against 8 s
+            runs of the same grains they are within 0.007 m_p and 0.35% at
+            0.042 and 0.057 m at 0.58 of the steps of the 3 s runs they
+            replaced (2026-12-20), which were within 0.003 m_p and 0.17%
+            (stop-1pct-c26 and rest-3s-c26 of experiments/dense-check.yaml).
+          scene: *dense-stop-scene
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.057]}
         chaotic:
           description: >
@@ -340,7 +343,7 @@ fidelity:
           scene: *dense-stop-scene
           sweep: {sdof.c: [7.6], box.lz: [0.047, 0.052, 0.057, 0.065, 0.072]}
         dense-c26:
-          scene: *dense-scene
+          scene: *dense-stop-scene
           sweep: {sdof.c: [26.3], box.lz: [0.042, 0.047, 0.052, 0.057]}
         chaotic:
           scene: *chaotic-scene

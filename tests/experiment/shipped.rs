@@ -41,11 +41,12 @@ fn the_paper_experiment_declares_the_whole_study() {
     }
     for (c, lz, regime, young, duration) in [
         (7.6, 0.042, "dense-tight", 2.03e8, 2.0),
-        // at most 8 s: the runs stop themselves once steady (the transient
-        // rule at 1%; experiments/dense-check.yaml, stop-1pct)
+        // at most 8 s: the dense regimes' runs stop themselves once steady
+        // (the transient rule at 1%; experiments/dense-check.yaml, stop-1pct
+        // and stop-1pct-c26)
         (7.6, 0.057, "dense", 2.03e8, 8.0),
         (7.6, 0.072, "dense", 2.03e8, 8.0),
-        (26.3, 0.042, "dense-c26", 2.03e8, 3.0),
+        (26.3, 0.042, "dense-c26", 2.03e8, 8.0),
         // the dense setting misses the goal at 0.087 m (experiments/regime-check.yaml),
         // and 2 s runs read C_eff 5.6% high there (experiments/length-check.yaml)
         (7.6, 0.087, "chaotic-onset", 2.03e10, 4.0),
@@ -67,7 +68,7 @@ fn the_paper_experiment_declares_the_whole_study() {
         let p = at(c, lz);
         assert_eq!((p.regime.as_deref(), p.scene.params.material.young, p.scene.run.duration), (Some(regime), young, duration), "C = {c}, Lz = {lz}");
         let stop = p.scene.run.steady_stop.map(|s| (s.rule, s.tolerance));
-        let want = (regime == "dense").then_some((pdlab::dem::record::StopRule::Transient { window: Some(0.5), cycle: 2 }, 0.01));
+        let want = matches!(regime, "dense" | "dense-c26").then_some((pdlab::dem::record::StopRule::Transient { window: Some(0.5), cycle: 2 }, 0.01));
         assert_eq!(stop, want, "C = {c}, Lz = {lz}");
     }
     // in the 8 s regimes only the resonance (13-18 Hz) runs 8 s; the other
