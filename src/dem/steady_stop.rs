@@ -158,11 +158,14 @@ pub struct StopWatch {
     next: f64,
     lo: f64,
     hi: f64,
+    /// `blocks`: the per-period half peak-to-peak amplitudes.
     amps: Vec<f64>,
-    /// Periods in the current cycle (`transient`: `cycle` per harmonic).
+    /// `transient`: drive periods per harmonic (0 for `blocks`, which fits
+    /// none), the periods of the current cycle so far, and the cycle's
+    /// least-squares sums for z = m + a cos ωt + b sin ωt (the normal matrix
+    /// of (1, cos, sin) and its right-hand side).
+    cycle: u32,
     in_cycle: u32,
-    /// This cycle's least-squares sums for z = m + a cos ωt + b sin ωt:
-    /// the normal matrix of (1, cos, sin) and its right-hand side.
     normal: Matrix3<f64>,
     rhs: Vector3<f64>,
     harmonics: Vec<Complex<f64>>,
@@ -172,6 +175,10 @@ pub struct StopWatch {
 impl StopWatch {
     /// A watch for a drive of `f` Hz.
     pub fn new(rule: SteadyStop, f: f64) -> Self {
+        let cycle = match rule.rule {
+            StopRule::Transient { cycle, .. } => cycle.max(1),
+            StopRule::Blocks => 0,
+        };
         StopWatch {
             rule,
             omega: 2.0 * std::f64::consts::PI * f,
@@ -180,6 +187,7 @@ impl StopWatch {
             lo: f64::INFINITY,
             hi: f64::NEG_INFINITY,
             amps: Vec::new(),
+            cycle,
             in_cycle: 0,
             normal: Matrix3::zeros(),
             rhs: Vector3::zeros(),
@@ -191,57 +199,63 @@ impl StopWatch {
     /// Feeds the box position z (m) at time t (s, from the run's start);
     /// true when the run may stop.
     pub fn feed(&mut self, t: f64, z: f64) -> bool {
-        self.lo = self.lo.min(z);
-        self.hi = self.hi.max(z);
-        let (s, c) = (self.omega * t).sin_cos();
-        let v = Vector3::new(1.0, c, s);
-        self.normal += v * v.transpose();
-        self.rhs += v * z;
+        if self.cycle == 0 {
+            self.lo = self.lo.min(z);
+            self.hi = self.hi.max(z);
+        } else {
+            let (s, c) = (self.omega * t).sin_cos();
+            let v = Vector3::new(1.0, c, s);
+            self.normal += v * v.transpose();
+            self.rhs += v * z;
+        }
         if t + 1e-12 < self.next {
             return false;
         }
-        self.amps.push(0.5 * (self.hi - self.lo));
         self.next += self.period;
-        (self.lo, self.hi) = (z, z);
-        self.in_cycle += 1;
-        let cycle = match self.rule.rule {
-            StopRule::Transient { cycle, .. } => cycle.max(1),
-            StopRule::Blocks => 1,
-        };
-        if self.in_cycle == cycle {
+        if self.cycle == 0 {
+            self.amps.push(0.5 * (self.hi - self.lo));
+            (self.lo, self.hi) = (z, z);
+            t >= self.rule.min_time && self.blocks_agree()
+        } else {
+            self.in_cycle += 1;
+            if self.in_cycle < self.cycle {
+                return false;
+            }
             // a cycle holds a whole number of samples only by chance: the
             // least-squares sinusoid, unlike a lock-in sum, does not leak the
             // mean or the e^(+iωt) part into the harmonic where it does not
             let h = self.normal.lu().solve(&self.rhs).map_or(Complex::new(f64::NAN, f64::NAN), |x| Complex::new(x[1], -x[2]));
             self.harmonics.push(h);
             (self.in_cycle, self.normal, self.rhs) = (0, Matrix3::zeros(), Vector3::zeros());
-        } else if matches!(self.rule.rule, StopRule::Transient { .. }) {
+            if t < self.rule.min_time {
+                return false;
+            }
+            self.passes = if self.transient_within() { self.passes + 1 } else { 0 };
+            self.passes >= CONFIRM
+        }
+    }
+
+    /// `blocks`: the last `periods` amplitudes' mean within `tolerance` of
+    /// the mean of the `periods` before.
+    fn blocks_agree(&self) -> bool {
+        let (p, n) = (self.rule.periods as usize, self.amps.len());
+        if n < 2 * p {
             return false;
         }
-        if t < self.rule.min_time {
-            return false;
-        }
-        let p = self.rule.periods as usize;
-        match self.rule.rule {
-            StopRule::Blocks => {
-                let n = self.amps.len();
-                if n < 2 * p {
-                    return false;
-                }
-                let last = self.amps[n - p..].iter().sum::<f64>() / p as f64;
-                let before = self.amps[n - 2 * p..n - p].iter().sum::<f64>() / p as f64;
-                (last - before).abs() <= self.rule.tolerance * last
-            }
-            StopRule::Transient { window, cycle } => {
-                let k = self.harmonics.len();
-                let n = ((window.unwrap_or(DEFAULT_WINDOW) * k as f64 + 1e-9).floor() as usize).max(1);
-                let pass = n >= 4
-                    && n * cycle as usize >= p
-                    && transient_estimate(&self.harmonics[k - n..]).is_some_and(|e| e.relative_error() <= self.rule.tolerance);
-                self.passes = if pass { self.passes + 1 } else { 0 };
-                self.passes >= CONFIRM
-            }
-        }
+        let last = self.amps[n - p..].iter().sum::<f64>() / p as f64;
+        let before = self.amps[n - 2 * p..n - p].iter().sum::<f64>() / p as f64;
+        (last - before).abs() <= self.rule.tolerance * last
+    }
+
+    /// `transient`: the window of harmonics holds at least four and
+    /// `periods` periods, and its estimate is within `tolerance`.
+    fn transient_within(&self) -> bool {
+        let StopRule::Transient { window, .. } = self.rule.rule else { return false };
+        let k = self.harmonics.len();
+        let n = ((window.unwrap_or(DEFAULT_WINDOW) * k as f64 + 1e-9).floor() as usize).max(1);
+        n >= 4
+            && n * self.cycle as usize >= self.rule.periods as usize
+            && transient_estimate(&self.harmonics[k - n..]).is_some_and(|e| e.relative_error() <= self.rule.tolerance)
     }
 }
 
