@@ -182,7 +182,8 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         }
         None if s.calibrated_on > 0 => {
             let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
-            (s.scale, format!("{:.2} µs/step on average: the prior × {:.2}, the median over {} cached runs {whose}", s.s_per_step * 1e6, s.scale, s.calibrated_on))
+            let classes = if s.by_class > 0 { format!(", {} of the runs to do from the cached runs of their own setting, regime and grains", s.by_class) } else { String::new() };
+            (s.scale, format!("{:.2} µs/step on average: the prior × {:.2}, from {} cached runs {whose}{classes}", s.s_per_step * 1e6, s.scale, s.calibrated_on))
         }
         None => (s.scale, format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)),
     };
@@ -205,11 +206,17 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
             human(saved / jobs.max(1) as f64)
         );
     }
-    if s.self_stopping > 0 {
+    if s.self_stopping > s.stopping_known {
         println!(
             "         an upper bound: {} of these runs ({:.0}% of it) stop themselves once steady (time.steady_stop) and are counted at their full duration",
-            s.self_stopping,
+            s.self_stopping - s.stopping_known,
             100.0 * s.stopping_share
+        );
+    }
+    if s.stopping_known > 0 {
+        println!(
+            "         {} of these runs stop themselves once steady (time.steady_stop): counted at the median length that the cached runs of their setting, regime, grains and stop stopped at",
+            s.stopping_known
         );
     }
 }

@@ -38,9 +38,15 @@ pub struct Status {
     /// records it): the cache may hold runs of another machine, which are
     /// used only when it holds none of this one.
     pub calibrated_here: bool,
-    /// The machine's factor on [`prior_s_per_step`]: the median over the
-    /// cached runs of measured ÷ prior seconds per step (1 uncalibrated).
+    /// The factor on [`prior_s_per_step`] over the runs to do: each run's
+    /// own, the median over the cached runs of its [`cost_class`] of
+    /// measured ÷ prior seconds per step (the median over all cached runs
+    /// where its class has fewer than [`MIN_CLASS_RUNS`]), weighted by the
+    /// runs' prior cost (1 uncalibrated).
     pub scale: f64,
+    /// How many of the runs to do were estimated from their own class's
+    /// cached runs (the rest from the median over all).
+    pub by_class: usize,
     /// Points that skip the DEM (rigid bed, `shortcuts.rigid_below_g`).
     pub rigid: usize,
     /// Missing DEM runs that will be stored from their family's tallest
@@ -57,9 +63,14 @@ pub struct Status {
     /// may overstate.
     pub maybe_share: f64,
     /// Missing DEM runs that stop themselves once steady
-    /// (`time.steady_stop`): counted in `steps` at their full duration.
+    /// (`time.steady_stop`).
     pub self_stopping: usize,
-    /// Their share of the estimated cost (0 to 1).
+    /// Those of them counted in `steps` at the median length that
+    /// [`MIN_CLASS_RUNS`] or more cached runs of their [`length_class`]
+    /// stopped at; the rest count at their full duration.
+    pub stopping_known: usize,
+    /// The share of the estimated cost (0 to 1) of the self-stopping runs
+    /// counted at their full duration: how much it may overstate.
     pub stopping_share: f64,
     /// The prior cost, s of one core, of the longest job of the runner's
     /// pool (a run, a chain or a family of box heights; scaled as the rest
@@ -129,13 +140,7 @@ pub fn prior_s_per_step(p: &crate::dem::Params) -> f64 {
     use crate::dem::checks::hertz_contact_time;
     use crate::dem::Drive;
     let per = (p.n as f64 / 250.0).max(0.05);
-    let w = p.drive.omega();
-    let rests = match p.drive {
-        Drive::Coupled { f, .. } => super::plan::rigid_system(p).is_some_and(|s| s.peak_acceleration(f) < p.gravity),
-        Drive::Shaker { a, .. } => a * w * w < p.gravity,
-        Drive::Fixed => true,
-    };
-    if rests {
+    if rests(p) {
         return 37e-6 * per;
     }
     let tc = |q: &crate::dem::Params| hertz_contact_time(0.5 * q.particle_mass(), q.kn_pair(), 1.0);
@@ -143,6 +148,38 @@ pub fn prior_s_per_step(p: &crate::dem::Params) -> f64 {
     let r = tc(p) / tc(&paper);
     let r = if r.is_finite() && r > 0.0 { r } else { 1.0 };
     1e-6 * (3.0 + 0.5 * r) * per
+}
+
+/// Whether the prior takes `p`'s bed to stay on the floor: the rigid box's
+/// peak acceleration under g, or a fixed box.
+fn rests(p: &crate::dem::Params) -> bool {
+    use crate::dem::Drive;
+    let w = p.drive.omega();
+    match p.drive {
+        Drive::Coupled { f, .. } => super::plan::rigid_system(p).is_some_and(|s| s.peak_acceleration(f) < p.gravity),
+        Drive::Shaker { a, .. } => a * w * w < p.gravity,
+        Drive::Fixed => true,
+    }
+}
+
+/// The class of scenes a cached run's cost calibrates: the point's
+/// comparison setting and regime (which fix its grains, step and bed
+/// state), whether the prior takes its bed to rest, and the prior itself to
+/// three figures (grains and spheres). A dense bed of E/1000 grains costs
+/// about twice a gas of the same grains per step, and E/10 grains in a
+/// chaotic bed more over the prior than E/1000 grains in a gas, which one
+/// factor for all scenes cannot follow (2026-12-20: the median of the
+/// default's runs, mostly E/1000, put the E/10 heights of `all-heights` at
+/// 16.5 minutes for a run of 25.2).
+pub fn cost_class(point: &super::plan::Point) -> String {
+    let p = &point.scene.params;
+    format!(
+        "{}|{}|{}|{:.3e}",
+        point.setting.as_deref().unwrap_or(""),
+        point.regime.as_deref().unwrap_or(""),
+        if rests(p) { "rests" } else { "flies" },
+        prior_s_per_step(p)
+    )
 }
 
 /// The keys of the last published manifest: label → [deposit, dem, steady],
@@ -230,7 +267,10 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let families = super::lid::families(plan, v);
     let outlook = lid_outlook(plan, &families, store, &keys.dem);
     let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
-    let (mut self_stopping, mut stopping_prior) = (0, 0.0);
+    let (mut self_stopping, mut stopping_known, mut stopping_prior) = (0, 0, 0.0);
+    let cal = calibrate(plan, store, &keys.dem);
+    // the missing runs' steps weighted by their calibrated cost, s
+    let (mut est, mut by_class) = (0.0, 0);
     for (i, p) in plan.points.iter().enumerate() {
         if p.rigid.is_some() {
             rigid += 1;
@@ -258,16 +298,31 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             if copied == Some(true) {
                 lid_free += 1;
             } else if r.is_some() {
+                let class = cost_class(p);
+                // a run that stops itself: the median length its class's
+                // cached runs stopped at, where known; else its full length
+                let length = if p.scene.run.steady_stop.is_some() { cal.length(&length_class(p)) } else { Some(1.0) };
+                let n = (dem_input.steps() as f64 * length.unwrap_or(1.0)).round() as u64;
+                let at_prior = n as f64 * prior_s_per_step(&p.scene.params);
+                if cal.classes.get(&class).is_some_and(|c| c.1 >= MIN_CLASS_RUNS) {
+                    by_class += 1;
+                }
+                let calibrated = at_prior * cal.factor(&class);
                 if copied == Some(false) {
                     lid_free_maybe += 1;
-                    maybe_steps += dem_input.steps();
-                    maybe_prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                    maybe_steps += n;
+                    maybe_prior += calibrated;
                 }
-                steps += dem_input.steps();
-                prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                steps += n;
+                prior += at_prior;
+                est += calibrated;
                 if p.scene.run.steady_stop.is_some() {
                     self_stopping += 1;
-                    stopping_prior += dem_input.steps() as f64 * prior_s_per_step(&p.scene.params);
+                    if length.is_some() {
+                        stopping_known += 1;
+                    } else {
+                        stopping_prior += calibrated;
+                    }
                 }
             }
             tally(&mut dem, r);
@@ -290,21 +345,16 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         };
         tally(&mut fit, r);
     }
-    // scale the prior by the cached runs of this plan: measured ÷ prior
-    let cpu = crate::machine::describe();
-    let ratios: Vec<(f64, bool)> = keys
-        .dem
-        .iter()
-        .zip(&plan.points)
-        .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
-        .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0)
-        .map(|(m, p)| (m.wall_s / m.work / prior_s_per_step(&p.scene.params), m.cpu == cpu))
-        .collect();
-    let (scale, calibrated_on, calibrated_here) = calibration(&ratios);
-    let s_per_step = if steps > 0 { prior * scale / steps as f64 } else { plan.points.first().map_or(0.0, |p| scale * prior_s_per_step(&p.scene.params)) };
+    // the mean factor on the prior over the runs to do (the global one with none)
+    let scale = if prior > 0.0 { est / prior } else { cal.global };
+    let s_per_step = if steps > 0 { est / steps as f64 } else { plan.points.first().map_or(0.0, |p| cal.global * prior_s_per_step(&p.scene.params)) };
     let jobs = super::runner::jobs_of(plan, &families);
-    // a family's lower boxes may be stored from its tallest's run: counted, an upper bound
-    let longest_prior_s = if steps > 0 { super::runner::job_costs(&jobs, plan, store, &keys, v).into_iter().fold(0.0, f64::max) } else { 0.0 };
+    // a family's lower boxes may be stored from its tallest's run: counted,
+    // an upper bound; in units of the prior × the mean factor, as the CLI
+    // scales it
+    let per_step = |i: usize| prior_s_per_step(&plan.points[i].scene.params) * cal.factor(&cost_class(&plan.points[i])) / scale;
+    let longest_prior_s = if steps > 0 { super::runner::job_costs(&jobs, plan, store, &keys, v, &per_step).into_iter().fold(0.0, f64::max) } else { 0.0 };
+    let (calibrated_on, calibrated_here) = (cal.used, cal.here);
     Status {
         stages: vec![dep, dem, st, fit],
         steps,
@@ -312,30 +362,133 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         calibrated_on,
         calibrated_here,
         scale,
+        by_class,
         rigid,
         lid_free,
         lid_free_maybe,
         maybe_steps,
-        maybe_share: if prior > 0.0 { maybe_prior / prior } else { 0.0 },
+        maybe_share: if est > 0.0 { maybe_prior / est } else { 0.0 },
         self_stopping,
-        stopping_share: if prior > 0.0 { stopping_prior / prior } else { 0.0 },
+        stopping_known,
+        stopping_share: if est > 0.0 { stopping_prior / est } else { 0.0 },
         longest_prior_s,
     }
 }
 
-/// The machine's factor on the prior from the cached runs' (measured ÷
-/// prior, measured on this CPU) ratios: the median of this CPU's runs where
-/// there are any, else of all (timings of another machine are better than
-/// none, but only just: machines here differ by 1.6×). Returns (factor, runs
-/// used, whether they are this CPU's); (1, 0, false) with no runs.
-pub fn calibration(ratios: &[(f64, bool)]) -> (f64, usize, bool) {
-    let is_here = ratios.iter().any(|r| r.1);
-    let mut used: Vec<f64> = ratios.iter().filter(|r| r.1 || !is_here).map(|r| r.0).collect();
-    if used.is_empty() {
-        return (1.0, 0, false);
+/// A class's own factor is used from this many cached runs of it up; below,
+/// the global one.
+pub const MIN_CLASS_RUNS: usize = 3;
+
+/// The factors on the prior that the cached runs give: measured ÷ prior
+/// seconds per step, the median over all of them and per [`cost_class`];
+/// and the lengths the self-stopping ones stopped at.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Calibration {
+    /// The median over every run used (1 with none).
+    pub global: f64,
+    /// The runs used.
+    pub used: usize,
+    /// Whether they are this CPU's.
+    pub here: bool,
+    /// Class → (median factor, runs).
+    pub classes: BTreeMap<String, (f64, usize)>,
+    /// [`length_class`] → (median of steps run ÷ steps of the full
+    /// duration, runs), over the runs that stop themselves.
+    pub lengths: BTreeMap<String, (f64, usize)>,
+}
+
+impl Calibration {
+    /// The factor for a run of `class`: its class's median where
+    /// [`MIN_CLASS_RUNS`] runs of it are cached, else the global median.
+    pub fn factor(&self, class: &str) -> f64 {
+        match self.classes.get(class) {
+            Some(&(f, n)) if n >= MIN_CLASS_RUNS => f,
+            _ => self.global,
+        }
     }
-    used.sort_by(f64::total_cmp);
-    (used[used.len() / 2], used.len(), is_here)
+
+    /// The share of its full duration a self-stopping run of `class` is
+    /// expected to run: the median of its class where [`MIN_CLASS_RUNS`]
+    /// such runs are cached (None: not known, count it in full).
+    pub fn length(&self, class: &str) -> Option<f64> {
+        self.lengths.get(class).filter(|c| c.1 >= MIN_CLASS_RUNS).map(|c| c.0)
+    }
+}
+
+/// One cached run's measured cost, for [`calibration`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// Its [`cost_class`].
+    pub class: String,
+    /// Measured ÷ prior seconds per step.
+    pub ratio: f64,
+    /// Measured on this CPU.
+    pub here: bool,
+    /// For a run that stops itself: its [`length_class`] and the steps it
+    /// ran ÷ the steps of its full duration.
+    pub length: Option<(String, f64)>,
+}
+
+/// The class whose self-stopping runs' lengths predict a run's:
+/// [`cost_class`] and the stop's settings.
+pub fn length_class(point: &super::plan::Point) -> String {
+    format!("{}|{:?}", cost_class(point), point.scene.run.steady_stop)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn medians(groups: BTreeMap<String, Vec<f64>>) -> BTreeMap<String, (f64, usize)> {
+    groups.into_iter().map(|(c, v)| (c, (v.len(), median(v)))).map(|(c, (n, m))| (c, (m, n))).collect()
+}
+
+/// The calibration from the cached runs' samples: this CPU's runs where
+/// there are any, else all (timings of another machine are better than
+/// none, but only just: machines here differ by 1.6×; their ratios between
+/// classes carry over better than their level). Lengths count steps, not
+/// time, so they come from every machine's runs.
+pub fn calibration(samples: &[Sample]) -> Calibration {
+    let here = samples.iter().any(|r| r.here);
+    let used: Vec<&Sample> = samples.iter().filter(|r| r.here || !here).collect();
+    let mut lengths: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for (c, l) in samples.iter().filter_map(|r| r.length.as_ref()) {
+        lengths.entry(c.clone()).or_default().push(*l);
+    }
+    let lengths = medians(lengths);
+    if used.is_empty() {
+        return Calibration { global: 1.0, used: 0, here: false, classes: BTreeMap::new(), lengths };
+    }
+    let mut by: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for r in &used {
+        by.entry(r.class.clone()).or_default().push(r.ratio);
+    }
+    Calibration { global: median(used.iter().map(|r| r.ratio).collect()), used: used.len(), here, classes: medians(by), lengths }
+}
+
+/// The calibration from the plan's cached DEM runs (as [`status`] makes
+/// it), each against its own prior. A run stored from a taller box's run (`same_as`) is left out: it
+/// records no compute of its own.
+pub fn plan_calibration(plan: &Plan, store: &Store, v: &Versions) -> Calibration {
+    calibrate(plan, store, &plan_keys(plan, store, v).dem)
+}
+
+fn calibrate(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -> Calibration {
+    let cpu = crate::machine::describe();
+    let samples: Vec<Sample> = dem_keys
+        .iter()
+        .zip(&plan.points)
+        .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
+        .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0 && m.extent.same_as.is_none())
+        .map(|(m, p)| Sample {
+            class: cost_class(p),
+            ratio: m.wall_s / m.work / prior_s_per_step(&p.scene.params),
+            here: m.cpu == cpu,
+            length: p.scene.run.steady_stop.is_some().then(|| (length_class(p), m.work / DemInput::of(&p.scene).steps() as f64)),
+        })
+        .collect();
+    calibration(&samples)
 }
 
 #[cfg(test)]
@@ -343,13 +496,40 @@ mod tests {
     use super::*;
     use crate::dem::{Drive, Params};
 
+    fn r(class: &str, f: f64, here: bool) -> Sample {
+        Sample { class: class.to_string(), ratio: f, here, length: None }
+    }
+
     #[test]
     fn calibration_prefers_this_machines_runs() {
-        assert_eq!(calibration(&[]), (1.0, 0, false));
+        let none = calibration(&[]);
+        assert_eq!((none.global, none.used, none.here, none.factor("a")), (1.0, 0, false, 1.0));
         // only another machine's runs: their median
-        assert_eq!(calibration(&[(1.6, false), (1.2, false), (2.0, false)]), (1.6, 3, false));
+        let c = calibration(&[r("a", 1.6, false), r("a", 1.2, false), r("a", 2.0, false)]);
+        assert_eq!((c.global, c.used, c.here), (1.6, 3, false));
         // this machine's runs, however few, win over more of another's
-        assert_eq!(calibration(&[(1.6, false), (0.6, true), (2.0, false), (0.7, true), (0.5, true)]), (0.6, 3, true));
+        let c = calibration(&[r("a", 1.6, false), r("a", 0.6, true), r("a", 2.0, false), r("a", 0.7, true), r("a", 0.5, true)]);
+        assert_eq!((c.global, c.used, c.here), (0.6, 3, true));
+    }
+
+    #[test]
+    fn each_class_keeps_its_own_factor() {
+        // five cheap runs of one class, three dear ones of another, two of a third
+        let mut v: Vec<_> = [0.5, 0.6, 0.55, 0.52, 0.58].iter().map(|&f| r("gas", f, true)).collect();
+        v.extend([1.4, 1.5, 1.3].iter().map(|&f| r("chaotic", f, true)));
+        v.extend([2.0, 2.2].iter().map(|&f| r("rare", f, true)));
+        let c = calibration(&v);
+        assert_eq!(c.factor("gas"), 0.55);
+        assert_eq!(c.factor("chaotic"), 1.4);
+        // under MIN_CLASS_RUNS, and a class never seen: the (upper) median of all ten
+        assert_eq!(c.global, 1.3);
+        assert_eq!(c.factor("rare"), 1.3);
+        assert_eq!(c.factor("new"), 1.3);
+        // lengths: from three self-stopping runs up, of any machine
+        assert_eq!(c.length("gas"), None);
+        let stops = |n: usize, here: bool| (0..n).map(|k| Sample { length: Some(("stop".into(), 0.2 + 0.1 * k as f64)), ..r("gas", 1.0, here) }).collect::<Vec<_>>();
+        assert_eq!(calibration(&stops(2, true)).length("stop"), None);
+        assert!((calibration(&stops(3, false)).length("stop").unwrap() - 0.3).abs() < 1e-12);
     }
 
     #[test]

@@ -73,18 +73,26 @@ fn status_says_why_entries_must_run() {
     assert!(st.calibrated_on == 8 && st.core_seconds() > 0.0);
     // the four new runs (the tallest box, each its own job or heading its
     // family, whose lower boxes are cached): the longest job is the dearest
-    // of them at the prior, and the prior of all four adds up to the estimate
+    // of them, and all four add up to the estimate, each at the prior times
+    // the factor of its class (the cached runs at the same frequency: the
+    // class does not hold the box height)
     let p4 = plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
+    let cal = status::plan_calibration(&p4, &store, &v);
     let new: Vec<f64> = p4
         .points
         .iter()
         .filter(|q| q.scene.params.geom.lz == 0.05)
-        .map(|q| pdlab::experiment::stages::DemInput::of(&q.scene).steps() as f64 * status::prior_s_per_step(&q.scene.params))
+        .map(|q| pdlab::experiment::stages::DemInput::of(&q.scene).steps() as f64 * status::prior_s_per_step(&q.scene.params) * cal.factor(&status::cost_class(q)))
         .collect();
     assert_eq!(new.len(), 4);
+    // the three frequencies where the bed flies share one class (six cached
+    // runs); the one where it rests has two, under MIN_CLASS_RUNS, and takes
+    // the global factor
+    assert_eq!(st.by_class, 3, "{cal:?}");
+    assert_eq!(cal.classes.values().map(|c| c.1).collect::<Vec<_>>(), vec![6, 2], "{cal:?}");
     let dearest = new.iter().copied().fold(0.0, f64::max);
-    assert!((st.longest_prior_s / dearest - 1.0).abs() < 1e-9, "{} against {dearest}", st.longest_prior_s);
-    assert!((new.iter().sum::<f64>() * st.scale / st.core_seconds() - 1.0).abs() < 1e-9);
+    assert!((st.longest_prior_s * st.scale / dearest - 1.0).abs() < 1e-9, "{} against {dearest}", st.longest_prior_s * st.scale);
+    assert!((new.iter().sum::<f64>() / st.core_seconds() - 1.0).abs() < 1e-9);
     // a fresh checkout: the results published, the cache empty
     let st = status::status(&plan(TINY), &Store::new(d.join("no-cache")), &v, &d.join("results"));
     // (the bed's key is known; the later stages' keys wait on its output)

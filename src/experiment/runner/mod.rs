@@ -259,15 +259,16 @@ pub(crate) fn jobs_of<'a>(plan: &'a Plan, families: &'a [Vec<usize>]) -> Vec<Job
 /// order: each run is a pure function of its key, and the report and the
 /// published tables are assembled by point.
 fn longest_first(jobs: &mut [Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) {
-    let costs = job_costs(jobs, plan, store, keys, v);
+    let costs = job_costs(jobs, plan, store, keys, v, &|i| super::status::prior_s_per_step(&plan.points[i].scene.params));
     let mut order: Vec<usize> = (0..jobs.len()).collect();
     order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]));
     let sorted: Vec<Job> = order.iter().map(|&k| jobs[k]).collect();
     jobs.copy_from_slice(&sorted);
 }
 
-/// Each job's estimated compute, s at the prior (see [`longest_first`]).
-pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions) -> Vec<f64> {
+/// Each job's estimated compute, s, at `per_step(point)` seconds per step
+/// (the prior in [`longest_first`]; calibrated in the status).
+pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions, per_step: &dyn Fn(usize) -> f64) -> Vec<f64> {
     let mut claimed: std::collections::BTreeSet<Hash> = std::collections::BTreeSet::new();
     let mut cost = |members: &[usize]| -> f64 {
         let mut c = 0.0;
@@ -281,7 +282,7 @@ pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::
                 None => true,
             };
             if todo {
-                c += DemInput::of(&p.scene).steps() as f64 * super::status::prior_s_per_step(&p.scene.params);
+                c += DemInput::of(&p.scene).steps() as f64 * per_step(i);
             }
         }
         c
@@ -386,15 +387,16 @@ mod tests {
         let duration = |j: &Job| match j {
             Job::Chain(m) | Job::Family(m) => plan.points[m[0]].scene.run.duration,
         };
-        let costs = job_costs(&jobs, &plan, &store, &keys, &v);
+        let prior = |i: usize| super::super::status::prior_s_per_step(&plan.points[i].scene.params);
+        let costs = job_costs(&jobs, &plan, &store, &keys, &v, &prior);
         assert!(costs.iter().all(|&c| c > 0.0), "{costs:?}");
         // a run twice in the list (settings that differ only in their
         // analysis share it) is counted where it comes first
         jobs.push(jobs[0]);
-        assert_eq!(job_costs(&jobs, &plan, &store, &keys, &v)[16], 0.0);
+        assert_eq!(job_costs(&jobs, &plan, &store, &keys, &v, &prior)[16], 0.0);
         jobs.pop();
         longest_first(&mut jobs, &plan, &store, &keys, &v);
-        let sorted = job_costs(&jobs, &plan, &store, &keys, &v);
+        let sorted = job_costs(&jobs, &plan, &store, &keys, &v, &prior);
         assert!(sorted.windows(2).all(|w| w[0] >= w[1]), "{sorted:?}");
         // each 1.25 s run costs 2.5 times the 0.5 s run of its (lz, f), and
         // comes before it
