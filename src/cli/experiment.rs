@@ -182,7 +182,7 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
         }
         None if s.calibrated_on > 0 => {
             let whose = if s.calibrated_here { "of this CPU" } else { "of another machine (none of this CPU cached)" };
-            let classes = if s.by_class > 0 { format!(", {} of the runs to do from the cached runs of their own setting, regime and grains", s.by_class) } else { String::new() };
+            let classes = if s.by_class > 0 { format!(", {} of the runs to do from the cached run of their setting, regime and grains at their frequency nearest in box height", s.by_class) } else { String::new() };
             (s.scale, format!("{:.2} µs/step on average: the prior × {:.2}, from {} cached runs {whose}{classes}", s.s_per_step * 1e6, s.scale, s.calibrated_on))
         }
         None => (s.scale, format!("{:.2} µs/step on average: the prior, no cached runs to calibrate on", s.s_per_step * 1e6)),
@@ -215,7 +215,7 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     }
     if s.stopping_known > 0 {
         println!(
-            "         {} of these runs stop themselves once steady (time.steady_stop): counted at the median length that the cached runs of their setting, regime, grains and stop stopped at",
+            "         {} of these runs stop themselves once steady (time.steady_stop): counted at the length the cached run of their setting, regime, grains and stop at their frequency nearest in box height stopped at",
             s.stopping_known
         );
     }

@@ -39,13 +39,12 @@ pub struct Status {
     /// used only when it holds none of this one.
     pub calibrated_here: bool,
     /// The factor on [`prior_s_per_step`] over the runs to do: each run's
-    /// own, the median over the cached runs of its [`cost_class`] of
-    /// measured ÷ prior seconds per step (the median over all cached runs
-    /// where its class has fewer than [`MIN_CLASS_RUNS`]), weighted by the
-    /// runs' prior cost (1 uncalibrated).
+    /// own, measured ÷ prior seconds per step of the cached runs of its
+    /// [`cost_class`] ([`Calibration::factor`]), weighted by the runs'
+    /// prior cost (1 uncalibrated).
     pub scale: f64,
     /// How many of the runs to do were estimated from their own class's
-    /// cached runs (the rest from the median over all).
+    /// cached runs (the rest from the median over all cached runs).
     pub by_class: usize,
     /// Points that skip the DEM (rigid bed, `shortcuts.rigid_below_g`).
     pub rigid: usize,
@@ -65,9 +64,9 @@ pub struct Status {
     /// Missing DEM runs that stop themselves once steady
     /// (`time.steady_stop`).
     pub self_stopping: usize,
-    /// Those of them counted in `steps` at the median length that
-    /// [`MIN_CLASS_RUNS`] or more cached runs of their [`length_class`]
-    /// stopped at; the rest count at their full duration.
+    /// Those of them counted in `steps` at the length cached runs of their
+    /// [`length_class`] stopped at ([`ClassRuns::pick`]); the rest count at
+    /// their full duration.
     pub stopping_known: usize,
     /// The share of the estimated cost (0 to 1) of the self-stopping runs
     /// counted at their full duration: how much it may overstate.
@@ -301,13 +300,14 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
                 let class = cost_class(p);
                 // a run that stops itself: the median length its class's
                 // cached runs stopped at, where known; else its full length
-                let length = if p.scene.run.steady_stop.is_some() { cal.length(&length_class(p)) } else { Some(1.0) };
+                let lz = p.scene.params.geom.lz;
+                let length = if p.scene.run.steady_stop.is_some() { cal.length(&length_class(p), p.f, lz) } else { Some(1.0) };
                 let n = (dem_input.steps() as f64 * length.unwrap_or(1.0)).round() as u64;
                 let at_prior = n as f64 * prior_s_per_step(&p.scene.params);
-                if cal.classes.get(&class).is_some_and(|c| c.1 >= MIN_CLASS_RUNS) {
+                if cal.classes.get(&class).and_then(|c| c.pick(p.f, lz)).is_some() {
                     by_class += 1;
                 }
-                let calibrated = at_prior * cal.factor(&class);
+                let calibrated = at_prior * cal.factor(&class, p.f, lz);
                 if copied == Some(false) {
                     lid_free_maybe += 1;
                     maybe_steps += n;
@@ -352,7 +352,10 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     // a family's lower boxes may be stored from its tallest's run: counted,
     // an upper bound; in units of the prior × the mean factor, as the CLI
     // scales it
-    let per_step = |i: usize| prior_s_per_step(&plan.points[i].scene.params) * cal.factor(&cost_class(&plan.points[i])) / scale;
+    let per_step = |i: usize| {
+        let q = &plan.points[i];
+        prior_s_per_step(&q.scene.params) * cal.factor(&cost_class(q), q.f, q.scene.params.geom.lz) / scale
+    };
     let longest_prior_s = if steps > 0 { super::runner::job_costs(&jobs, plan, store, &keys, v, &per_step).into_iter().fold(0.0, f64::max) } else { 0.0 };
     let (calibrated_on, calibrated_here) = (cal.used, cal.here);
     Status {
@@ -375,43 +378,63 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     }
 }
 
-/// A class's own factor is used from this many cached runs of it up; below,
-/// the global one.
+/// A class with no cached run at a run's frequency lends it its median
+/// from this many cached runs up; below, the global median serves.
 pub const MIN_CLASS_RUNS: usize = 3;
 
-/// The factors on the prior that the cached runs give: measured ÷ prior
-/// seconds per step, the median over all of them and per [`cost_class`];
-/// and the lengths the self-stopping ones stopped at.
+/// The factors on the prior that the cached runs give (measured ÷ prior
+/// seconds per step), over all of them and per [`cost_class`]; and the
+/// lengths the self-stopping ones stopped at, per [`length_class`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Calibration {
-    /// The median over every run used (1 with none).
+    /// The median factor over every run used (1 with none).
     pub global: f64,
     /// The runs used.
     pub used: usize,
     /// Whether they are this CPU's.
     pub here: bool,
-    /// Class → (median factor, runs).
-    pub classes: BTreeMap<String, (f64, usize)>,
-    /// [`length_class`] → (median of steps run ÷ steps of the full
-    /// duration, runs), over the runs that stop themselves.
-    pub lengths: BTreeMap<String, (f64, usize)>,
+    /// Class → its runs' factors.
+    pub classes: BTreeMap<String, ClassRuns>,
+    /// [`length_class`] → its runs' steps run ÷ steps of the full duration.
+    pub lengths: BTreeMap<String, ClassRuns>,
+}
+
+/// One class's cached runs: (drive frequency, Hz; box height, m; value),
+/// in the cache's order, and the median value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClassRuns {
+    pub runs: Vec<(f64, f64, f64)>,
+    pub median: f64,
+}
+
+impl ClassRuns {
+    /// The value for a run at `f` Hz in a box `lz` m tall: that of the
+    /// cached run at the same frequency nearest in box height (the lower on
+    /// a tie), since a lower box packs its bed tighter and each step
+    /// evaluates more contacts (the nine box heights `all-heights` adds cost
+    /// up to 1.3 times their regime's median a step); with no run at `f`,
+    /// the median where [`MIN_CLASS_RUNS`] runs are cached; else None.
+    pub fn pick(&self, f: f64, lz: f64) -> Option<f64> {
+        let near = self.runs.iter().filter(|r| r.0 == f).min_by(|a, b| (a.1 - lz).abs().total_cmp(&(b.1 - lz).abs()).then(a.1.total_cmp(&b.1)));
+        match near {
+            Some(r) => Some(r.2),
+            None => (self.runs.len() >= MIN_CLASS_RUNS).then_some(self.median),
+        }
+    }
 }
 
 impl Calibration {
-    /// The factor for a run of `class`: its class's median where
-    /// [`MIN_CLASS_RUNS`] runs of it are cached, else the global median.
-    pub fn factor(&self, class: &str) -> f64 {
-        match self.classes.get(class) {
-            Some(&(f, n)) if n >= MIN_CLASS_RUNS => f,
-            _ => self.global,
-        }
+    /// The factor for a run of `class` at `f` Hz, `lz` m: [`ClassRuns::pick`]
+    /// of its class, else the global median.
+    pub fn factor(&self, class: &str, f: f64, lz: f64) -> f64 {
+        self.classes.get(class).and_then(|c| c.pick(f, lz)).unwrap_or(self.global)
     }
 
-    /// The share of its full duration a self-stopping run of `class` is
-    /// expected to run: the median of its class where [`MIN_CLASS_RUNS`]
-    /// such runs are cached (None: not known, count it in full).
-    pub fn length(&self, class: &str) -> Option<f64> {
-        self.lengths.get(class).filter(|c| c.1 >= MIN_CLASS_RUNS).map(|c| c.0)
+    /// The share of its full duration a self-stopping run of `class` at
+    /// `f` Hz, `lz` m is expected to run ([`ClassRuns::pick`]; None: not
+    /// known, count it in full).
+    pub fn length(&self, class: &str, f: f64, lz: f64) -> Option<f64> {
+        self.lengths.get(class).and_then(|c| c.pick(f, lz))
     }
 }
 
@@ -420,6 +443,9 @@ impl Calibration {
 pub struct Sample {
     /// Its [`cost_class`].
     pub class: String,
+    /// Its drive frequency, Hz, and box height, m.
+    pub f: f64,
+    pub lz: f64,
     /// Measured ÷ prior seconds per step.
     pub ratio: f64,
     /// Measured on this CPU.
@@ -440,8 +466,14 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-fn medians(groups: BTreeMap<String, Vec<f64>>) -> BTreeMap<String, (f64, usize)> {
-    groups.into_iter().map(|(c, v)| (c, (v.len(), median(v)))).map(|(c, (n, m))| (c, (m, n))).collect()
+fn class_runs(groups: BTreeMap<String, Vec<(f64, f64, f64)>>) -> BTreeMap<String, ClassRuns> {
+    groups
+        .into_iter()
+        .map(|(c, runs)| {
+            let median = median(runs.iter().map(|r| r.2).collect());
+            (c, ClassRuns { runs, median })
+        })
+        .collect()
 }
 
 /// The calibration from the cached runs' samples: this CPU's runs where
@@ -452,19 +484,21 @@ fn medians(groups: BTreeMap<String, Vec<f64>>) -> BTreeMap<String, (f64, usize)>
 pub fn calibration(samples: &[Sample]) -> Calibration {
     let here = samples.iter().any(|r| r.here);
     let used: Vec<&Sample> = samples.iter().filter(|r| r.here || !here).collect();
-    let mut lengths: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-    for (c, l) in samples.iter().filter_map(|r| r.length.as_ref()) {
-        lengths.entry(c.clone()).or_default().push(*l);
+    let mut lengths: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for r in samples {
+        if let Some((c, l)) = &r.length {
+            lengths.entry(c.clone()).or_default().push((r.f, r.lz, *l));
+        }
     }
-    let lengths = medians(lengths);
+    let lengths = class_runs(lengths);
     if used.is_empty() {
         return Calibration { global: 1.0, used: 0, here: false, classes: BTreeMap::new(), lengths };
     }
-    let mut by: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    let mut by: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
     for r in &used {
-        by.entry(r.class.clone()).or_default().push(r.ratio);
+        by.entry(r.class.clone()).or_default().push((r.f, r.lz, r.ratio));
     }
-    Calibration { global: median(used.iter().map(|r| r.ratio).collect()), used: used.len(), here, classes: medians(by), lengths }
+    Calibration { global: median(used.iter().map(|r| r.ratio).collect()), used: used.len(), here, classes: class_runs(by), lengths }
 }
 
 /// The calibration from the plan's cached DEM runs (as [`status`] makes
@@ -483,6 +517,8 @@ fn calibrate(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -> Calibrati
         .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0 && m.extent.same_as.is_none())
         .map(|(m, p)| Sample {
             class: cost_class(p),
+            f: p.f,
+            lz: p.scene.params.geom.lz,
             ratio: m.wall_s / m.work / prior_s_per_step(&p.scene.params),
             here: m.cpu == cpu,
             length: p.scene.run.steady_stop.is_some().then(|| (length_class(p), m.work / DemInput::of(&p.scene).steps() as f64)),
@@ -497,13 +533,13 @@ mod tests {
     use crate::dem::{Drive, Params};
 
     fn r(class: &str, f: f64, here: bool) -> Sample {
-        Sample { class: class.to_string(), ratio: f, here, length: None }
+        Sample { class: class.to_string(), f: 15.0, lz: 0.1, ratio: f, here, length: None }
     }
 
     #[test]
     fn calibration_prefers_this_machines_runs() {
         let none = calibration(&[]);
-        assert_eq!((none.global, none.used, none.here, none.factor("a")), (1.0, 0, false, 1.0));
+        assert_eq!((none.global, none.used, none.here, none.factor("a", 15.0, 0.1)), (1.0, 0, false, 1.0));
         // only another machine's runs: their median
         let c = calibration(&[r("a", 1.6, false), r("a", 1.2, false), r("a", 2.0, false)]);
         assert_eq!((c.global, c.used, c.here), (1.6, 3, false));
@@ -514,22 +550,33 @@ mod tests {
 
     #[test]
     fn each_class_keeps_its_own_factor() {
-        // five cheap runs of one class, three dear ones of another, two of a third
+        // five cheap runs of one class, three dear ones of another, two of a
+        // third, all at 15 Hz in a 0.1 m box
         let mut v: Vec<_> = [0.5, 0.6, 0.55, 0.52, 0.58].iter().map(|&f| r("gas", f, true)).collect();
         v.extend([1.4, 1.5, 1.3].iter().map(|&f| r("chaotic", f, true)));
         v.extend([2.0, 2.2].iter().map(|&f| r("rare", f, true)));
         let c = calibration(&v);
-        assert_eq!(c.factor("gas"), 0.55);
-        assert_eq!(c.factor("chaotic"), 1.4);
+        // at another frequency: the class's median
+        assert_eq!(c.factor("gas", 14.0, 0.1), 0.55);
+        assert_eq!(c.factor("chaotic", 14.0, 0.1), 1.4);
         // under MIN_CLASS_RUNS, and a class never seen: the (upper) median of all ten
         assert_eq!(c.global, 1.3);
-        assert_eq!(c.factor("rare"), 1.3);
-        assert_eq!(c.factor("new"), 1.3);
-        // lengths: from three self-stopping runs up, of any machine
-        assert_eq!(c.length("gas"), None);
+        assert_eq!(c.factor("rare", 14.0, 0.1), 1.3);
+        assert_eq!(c.factor("new", 15.0, 0.1), 1.3);
+        // at a frequency the class has run: the run nearest in box height
+        let mut w = v.clone();
+        w.extend([(0.05, 0.9), (0.2, 0.4), (0.15, 0.45)].iter().map(|&(lz, f)| Sample { f: 16.0, lz, ..r("gas", f, true) }));
+        let c = calibration(&w);
+        assert_eq!(c.factor("gas", 16.0, 0.06), 0.9);
+        assert_eq!(c.factor("gas", 16.0, 0.17), 0.45);
+        assert_eq!(c.factor("gas", 16.0, 0.125), 0.45, "a tie: the lower box");
+        assert_eq!(c.factor("rare", 15.0, 0.3), 2.0, "one run at the frequency serves, first of equals");
+        // lengths: the nearest stopped run at the frequency, else from three such runs up, of any machine
+        assert_eq!(c.length("gas", 15.0, 0.1), None);
         let stops = |n: usize, here: bool| (0..n).map(|k| Sample { length: Some(("stop".into(), 0.2 + 0.1 * k as f64)), ..r("gas", 1.0, here) }).collect::<Vec<_>>();
-        assert_eq!(calibration(&stops(2, true)).length("stop"), None);
-        assert!((calibration(&stops(3, false)).length("stop").unwrap() - 0.3).abs() < 1e-12);
+        assert_eq!(calibration(&stops(2, true)).length("stop", 14.0, 0.1), None);
+        assert!((calibration(&stops(3, false)).length("stop", 14.0, 0.1).unwrap() - 0.3).abs() < 1e-12);
+        assert_eq!(calibration(&stops(2, true)).length("stop", 15.0, 0.1), Some(0.2));
     }
 
     #[test]

@@ -74,22 +74,30 @@ fn status_says_why_entries_must_run() {
     // the four new runs (the tallest box, each its own job or heading its
     // family, whose lower boxes are cached): the longest job is the dearest
     // of them, and all four add up to the estimate, each at the prior times
-    // the factor of its class (the cached runs at the same frequency: the
-    // class does not hold the box height)
+    // the factor of the cached run of its class at its frequency nearest in
+    // box height (0.04 m)
     let p4 = plan(&TINY.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
     let cal = status::plan_calibration(&p4, &store, &v);
     let new: Vec<f64> = p4
         .points
         .iter()
         .filter(|q| q.scene.params.geom.lz == 0.05)
-        .map(|q| pdlab::experiment::stages::DemInput::of(&q.scene).steps() as f64 * status::prior_s_per_step(&q.scene.params) * cal.factor(&status::cost_class(q)))
+        .map(|q| pdlab::experiment::stages::DemInput::of(&q.scene).steps() as f64 * status::prior_s_per_step(&q.scene.params) * cal.factor(&status::cost_class(q), q.f, 0.05))
         .collect();
     assert_eq!(new.len(), 4);
     // the three frequencies where the bed flies share one class (six cached
-    // runs); the one where it rests has two, under MIN_CLASS_RUNS, and takes
-    // the global factor
-    assert_eq!(st.by_class, 3, "{cal:?}");
-    assert_eq!(cal.classes.values().map(|c| c.1).collect::<Vec<_>>(), vec![6, 2], "{cal:?}");
+    // runs), the one where it rests is another (two)
+    assert_eq!(st.by_class, 4, "{cal:?}");
+    assert_eq!(cal.classes.values().map(|c| c.runs.len()).collect::<Vec<_>>(), vec![6, 2], "{cal:?}");
+    // each from the 0.04 m run: measured ÷ prior of that run's own record
+    let p2 = plan(TINY);
+    let keys = pdlab::experiment::keys::plan_keys(&p2, &store, &v);
+    for q in p4.points.iter().filter(|q| q.scene.params.geom.lz == 0.05) {
+        let (k, twin) = keys.dem.iter().zip(&p2.points).find(|(_, t)| t.f == q.f && t.scene.params.geom.lz == 0.04).unwrap();
+        let m = store.meta("dem", k.as_ref().unwrap()).unwrap();
+        let want = m.wall_s / m.work / status::prior_s_per_step(&twin.scene.params);
+        assert_eq!(cal.factor(&status::cost_class(q), q.f, 0.05), want, "{} Hz", q.f);
+    }
     let dearest = new.iter().copied().fold(0.0, f64::max);
     assert!((st.longest_prior_s * st.scale / dearest - 1.0).abs() < 1e-9, "{} against {dearest}", st.longest_prior_s * st.scale);
     assert!((new.iter().sum::<f64>() / st.core_seconds() - 1.0).abs() < 1e-9);

@@ -313,25 +313,27 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
         })
         .collect();
     assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
-    // the status counts a new box height's runs at the median length that
-    // the cached runs of their class stopped at: the three frequencies where
-    // the bed flies share a class of six such runs; the one where it rests
-    // has two, under MIN_CLASS_RUNS, and counts in full
+    // the status counts a new box height's runs at the length the cached
+    // run of their class at their frequency nearest in box height (0.04 m)
+    // stopped at
     let more = plan(&text.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]"));
     let v = Versions::default();
     let st = status::status(&more, &store, &v, &d.join("results"));
-    assert_eq!((st.self_stopping, st.stopping_known), (4, 3), "{st:?}");
+    assert_eq!((st.self_stopping, st.stopping_known, st.stopping_share), (4, 4, 0.0), "{st:?}");
     let cal = status::plan_calibration(&more, &store, &v);
     let full = pdlab::experiment::stages::DemInput::of(&more.points[0].scene).steps();
-    let want: u64 = more
-        .points
-        .iter()
-        .filter(|q| q.scene.params.geom.lz == 0.05)
-        .map(|q| (full as f64 * cal.length(&status::length_class(q)).unwrap_or(1.0)).round() as u64)
-        .sum();
+    let mut want = 0;
+    for q in more.points.iter().filter(|q| q.scene.params.geom.lz == 0.05) {
+        let (k, _) = keys.dem.iter().zip(&p.points).find(|(_, t)| t.f == q.f && t.scene.params.geom.lz == 0.04).unwrap();
+        let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
+        let ran = s["steps"].as_f64().unwrap() / full as f64;
+        assert_eq!(cal.length(&status::length_class(q), q.f, 0.05), Some(ran), "{} Hz", q.f);
+        want += (full as f64 * ran).round() as u64;
+    }
     assert_eq!(st.steps, want);
-    // the flying class's length: the median of its six runs' steps run ÷ full
-    let mut ran: Vec<f64> = keys
+    // a frequency no cached run has: the median of its class's six (three
+    // frequencies where the bed flies, two boxes each)
+    let mut lengths: Vec<f64> = keys
         .dem
         .iter()
         .zip(&p.points)
@@ -341,12 +343,10 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
             s["steps"].as_f64().unwrap() / full as f64
         })
         .collect();
-    ran.sort_by(f64::total_cmp);
+    lengths.sort_by(f64::total_cmp);
     let flies = more.points.iter().find(|q| q.f == 14.0).unwrap();
-    assert_eq!(ran.len(), 6);
-    assert_eq!(cal.length(&status::length_class(flies)), Some(ran[3]), "{ran:?}");
-    assert_eq!(cal.length(&status::length_class(&more.points[0])), None, "6 Hz, two runs");
-    assert!(st.stopping_share > 0.0 && st.stopping_share < 1.0, "{st:?}");
+    assert_eq!(cal.length(&status::length_class(flies), 15.0, 0.05), Some(lengths[3]), "{lengths:?}");
+    assert_eq!(cal.length(&status::length_class(&more.points[0]), 7.0, 0.05), None, "where the bed rests: two runs, neither at 7 Hz");
 }
 
 /// The `transient` stop in an experiment judges the analysis window: its
