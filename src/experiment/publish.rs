@@ -432,6 +432,15 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
         tables: tables.clone(),
     };
     files.push(("manifest.json".into(), serde_json::to_vec_pretty(&manifest).expect("manifest serialises")));
+    // each file is renamed into place whole, the manifest last; the old
+    // manifest goes first, so that a publish cut off between two tables
+    // (killed, a full disk) leaves the directory plainly unpublished
+    // ("run `pdlab run`"), never an old manifest over new tables, which
+    // would read as tables changed after they were published
+    let mpath = dir.join("manifest.json");
+    if files.iter().any(|(n, b)| n != "manifest.json" && std::fs::read(dir.join(n)).map_or(true, |old| old != *b)) && mpath.exists() {
+        std::fs::remove_file(&mpath).map_err(|e| PublishError::Io { path: mpath.clone(), error: e })?;
+    }
     for (name, bytes) in &files {
         let path = dir.join(name);
         write_atomic(&path, bytes).map_err(|e| PublishError::Io { path, error: e })?;

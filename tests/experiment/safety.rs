@@ -53,6 +53,37 @@ fn a_corrupted_published_run_is_removed_then_recomputed() {
 }
 
 #[test]
+fn a_publish_cut_off_between_tables_leaves_the_directory_unpublished() {
+    let d = seeded("cut-publish");
+    let p = plan(TINY);
+    let dir = d.join("results/tiny");
+    let find = || pdlab::experiment::publish::Published::find(&p, &d.join("results"));
+    assert!(find().is_ok());
+    let before: Vec<Vec<u8>> = ["frf.parquet", "fits.parquet"].iter().map(|t| std::fs::read(dir.join(t)).unwrap()).collect();
+    // the fit stage's version bumped (new code, the experiment file as it
+    // was): every fit reruns, and the publish cannot write fits.parquet (a
+    // directory with a file in it stands in its place, so the table on disk
+    // differs from the one to write), after frf.parquet
+    let fits = dir.join("fits.parquet");
+    std::fs::remove_file(&fits).unwrap();
+    std::fs::create_dir_all(fits.join("x")).unwrap();
+    let v = Versions { fit: Versions::default().fit + 1, ..Versions::default() };
+    let e = try_run_in(&d, TINY, v, 1).unwrap_err().to_string();
+    assert!(e.contains("fits.parquet"), "{e}");
+    // the obstacle gone (the disk freed, say), what is there reads as not
+    // published, not as the old manifest over tables changed since
+    std::fs::remove_dir_all(&fits).unwrap();
+    let found = find().unwrap_err().to_string();
+    assert!(found.contains("no manifest.json") && found.contains("pdlab run"), "{found}");
+    // the next run publishes whole (the same tables: the bump reran the
+    // fits to the same bytes)
+    run_in(&d, TINY, v, 1);
+    assert!(find().is_ok());
+    let after: Vec<Vec<u8>> = ["frf.parquet", "fits.parquet"].iter().map(|t| std::fs::read(dir.join(t)).unwrap()).collect();
+    assert!(before == after);
+}
+
+#[test]
 fn a_table_no_longer_published_is_removed() {
     let d = seeded("stale");
     let snap = d.join("results/tiny/snapshot.parquet");
