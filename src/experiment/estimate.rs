@@ -117,10 +117,16 @@ impl ClassRuns {
 }
 
 impl Calibration {
-    /// The factor for a run of `class` at `f` Hz, `lz` m: [`ClassRuns::pick`]
-    /// of its class, else the global median.
+    /// The factor its own class gives a run of `class` at `f` Hz, `lz` m
+    /// ([`ClassRuns::pick`]; None: its class has too few cached runs).
+    pub fn own_factor(&self, class: &str, f: f64, lz: f64) -> Option<f64> {
+        self.classes.get(class).and_then(|c| c.pick(f, lz))
+    }
+
+    /// The factor for a run of `class` at `f` Hz, `lz` m: its class's
+    /// ([`Calibration::own_factor`]), else the global median.
     pub fn factor(&self, class: &str, f: f64, lz: f64) -> f64 {
-        self.classes.get(class).and_then(|c| c.pick(f, lz)).unwrap_or(self.global)
+        self.own_factor(class, f, lz).unwrap_or(self.global)
     }
 
     /// The share of its full duration a self-stopping run of `class` at
@@ -159,7 +165,12 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-fn class_runs(groups: BTreeMap<String, Vec<(f64, f64, f64)>>) -> BTreeMap<String, ClassRuns> {
+/// (class, f, lz, value) items grouped by class.
+fn class_runs<'a>(items: impl Iterator<Item = (&'a str, f64, f64, f64)>) -> BTreeMap<String, ClassRuns> {
+    let mut groups: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for (c, f, lz, v) in items {
+        groups.entry(c.to_string()).or_default().push((f, lz, v));
+    }
     groups
         .into_iter()
         .map(|(c, runs)| {
@@ -177,26 +188,18 @@ fn class_runs(groups: BTreeMap<String, Vec<(f64, f64, f64)>>) -> BTreeMap<String
 pub fn calibration(samples: &[Sample]) -> Calibration {
     let here = samples.iter().any(|r| r.here);
     let used: Vec<&Sample> = samples.iter().filter(|r| r.here || !here).collect();
-    let mut lengths: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
-    for r in samples {
-        if let Some((c, l)) = &r.length {
-            lengths.entry(c.clone()).or_default().push((r.f, r.lz, *l));
-        }
-    }
-    let lengths = class_runs(lengths);
+    let lengths = class_runs(samples.iter().filter_map(|r| r.length.as_ref().map(|(c, l)| (c.as_str(), r.f, r.lz, *l))));
     if used.is_empty() {
         return Calibration { global: 1.0, used: 0, here: false, classes: BTreeMap::new(), lengths };
     }
-    let mut by: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
-    for r in &used {
-        by.entry(r.class.clone()).or_default().push((r.f, r.lz, r.ratio));
-    }
-    Calibration { global: median(used.iter().map(|r| r.ratio).collect()), used: used.len(), here, classes: class_runs(by), lengths }
+    let classes = class_runs(used.iter().map(|r| (r.class.as_str(), r.f, r.lz, r.ratio)));
+    Calibration { global: median(used.iter().map(|r| r.ratio).collect()), used: used.len(), here, classes, lengths }
 }
 
-/// The calibration from the plan's cached DEM runs (as [`super::status::status`] makes
-/// it), each against its own prior. A run stored from a taller box's run (`same_as`) is left out: it
-/// records no compute of its own.
+/// The calibration from the plan's cached DEM runs (as
+/// [`super::status::status`] makes it), each against its own prior. A run
+/// stored from a taller box's run records no wall time of its own, and is
+/// left out with the other entries that record none.
 pub fn plan_calibration(plan: &Plan, store: &Store, v: &Versions) -> Calibration {
     calibrate(plan, store, &plan_keys(plan, store, v).dem)
 }
@@ -207,7 +210,7 @@ pub(super) fn calibrate(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -
         .iter()
         .zip(&plan.points)
         .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
-        .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0 && m.extent.same_as.is_none())
+        .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0)
         .map(|(m, p)| Sample {
             class: cost_class(p),
             f: p.f,

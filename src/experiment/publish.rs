@@ -438,7 +438,7 @@ pub fn publish(plan: &Plan, store: &Store, versions: &Versions, root: &Path, ste
     // ("run `pdlab run`"), never an old manifest over new tables, which
     // would read as tables changed after they were published
     let mpath = dir.join("manifest.json");
-    if files.iter().any(|(n, b)| n != "manifest.json" && std::fs::read(dir.join(n)).map_or(true, |old| old != *b)) && mpath.exists() {
+    if mpath.exists() && files.iter().any(|(n, b)| n != "manifest.json" && std::fs::read(dir.join(n)).map_or(true, |old| old != *b)) {
         std::fs::remove_file(&mpath).map_err(|e| PublishError::Io { path: mpath.clone(), error: e })?;
     }
     for (name, bytes) in &files {

@@ -15,8 +15,8 @@ use super::keys::{fit_input, plan_keys, steady_input};
 use super::plan::Plan;
 use super::stages::{DemInput, DepositInput, Versions};
 
-pub use super::estimate::{calibration, cost_class, length_class, plan_calibration, prior_s_per_step, Calibration, ClassRuns, Sample, MIN_CLASS_RUNS};
 use super::estimate::calibrate;
+pub use super::estimate::{cost_class, length_class, plan_calibration, prior_s_per_step};
 
 /// The state of one stage.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,8 +44,8 @@ pub struct Status {
     pub calibrated_here: bool,
     /// The factor on [`prior_s_per_step`] over the runs to do: each run's
     /// own, measured ÷ prior seconds per step of the cached runs of its
-    /// [`cost_class`] ([`Calibration::factor`]), weighted by the runs'
-    /// prior cost (1 uncalibrated).
+    /// [`cost_class`] ([`super::estimate::Calibration::factor`]), weighted
+    /// by the runs' prior cost (1 uncalibrated).
     pub scale: f64,
     /// How many of the runs to do were estimated from their own class's
     /// cached runs (the rest from the median over all cached runs).
@@ -69,8 +69,8 @@ pub struct Status {
     /// (`time.steady_stop`).
     pub self_stopping: usize,
     /// Those of them counted in `steps` at the length cached runs of their
-    /// [`length_class`] stopped at ([`ClassRuns::pick`]); the rest count at
-    /// their full duration.
+    /// [`length_class`] stopped at ([`super::estimate::ClassRuns::pick`]);
+    /// the rest count at their full duration.
     pub stopping_known: usize,
     /// The share of the estimated cost (0 to 1) of the self-stopping runs
     /// counted at their full duration: how much it may overstate.
@@ -247,13 +247,15 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
                 // its class stopped at (Calibration::length), where known;
                 // else its full length
                 let lz = p.scene.params.geom.lz;
-                let length = if p.scene.run.steady_stop.is_some() { cal.length(&length_class(p), p.f, lz) } else { Some(1.0) };
+                let stops = p.scene.run.steady_stop.is_some();
+                let length = if stops { cal.length(&length_class(p), p.f, lz) } else { None };
                 let n = (dem_input.steps() as f64 * length.unwrap_or(1.0)).round() as u64;
                 let at_prior = n as f64 * prior_s_per_step(&p.scene.params);
-                if cal.classes.get(&class).and_then(|c| c.pick(p.f, lz)).is_some() {
+                let own = cal.own_factor(&class, p.f, lz);
+                if own.is_some() {
                     by_class += 1;
                 }
-                let calibrated = at_prior * cal.factor(&class, p.f, lz);
+                let calibrated = at_prior * own.unwrap_or(cal.global);
                 if copied == Some(false) {
                     lid_free_maybe += 1;
                     maybe_steps += n;
@@ -262,7 +264,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
                 steps += n;
                 prior += at_prior;
                 est += calibrated;
-                if p.scene.run.steady_stop.is_some() {
+                if stops {
                     self_stopping += 1;
                     if length.is_some() {
                         stopping_known += 1;

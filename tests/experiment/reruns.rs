@@ -304,14 +304,12 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
     let store = Store::new(d.join("results/cache"));
     let p = plan(&text);
     let keys = pdlab::experiment::keys::plan_keys(&p, &store, &Versions::default());
-    let ends: Vec<f64> = keys
-        .dem
-        .iter()
-        .map(|k| {
-            let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
-            s["t_end"].as_f64().unwrap()
-        })
-        .collect();
+    // a number from a cached run's summary
+    let summary = |k: &Option<pdlab::experiment::canon::Hash>, field: &str| -> f64 {
+        let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
+        s[field].as_f64().unwrap()
+    };
+    let ends: Vec<f64> = keys.dem.iter().map(|k| summary(k, "t_end")).collect();
     assert!(ends.iter().any(|&t| t < 0.49), "{ends:?}");
     // the status counts a new box height's runs at the length the cached
     // run of their class at their frequency nearest in box height (0.04 m)
@@ -325,24 +323,14 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
     let mut want = 0;
     for q in more.points.iter().filter(|q| q.scene.params.geom.lz == 0.05) {
         let (k, _) = keys.dem.iter().zip(&p.points).find(|(_, t)| t.f == q.f && t.scene.params.geom.lz == 0.04).unwrap();
-        let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
-        let ran = s["steps"].as_f64().unwrap() / full as f64;
+        let ran = summary(k, "steps") / full as f64;
         assert_eq!(cal.length(&status::length_class(q), q.f, 0.05), Some(ran), "{} Hz", q.f);
         want += (full as f64 * ran).round() as u64;
     }
     assert_eq!(st.steps, want);
     // a frequency no cached run has: the median of its class's six (three
     // frequencies where the bed flies, two boxes each)
-    let mut lengths: Vec<f64> = keys
-        .dem
-        .iter()
-        .zip(&p.points)
-        .filter(|(_, q)| q.f != 6.0)
-        .map(|(k, _)| {
-            let s: serde_json::Value = serde_json::from_slice(&store.file("dem", k.as_ref().unwrap(), "summary.json").unwrap()).unwrap();
-            s["steps"].as_f64().unwrap() / full as f64
-        })
-        .collect();
+    let mut lengths: Vec<f64> = keys.dem.iter().zip(&p.points).filter(|(_, q)| q.f != 6.0).map(|(k, _)| summary(k, "steps") / full as f64).collect();
     lengths.sort_by(f64::total_cmp);
     let flies = more.points.iter().find(|q| q.f == 14.0).unwrap();
     assert_eq!(cal.length(&status::length_class(flies), 15.0, 0.05), Some(lengths[3]), "{lengths:?}");
