@@ -293,7 +293,9 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
             }
         }
         if stopped {
-            progress(1.0);
+            // the share of the duration run: a progress bar's total learns
+            // that the rest will not be
+            progress(sim.steps as f64 / n_steps as f64);
             break;
         }
         done += k;

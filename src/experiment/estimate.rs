@@ -137,6 +137,45 @@ impl Calibration {
     }
 }
 
+/// What one DEM run to do is expected to cost ([`run_cost`]): what
+/// `pdlab status` sums and the runner's progress bar counts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunCost {
+    /// Steps it is expected to run: its full duration's, or for a run that
+    /// stops itself the share of them its [`length_class`]'s cached run
+    /// stopped at ([`Calibration::length`]), where known.
+    pub steps: u64,
+    /// Seconds per step, the prior's ([`prior_s_per_step`]).
+    pub prior_s_per_step: f64,
+    /// Seconds per step: the prior × its class's factor where
+    /// `own_class`, else × the global one ([`Calibration::factor`]).
+    pub s_per_step: f64,
+    /// Whether the factor is its own [`cost_class`]'s.
+    pub own_class: bool,
+    /// For a run that stops itself (`time.steady_stop`): whether its length
+    /// is known from a cached run (else it is counted in full, an upper
+    /// bound); None for a run of fixed length.
+    pub stop_length_known: Option<bool>,
+}
+
+impl RunCost {
+    /// The expected compute, s of one core.
+    pub fn seconds(&self) -> f64 {
+        self.steps as f64 * self.s_per_step
+    }
+}
+
+/// The expected cost of point `p`'s DEM run under `cal`.
+pub fn run_cost(cal: &Calibration, p: &super::plan::Point) -> RunCost {
+    let lz = p.scene.params.geom.lz;
+    let stops = p.scene.run.steady_stop.is_some();
+    let length = if stops { cal.length(&length_class(p), p.f, lz) } else { None };
+    let steps = (DemInput::of(&p.scene).steps() as f64 * length.unwrap_or(1.0)).round() as u64;
+    let prior = prior_s_per_step(&p.scene.params);
+    let own = cal.own_factor(&cost_class(p), p.f, lz);
+    RunCost { steps, prior_s_per_step: prior, s_per_step: prior * own.unwrap_or(cal.global), own_class: own.is_some(), stop_length_known: stops.then_some(length.is_some()) }
+}
+
 /// One cached run's measured cost, for [`calibration`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {

@@ -102,3 +102,35 @@ fn static_names(meta: &Meta) -> Option<Vec<&'static str>> {
         })
         .collect()
 }
+
+/// What this module will do with each missing run of a lid family, by
+/// point index: `true` stored from the tallest box's cached run, `false`
+/// may be stored once the tallest box (not cached) has run. Points absent
+/// run as usual.
+pub(super) fn outlook(plan: &Plan, families: &[Vec<usize>], store: &Store, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
+    let mut out = BTreeMap::new();
+    for fam in families {
+        let tall = fam[0];
+        let top = dem_keys[tall].as_ref().and_then(|k| store.meta("dem", k)).map(|m| m.extent.top_at_builds);
+        for &i in &fam[1..] {
+            if dem_keys[i].as_ref().is_some_and(|k| store.has("dem", k)) {
+                continue;
+            }
+            let p = &plan.points[i].scene.params;
+            match top {
+                // cached: the runner copies exactly where this holds
+                Some(Some(t)) => {
+                    if reach_spares(t, p) {
+                        out.insert(i, true);
+                    }
+                }
+                // cached without a recorded reach: never copied
+                Some(None) => {}
+                None => {
+                    out.insert(i, false);
+                }
+            }
+        }
+    }
+    out
+}

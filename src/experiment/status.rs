@@ -94,38 +94,6 @@ impl Status {
     }
 }
 
-/// What [`super::lid`] will do with each missing run of a lid family, by
-/// point index: `true` stored from the tallest box's cached run, `false`
-/// may be stored once the tallest box (not cached) has run. Points absent
-/// run as usual.
-fn lid_outlook(plan: &Plan, families: &[Vec<usize>], store: &Store, dem_keys: &[Option<Hash>]) -> BTreeMap<usize, bool> {
-    let mut out = BTreeMap::new();
-    for fam in families {
-        let tall = fam[0];
-        let top = dem_keys[tall].as_ref().and_then(|k| store.meta("dem", k)).map(|m| m.extent.top_at_builds);
-        for &i in &fam[1..] {
-            if dem_keys[i].as_ref().is_some_and(|k| store.has("dem", k)) {
-                continue;
-            }
-            let p = &plan.points[i].scene.params;
-            match top {
-                // cached: the runner copies exactly where this holds
-                Some(Some(t)) => {
-                    if super::lid::reach_spares(t, p) {
-                        out.insert(i, true);
-                    }
-                }
-                // cached without a recorded reach: never copied
-                Some(None) => {}
-                None => {
-                    out.insert(i, false);
-                }
-            }
-        }
-    }
-    out
-}
-
 /// The keys of the last published manifest: label → [deposit, dem, steady],
 /// and "curve (numerator)" → fit key.
 fn old_keys(root: &Path, name: &str) -> (BTreeMap<String, Vec<String>>, BTreeMap<String, String>) {
@@ -209,7 +177,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let mut prior = 0.0;
     let mut rigid = 0;
     let families = super::lid::families(plan, v);
-    let outlook = lid_outlook(plan, &families, store, &keys.dem);
+    let outlook = super::lid::outlook(plan, &families, store, &keys.dem);
     let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
     let (mut self_stopping, mut stopping_known, mut stopping_prior) = (0, 0, 0.0);
     let cal = calibrate(plan, store, &keys.dem);
@@ -242,31 +210,22 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             if copied == Some(true) {
                 lid_free += 1;
             } else if r.is_some() {
-                let class = cost_class(p);
-                // a run that stops itself: the length the cached runs of
-                // its class stopped at (Calibration::length), where known;
-                // else its full length
-                let lz = p.scene.params.geom.lz;
-                let stops = p.scene.run.steady_stop.is_some();
-                let length = if stops { cal.length(&length_class(p), p.f, lz) } else { None };
-                let n = (dem_input.steps() as f64 * length.unwrap_or(1.0)).round() as u64;
-                let at_prior = n as f64 * prior_s_per_step(&p.scene.params);
-                let own = cal.own_factor(&class, p.f, lz);
-                if own.is_some() {
+                let c = super::estimate::run_cost(&cal, p);
+                if c.own_class {
                     by_class += 1;
                 }
-                let calibrated = at_prior * own.unwrap_or(cal.global);
+                let calibrated = c.seconds();
                 if copied == Some(false) {
                     lid_free_maybe += 1;
-                    maybe_steps += n;
+                    maybe_steps += c.steps;
                     maybe_prior += calibrated;
                 }
-                steps += n;
-                prior += at_prior;
+                steps += c.steps;
+                prior += c.steps as f64 * c.prior_s_per_step;
                 est += calibrated;
-                if stops {
+                if let Some(known) = c.stop_length_known {
                     self_stopping += 1;
-                    if length.is_some() {
+                    if known {
                         stopping_known += 1;
                     } else {
                         stopping_prior += calibrated;

@@ -8,11 +8,11 @@
 use std::ops::Deref;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use pdlab::experiment::cache::Store;
 use pdlab::experiment::plan::from_text;
-use pdlab::experiment::runner::{run, Report, RunOptions, Silent};
+use pdlab::experiment::runner::{run, Progress, Report, RunOptions, Silent};
 use pdlab::experiment::stages::Versions;
 
 /// An empty directory `<test crate>-<pid>-<tag>` under cargo's scratch
@@ -58,4 +58,53 @@ pub fn tmp(tag: &str) -> Scratch {
 pub fn run_text(root: &Path, text: &str, file: &str) -> Report {
     let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
     run(&from_text(text, file).unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap()
+}
+
+/// What the runner told a [`Recorder`], in core-seconds.
+#[derive(Debug, Clone, Default)]
+pub struct Events {
+    pub starts: usize,
+    pub runs: usize,
+    pub total: f64,
+    pub advanced: f64,
+    pub revisions: Vec<f64>,
+    pub finished: bool,
+}
+
+impl Events {
+    /// The expected total after every revision.
+    pub fn revised_total(&self) -> f64 {
+        self.total + self.revisions.iter().sum::<f64>()
+    }
+}
+
+/// A [`Progress`] that records what the runner reports.
+#[derive(Default)]
+pub struct Recorder(pub Mutex<Events>);
+
+impl Progress for Recorder {
+    fn start(&self, total_s: f64, runs: usize) {
+        let mut e = self.0.lock().unwrap();
+        e.starts += 1;
+        e.total = total_s;
+        e.runs = runs;
+    }
+    fn advance(&self, s: f64) {
+        self.0.lock().unwrap().advanced += s;
+    }
+    fn revise(&self, delta_s: f64) {
+        self.0.lock().unwrap().revisions.push(delta_s);
+    }
+    fn finish(&self) {
+        self.0.lock().unwrap().finished = true;
+    }
+}
+
+/// [`run_text`] with a [`Recorder`] for its progress.
+pub fn run_recorded(root: &Path, text: &str, file: &str) -> (Report, Events) {
+    let rec = Arc::new(Recorder::default());
+    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: rec.clone(), results: root.join("results"), figures: None };
+    let r = run(&from_text(text, file).unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap();
+    let e = rec.0.lock().unwrap().clone();
+    (r, e)
 }

@@ -25,19 +25,93 @@ mod points;
 pub(crate) use points::Job;
 use points::{chain, family, PointResult};
 
-/// Progress of the DEM runs, in steps (the CLI draws it as a bar).
+/// Progress of the DEM runs, in their expected compute: seconds of one core,
+/// each run's steps at its calibrated cost per step
+/// ([`super::estimate::run_cost`], as `pdlab status` estimates it). Steps
+/// alone would not do: a step costs 1.2 µs in a tall box and 43 µs in a
+/// jammed bed (machine E, the default study), so a rate in steps, and an ETA
+/// from it, would swing 35-fold with the runs in flight. The CLI draws it as
+/// a bar.
 pub trait Progress: Send + Sync {
-    fn start(&self, total_steps: u64, runs: usize);
-    fn advance(&self, steps: u64);
+    /// `runs` DEM runs to do, expected to take `total_s` core-seconds.
+    fn start(&self, total_s: f64, runs: usize);
+    /// `s` core-seconds of that done.
+    fn advance(&self, s: f64);
+    /// The expected total changed by `delta_s`: a run stopped itself sooner
+    /// or later than expected, was stored from a taller box's run, or was
+    /// found computed by another point or process.
+    fn revise(&self, delta_s: f64);
     fn finish(&self);
 }
 
 /// No progress display.
 pub struct Silent;
 impl Progress for Silent {
-    fn start(&self, _: u64, _: usize) {}
-    fn advance(&self, _: u64) {}
+    fn start(&self, _: f64, _: usize) {}
+    fn advance(&self, _: f64) {}
+    fn revise(&self, _: f64) {}
     fn finish(&self) {}
+}
+
+/// What each point's DEM run counts for in [`Progress`]: the calibration
+/// of its cost, and the points counted in the total at the start.
+struct Budget {
+    cal: super::estimate::Calibration,
+    counted: std::collections::BTreeSet<usize>,
+}
+
+impl Budget {
+    fn none() -> Budget {
+        Budget { cal: super::estimate::calibration(&[]), counted: Default::default() }
+    }
+
+    /// The runs to do of `plan` (each shared run once, none that
+    /// [`super::lid::outlook`] knows will be stored from a taller box's
+    /// cached run) and their expected compute, core-seconds.
+    fn of(plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions, families: &[Vec<usize>]) -> (Budget, f64) {
+        let cal = super::estimate::calibrate(plan, store, &keys.dem);
+        let copied = super::lid::outlook(plan, families, store, &keys.dem);
+        let mut runs = std::collections::BTreeSet::new();
+        let mut counted = std::collections::BTreeSet::new();
+        let mut total = 0.0;
+        for (i, p) in plan.points.iter().enumerate() {
+            let todo = p.rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k)) && copied.get(&i) != Some(&true);
+            if todo && keys.run_id(plan, v, i).map_or(true, |k| runs.insert(k)) {
+                counted.insert(i);
+                total += super::estimate::run_cost(&cal, p).seconds();
+            }
+        }
+        (Budget { cal, counted }, total)
+    }
+}
+
+/// One point's share of the [`Progress`] total while it is worked on: what
+/// its run was counted at, and what it has advanced. Dropped (the point
+/// done, copied, found cached, cancelled or failed), the difference
+/// revises the total.
+pub(super) struct Ticket<'a> {
+    progress: &'a dyn Progress,
+    s_per_step: f64,
+    counted_s: f64,
+    done_s: f64,
+}
+
+impl Ticket<'_> {
+    /// `n` more steps of its run done.
+    pub(super) fn steps(&mut self, n: u64) {
+        let s = n as f64 * self.s_per_step;
+        self.done_s += s;
+        self.progress.advance(s);
+    }
+}
+
+impl Drop for Ticket<'_> {
+    fn drop(&mut self) {
+        let d = self.done_s - self.counted_s;
+        if d != 0.0 {
+            self.progress.revise(d);
+        }
+    }
 }
 
 pub struct RunOptions {
@@ -114,6 +188,7 @@ struct Ctx<'a> {
     /// One lock per DEM key in flight: two points with the same run (settings
     /// that differ only in their analysis) compute it once.
     locks: Mutex<BTreeMap<Hash, Arc<Mutex<()>>>>,
+    budget: Budget,
 }
 
 enum Got {
@@ -147,6 +222,13 @@ impl Ctx<'_> {
 
     fn key_lock(&self, key: &str) -> Arc<Mutex<()>> {
         self.locks.lock().unwrap().entry(key.into()).or_default().clone()
+    }
+
+    /// Point `i`'s [`Ticket`].
+    fn ticket(&self, plan: &Plan, i: usize) -> Ticket<'_> {
+        let c = super::estimate::run_cost(&self.budget.cal, &plan.points[i]);
+        let counted_s = if self.budget.counted.contains(&i) { c.seconds() } else { 0.0 };
+        Ticket { progress: self.opts.progress.as_ref(), s_per_step: c.s_per_step, counted_s, done_s: 0.0 }
     }
 
     fn cancelled(&self) -> bool {
@@ -301,7 +383,7 @@ pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunE
 }
 
 fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
-    let cx = Ctx { store, opts, log: Mutex::new(Report::default()), locks: Mutex::default() };
+    let cx = Ctx { store, opts, log: Mutex::new(Report::default()), locks: Mutex::default(), budget: Budget::none() };
     for (ci, c) in plan.curves.iter().enumerate() {
         if c.model.is_none() {
             cx.log.lock().unwrap().warnings.push(format!("{}: no base motion (shaker), so no FRF fit", c.label));
@@ -310,13 +392,12 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         }
     }
     let beds = deposits(&cx, plan)?;
-    // progress total: the DEM runs not in the cache
+    // the DEM runs not in the cache, for the progress
     let keys = super::keys::plan_keys(plan, store, &opts.versions);
-    let missing: Vec<usize> =
-        (0..plan.points.len()).filter(|&i| plan.points[i].rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k))).collect();
-    let total: u64 = missing.iter().map(|&i| DemInput::of(&plan.points[i].scene).steps()).sum();
-    opts.progress.start(total, missing.len());
     let families = super::lid::families(plan, &opts.versions);
+    let (budget, total) = Budget::of(plan, store, &keys, &opts.versions, &families);
+    opts.progress.start(total, budget.counted.len());
+    let cx = Ctx { budget, ..cx };
     let mut jobs = jobs_of(plan, &families);
     longest_first(&mut jobs, plan, store, &keys, &opts.versions);
     let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
@@ -356,7 +437,7 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         report.cancelled = true;
         return Ok(report);
     }
-    let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default() };
+    let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default(), budget: Budget::none() };
     let fitted = fits(&cx, plan, &steady)?;
     let mut report = cx.log.into_inner().unwrap();
     report.warnings.extend(fit_warnings::fit_warnings(plan, &fitted));

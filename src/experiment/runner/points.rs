@@ -108,6 +108,7 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
         cx.reused("rigid");
         return Ok(PointResult::Done(h, sp, None));
     }
+    let mut ticket = cx.ticket(plan, i);
     let (dem_key, bed) = dem_key_of(cx, p, beds, start);
     let dem_input = DemInput::of(&p.scene);
     let lock = cx.key_lock(&dem_key);
@@ -163,7 +164,7 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
                 cx.log.lock().unwrap().lid_free += 1;
                 Some(cx.put("dem", &dem_key, &p.label, &dem_input, out, 0.0)?)
             } else {
-                run_dem_entry(cx, p, &dem_key, &dem_input, guards, bed, start)?
+                run_dem_entry(cx, p, &dem_key, &dem_input, bed, start, &mut ticket)?
             }
         }
     };
@@ -195,15 +196,16 @@ fn run_dem_entry(
     p: &crate::experiment::plan::Point,
     dem_key: &str,
     dem_input: &DemInput,
-    guards: crate::dem::params::Guards,
     bed: &Bed,
     start: Option<&End>,
+    ticket: &mut super::Ticket,
 ) -> Result<Option<(Hash, Vec<Vec<u8>>)>, RunError> {
+    let guards = p.scene.params.guards;
     let steps = dem_input.steps();
     let mut last = 0u64;
     let progress = |frac: f64| {
         let now = (frac * steps as f64) as u64;
-        cx.opts.progress.advance(now.saturating_sub(last));
+        ticket.steps(now.saturating_sub(last));
         last = now;
     };
     let trace = std::env::var_os("PDLAB_TRACE").is_some();
