@@ -100,19 +100,13 @@ fn a_lower_box_stored_from_a_taller_run_is_the_run_it_would_have_made() {
         }
     }
     assert_eq!(stored, r.lid_free);
-    // the progress counted all nine runs; each stored one took its share
-    // back, and the bar ended full at the runs that ran
-    let prior_of = |m: &pdlab::experiment::cache::Meta| {
-        let at = |q: &pdlab::experiment::plan::Point| {
-            Some(q.scene.params.geom.lz) == m.inputs["params"]["geom"]["lz"].as_f64() && Some(q.f) == m.inputs["params"]["drive"]["Coupled"]["f"].as_f64()
-        };
-        pdlab::experiment::status::prior_s_per_step(&all.points.iter().find(|q| at(q)).unwrap().scene.params)
-    };
-    let step = all.points.iter().map(|q| pdlab::experiment::status::prior_s_per_step(&q.scene.params)).fold(0.0, f64::max);
-    let ran: f64 = dem.iter().map(|k| st.meta("dem", k).unwrap()).filter(|m| m.extent.same_as.is_none()).map(|m| m.work * prior_of(&m)).sum();
+    // the progress counted all nine runs at their prior (nothing cached),
+    // and ended with none left, the stored ones included
+    let prior = pdlab::experiment::estimate::calibration(&[]);
+    let want: f64 = all.points.iter().map(|q| pdlab::experiment::estimate::run_cost(&prior, q).seconds()).sum();
     assert_eq!(progress.runs, 9, "{progress:?}");
-    assert!(progress.revisions.iter().filter(|&&x| x < 0.0).count() >= stored, "{progress:?}");
-    assert!((progress.advanced - ran).abs() <= 9.0 * step && (progress.revised_total() - progress.advanced).abs() <= 1e-9 * progress.total, "{progress:?}, ran {ran}");
+    assert!((progress.left - want).abs() <= 1e-12 * want, "{progress:?}");
+    assert_eq!(progress.updates.last().map(|u| u.1), Some(0.0), "{progress:?}");
     assert_eq!(foreseen, Some(stored), "status foresaw the stored runs");
     assert!(stored >= 2, "off resonance (6, 30 Hz) the bed never reaches 0.15 or 0.1 m: {stored} stored");
     assert!(ran_lower >= 1 && differ >= 1, "near resonance the bed reaches a lower lid and changes the run: {ran_lower} run, {differ} differ");

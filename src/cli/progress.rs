@@ -2,18 +2,12 @@
 //! indicatif. A bar is drawn on stderr, never into a table, and is hidden
 //! with `--quiet` or when `CI` is set (a log file is no terminal).
 
-use std::sync::Mutex;
-
 use indicatif::{ProgressBar, ProgressStyle};
 
 use pdlab::experiment::runner::Progress;
 
 /// A bar with a label, a length and an ETA.
-pub struct Bar {
-    bar: ProgressBar,
-    /// The runner's progress, core-seconds: (done, expected in all).
-    tally: Mutex<(f64, f64)>,
-}
+pub struct Bar(ProgressBar);
 
 impl Bar {
     /// A bar of `len` units labelled `msg`, hidden when `quiet` or under CI.
@@ -25,44 +19,36 @@ impl Bar {
                 .progress_chars("=> "),
         );
         b.set_message(msg.to_string());
-        Bar { bar: b, tally: Mutex::new((0.0, 0.0)) }
+        Bar(b)
     }
 
     /// Moves the bar to `pos` units.
     pub fn set_position(&self, pos: u64) {
-        self.bar.set_position(pos);
+        self.0.set_position(pos);
     }
 
     /// Removes the bar.
     pub fn clear(&self) {
-        self.bar.finish_and_clear();
-    }
-
-    /// Applies `f` to the runner's tally and redraws: in milliseconds of
-    /// core time, the length never under the position (a run that goes on
-    /// past its expected length fills the bar until it ends and its
-    /// [`Progress::revise`] comes).
-    fn tally(&self, f: impl FnOnce(&mut (f64, f64))) {
-        let mut t = self.tally.lock().unwrap_or_else(|e| e.into_inner());
-        f(&mut t);
-        let ms = |s: f64| (s.max(0.0) * 1e3).round() as u64;
-        self.bar.set_length(ms(t.0.max(t.1)).max(1));
-        self.bar.set_position(ms(t.0));
+        self.0.finish_and_clear();
     }
 }
 
-/// The runner's DEM progress, in expected core-seconds: the bar's rate is
-/// then about the number of busy cores whatever runs, and its ETA holds.
+/// Milliseconds, the bar's unit for the runner's core-seconds.
+fn ms(s: f64) -> u64 {
+    (s.max(0.0) * 1e3).round() as u64
+}
+
+/// The runner's DEM progress in core-seconds, done against done + left:
+/// indicatif's rate is then about the number of busy cores whatever runs,
+/// and its ETA (left over that rate) holds.
 impl Progress for Bar {
-    fn start(&self, total_s: f64, runs: usize) {
-        self.bar.set_message(format!("{runs} DEM runs"));
-        self.tally(|t| *t = (0.0, total_s));
+    fn start(&self, runs: usize, left_s: f64) {
+        self.0.set_message(format!("{runs} DEM runs"));
+        self.0.set_length(ms(left_s).max(1));
     }
-    fn advance(&self, s: f64) {
-        self.tally(|t| t.0 += s);
-    }
-    fn revise(&self, delta_s: f64) {
-        self.tally(|t| t.1 += delta_s);
+    fn update(&self, done_s: f64, left_s: f64) {
+        self.0.set_length(ms(done_s + left_s).max(1));
+        self.0.set_position(ms(done_s));
     }
     fn finish(&self) {
         self.clear();

@@ -244,8 +244,14 @@ pub fn plan_calibration(plan: &Plan, store: &Store, v: &Versions) -> Calibration
 }
 
 pub(super) fn calibrate(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -> Calibration {
+    calibration(&samples(plan, store, dem_keys))
+}
+
+/// The [`Sample`] of each of the plan's cached DEM runs that records its
+/// compute.
+pub fn samples(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -> Vec<Sample> {
     let cpu = crate::machine::describe();
-    let samples: Vec<Sample> = dem_keys
+    dem_keys
         .iter()
         .zip(&plan.points)
         .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
@@ -258,8 +264,7 @@ pub(super) fn calibrate(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -
             here: m.cpu == cpu,
             length: p.scene.run.steady_stop.is_some().then(|| (length_class(p), m.work / DemInput::of(&p.scene).steps() as f64)),
         })
-        .collect();
-    calibration(&samples)
+        .collect()
 }
 
 #[cfg(test)]

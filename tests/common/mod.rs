@@ -65,17 +65,11 @@ pub fn run_text(root: &Path, text: &str, file: &str) -> Report {
 pub struct Events {
     pub starts: usize,
     pub runs: usize,
-    pub total: f64,
-    pub advanced: f64,
-    pub revisions: Vec<f64>,
+    /// Expected at the start.
+    pub left: f64,
+    /// Each update: (done, left).
+    pub updates: Vec<(f64, f64)>,
     pub finished: bool,
-}
-
-impl Events {
-    /// The expected total after every revision.
-    pub fn revised_total(&self) -> f64 {
-        self.total + self.revisions.iter().sum::<f64>()
-    }
 }
 
 /// A [`Progress`] that records what the runner reports.
@@ -83,17 +77,14 @@ impl Events {
 pub struct Recorder(pub Mutex<Events>);
 
 impl Progress for Recorder {
-    fn start(&self, total_s: f64, runs: usize) {
+    fn start(&self, runs: usize, left_s: f64) {
         let mut e = self.0.lock().unwrap();
         e.starts += 1;
-        e.total = total_s;
         e.runs = runs;
+        e.left = left_s;
     }
-    fn advance(&self, s: f64) {
-        self.0.lock().unwrap().advanced += s;
-    }
-    fn revise(&self, delta_s: f64) {
-        self.0.lock().unwrap().revisions.push(delta_s);
+    fn update(&self, done_s: f64, left_s: f64) {
+        self.0.lock().unwrap().updates.push((done_s, left_s));
     }
     fn finish(&self) {
         self.0.lock().unwrap().finished = true;

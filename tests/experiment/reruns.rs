@@ -337,13 +337,13 @@ fn runs_that_stop_themselves_are_analysed_over_their_own_tail() {
     assert_eq!(cal.length(&status::length_class(&more.points[0]), 7.0, 0.05), None, "where the bed rests: two runs, neither at 7 Hz");
 }
 
-/// The progress counts each run at its expected compute (`run_cost`: the
-/// status's estimate) and revises the total by what each run really took,
-/// so the bar ends full: here runs that stop themselves, first with nothing
-/// cached (the prior, full lengths), then a new box height calibrated on the
-/// cached runs (the status's estimate, stopped lengths and all).
+/// The progress starts from the status's estimate of the runs to do and
+/// ends with nothing left, the compute spent never going back: here runs
+/// that stop themselves, first with nothing cached (the prior, full
+/// lengths), then a new box height calibrated on the cached runs (stopped
+/// lengths and all). How the account recalibrates: `runner::progress`.
 #[test]
-fn the_progress_counts_expected_compute_and_ends_at_what_ran() {
+fn the_progress_starts_at_the_estimate_and_ends_with_nothing_left() {
     use pdlab::experiment::estimate::{calibration, run_cost};
     let d = tmp("progress");
     let text = TINY.replace("time: {dt: 5.0e-7, duration: 0.5}", "time: {dt: 5.0e-7, duration: 0.5, steady_stop: {tolerance: 0.2, periods: 2}}");
@@ -353,32 +353,29 @@ fn the_progress_counts_expected_compute_and_ends_at_what_ran() {
     let prior = calibration(&[]);
     let want: f64 = p.points.iter().map(|q| run_cost(&prior, q).seconds()).sum();
     assert_eq!((e.starts, e.runs, e.finished), (1, 8, true), "{e:?}");
-    assert!((e.total - want).abs() <= 1e-12 * want, "{e:?} vs {want}");
-    // advanced: the steps each run ran at its prior cost (within a step a run)
-    let store = Store::new(d.join("results/cache"));
-    let keys = pdlab::experiment::keys::plan_keys(&p, &store, &Versions::default());
-    let ran: f64 = keys
-        .dem
-        .iter()
-        .zip(&p.points)
-        .map(|(k, q)| store.meta("dem", k.as_ref().unwrap()).unwrap().work * status::prior_s_per_step(&q.scene.params))
-        .sum();
-    let step = p.points.iter().map(|q| status::prior_s_per_step(&q.scene.params)).fold(0.0, f64::max);
-    assert!((e.advanced - ran).abs() <= 8.0 * step, "{} vs {ran}", e.advanced);
-    assert!(ran < 0.99 * want, "runs stopped early: {ran} of {want}");
-    assert!(e.revisions.iter().any(|&x| x < 0.0), "{e:?}");
-    assert!((e.revised_total() - e.advanced).abs() <= 1e-9 * want, "the bar ends full: {e:?}");
+    assert!((e.left - want).abs() <= 1e-12 * want, "{e:?} vs {want}");
+    let ends = |e: &common::Events| {
+        let last = *e.updates.last().expect("updates");
+        assert!(e.updates.windows(2).all(|w| w[1].0 >= w[0].0), "done never goes back: {e:?}");
+        assert!(e.updates.iter().all(|u| u.0 >= 0.0 && u.1 >= 0.0), "{e:?}");
+        last
+    };
+    let (done, left) = ends(&e);
+    assert!(done > 0.0 && left == 0.0, "{e:?}");
     // all cached: nothing to count
     let (_, again) = common::run_recorded(&d, &text, "tiny.yaml");
-    assert_eq!((again.runs, again.total, again.advanced, again.revisions.len()), (0, 0.0, 0.0, 0), "{again:?}");
+    assert_eq!((again.runs, again.left), (0, 0.0), "{again:?}");
+    assert!(again.updates.iter().all(|&u| u == (0.0, 0.0)), "{again:?}");
     // a new box height: its runs at the status's estimate
     let more_text = text.replace("box.lz: [0.03, 0.04]", "box.lz: [0.03, 0.04, 0.05]");
+    let store = Store::new(d.join("results/cache"));
     let st = status::status(&plan(&more_text), &store, &Versions::default(), &d.join("results"));
     let (_, more) = common::run_recorded(&d, &more_text, "tiny.yaml");
     let est = st.steps as f64 * st.s_per_step;
     assert_eq!(more.runs, 4);
-    assert!((more.total - est).abs() <= 1e-9 * est, "{} vs the status's {est}", more.total);
-    assert!((more.revised_total() - more.advanced).abs() <= 1e-9 * est, "{more:?}");
+    assert!((more.left - est).abs() <= 1e-9 * est, "{} vs the status's {est}", more.left);
+    let (done, left) = ends(&more);
+    assert!(done > 0.0 && left == 0.0, "{more:?}");
 }
 
 /// The `transient` stop in an experiment judges the analysis window: its

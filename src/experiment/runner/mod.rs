@@ -22,95 +22,43 @@ use crate::dem::deposit::Bed;
 
 mod fit_warnings;
 mod points;
+pub mod progress;
+pub use progress::{Progress, Silent, Tracker};
 pub(crate) use points::Job;
 use points::{chain, family, PointResult};
 
-/// Progress of the DEM runs, in their expected compute: seconds of one core,
-/// each run's steps at its calibrated cost per step
-/// ([`super::estimate::run_cost`], as `pdlab status` estimates it). Steps
-/// alone would not do: a step costs 1.2 µs in a tall box and 43 µs in a
-/// jammed bed (machine E, the default study), so a rate in steps, and an ETA
-/// from it, would swing 35-fold with the runs in flight. The CLI draws it as
-/// a bar.
-pub trait Progress: Send + Sync {
-    /// `runs` DEM runs to do, expected to take `total_s` core-seconds.
-    fn start(&self, total_s: f64, runs: usize);
-    /// `s` core-seconds of that done.
-    fn advance(&self, s: f64);
-    /// The expected total changed by `delta_s`: a run stopped itself sooner
-    /// or later than expected, was stored from a taller box's run, or was
-    /// found computed by another point or process.
-    fn revise(&self, delta_s: f64);
-    fn finish(&self);
+/// A point's part in the [`Tracker`] while it is worked on: its run's
+/// start, steps and end go to the account, and each change to the
+/// [`Progress`]. Dropped (the point done, copied, found cached, cancelled or
+/// failed), the point leaves the account.
+pub(super) struct Ticket<'b, 'a> {
+    cx: &'b Ctx<'a>,
+    i: usize,
+    /// The steps its run ran, once it has ended well.
+    ran: Option<u64>,
 }
 
-/// No progress display.
-pub struct Silent;
-impl Progress for Silent {
-    fn start(&self, _: f64, _: usize) {}
-    fn advance(&self, _: f64) {}
-    fn revise(&self, _: f64) {}
-    fn finish(&self) {}
-}
-
-/// What each point's DEM run counts for in [`Progress`]: the calibration
-/// of its cost, and the points counted in the total at the start.
-struct Budget {
-    cal: super::estimate::Calibration,
-    counted: std::collections::BTreeSet<usize>,
-}
-
-impl Budget {
-    fn none() -> Budget {
-        Budget { cal: super::estimate::calibration(&[]), counted: Default::default() }
+impl Ticket<'_, '_> {
+    /// Its run starts.
+    pub(super) fn start(&self) {
+        self.cx.track(|t, now| t.started(self.i, now));
     }
 
-    /// The runs to do of `plan` (each shared run once, none that
-    /// [`super::lid::outlook`] knows will be stored from a taller box's
-    /// cached run) and their expected compute, core-seconds.
-    fn of(plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions, families: &[Vec<usize>]) -> (Budget, f64) {
-        let cal = super::estimate::calibrate(plan, store, &keys.dem);
-        let copied = super::lid::outlook(plan, families, store, &keys.dem);
-        let mut runs = std::collections::BTreeSet::new();
-        let mut counted = std::collections::BTreeSet::new();
-        let mut total = 0.0;
-        for (i, p) in plan.points.iter().enumerate() {
-            let todo = p.rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k)) && copied.get(&i) != Some(&true);
-            if todo && keys.run_id(plan, v, i).map_or(true, |k| runs.insert(k)) {
-                counted.insert(i);
-                total += super::estimate::run_cost(&cal, p).seconds();
-            }
-        }
-        (Budget { cal, counted }, total)
+    /// Its run has done `steps` steps.
+    pub(super) fn steps(&self, steps: u64) {
+        self.cx.track(|t, _| t.stepped(self.i, steps));
+    }
+
+    /// Its run ended well, having run `steps` steps.
+    pub(super) fn ran(&mut self, steps: u64) {
+        self.ran = Some(steps);
     }
 }
 
-/// One point's share of the [`Progress`] total while it is worked on: what
-/// its run was counted at, and what it has advanced. Dropped (the point
-/// done, copied, found cached, cancelled or failed), the difference
-/// revises the total.
-pub(super) struct Ticket<'a> {
-    progress: &'a dyn Progress,
-    s_per_step: f64,
-    counted_s: f64,
-    done_s: f64,
-}
-
-impl Ticket<'_> {
-    /// `n` more steps of its run done.
-    pub(super) fn steps(&mut self, n: u64) {
-        let s = n as f64 * self.s_per_step;
-        self.done_s += s;
-        self.progress.advance(s);
-    }
-}
-
-impl Drop for Ticket<'_> {
+impl Drop for Ticket<'_, '_> {
     fn drop(&mut self) {
-        let d = self.done_s - self.counted_s;
-        if d != 0.0 {
-            self.progress.revise(d);
-        }
+        let ran = self.ran;
+        self.cx.track(|t, now| t.ended(self.i, now, ran));
     }
 }
 
@@ -188,7 +136,9 @@ struct Ctx<'a> {
     /// One lock per DEM key in flight: two points with the same run (settings
     /// that differ only in their analysis) compute it once.
     locks: Mutex<BTreeMap<Hash, Arc<Mutex<()>>>>,
-    budget: Budget,
+    /// The progress account, and when the runner began.
+    tracker: Mutex<Option<Tracker<'a>>>,
+    began: std::time::Instant,
 }
 
 enum Got {
@@ -196,7 +146,7 @@ enum Got {
     Missing,
 }
 
-impl Ctx<'_> {
+impl<'a> Ctx<'a> {
     fn get(&self, stage: &str, key: &str) -> Got {
         match self.store.load(stage, key) {
             Ok(e) => Got::Data(e.meta.content_hash, e.files),
@@ -225,10 +175,19 @@ impl Ctx<'_> {
     }
 
     /// Point `i`'s [`Ticket`].
-    fn ticket(&self, plan: &Plan, i: usize) -> Ticket<'_> {
-        let c = super::estimate::run_cost(&self.budget.cal, &plan.points[i]);
-        let counted_s = if self.budget.counted.contains(&i) { c.seconds() } else { 0.0 };
-        Ticket { progress: self.opts.progress.as_ref(), s_per_step: c.s_per_step, counted_s, done_s: 0.0 }
+    fn ticket(&self, i: usize) -> Ticket<'_, 'a> {
+        Ticket { cx: self, i, ran: None }
+    }
+
+    /// Applies `f` to the progress account at the time since the runner
+    /// began, and reports the account.
+    fn track(&self, f: impl FnOnce(&mut Tracker, f64)) {
+        let mut g = self.tracker.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(t) = g.as_mut() {
+            let now = self.began.elapsed().as_secs_f64();
+            f(t, now);
+            self.opts.progress.update(t.done_s(now), t.left_s(now));
+        }
     }
 
     fn cancelled(&self) -> bool {
@@ -348,6 +307,21 @@ fn longest_first(jobs: &mut [Job], plan: &Plan, store: &Store, keys: &super::key
     jobs.copy_from_slice(&sorted);
 }
 
+/// The jobs of the worker pool in the order the runner starts them
+/// (`longest_first`), each as its points in the order it runs them: for
+/// tools that replay a run (`examples/eta.rs`).
+pub fn schedule(plan: &Plan, store: &Store, v: &Versions) -> Vec<Vec<usize>> {
+    let keys = super::keys::plan_keys(plan, store, v);
+    let families = super::lid::families(plan, v);
+    let mut jobs = jobs_of(plan, &families);
+    longest_first(&mut jobs, plan, store, &keys, v);
+    jobs.iter()
+        .map(|j| match j {
+            Job::Chain(m) | Job::Family(m) => m.to_vec(),
+        })
+        .collect()
+}
+
 /// Each job's estimated compute, s, at `per_step(point)` seconds per step
 /// (the prior in [`longest_first`]; calibrated in the status).
 pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions, per_step: &dyn Fn(usize) -> f64) -> Vec<f64> {
@@ -376,6 +350,18 @@ pub(crate) fn job_costs(jobs: &[Job], plan: &Plan, store: &Store, keys: &super::
         .collect()
 }
 
+/// The runs to do of `plan`, as point indices: each shared run once, and
+/// none that [`super::lid::outlook`] knows will be stored from a taller
+/// box's cached run (as `pdlab status` counts them).
+fn to_run(plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions, families: &[Vec<usize>]) -> std::collections::BTreeSet<usize> {
+    let copied = super::lid::outlook(plan, families, store, &keys.dem);
+    let mut runs = std::collections::BTreeSet::new();
+    (0..plan.points.len())
+        .filter(|&i| plan.points[i].rigid.is_none() && keys.dem[i].as_ref().map_or(true, |k| !store.has("dem", k)) && copied.get(&i) != Some(&true))
+        .filter(|&i| keys.run_id(plan, v, i).map_or(true, |k| runs.insert(k)))
+        .collect()
+}
+
 /// Runs every missing stage of `plan` and publishes the results.
 pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().map_err(|e| RunError::Pool { jobs: opts.jobs, error: e })?;
@@ -383,7 +369,7 @@ pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunE
 }
 
 fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
-    let cx = Ctx { store, opts, log: Mutex::new(Report::default()), locks: Mutex::default(), budget: Budget::none() };
+    let cx = Ctx { store, opts, log: Mutex::new(Report::default()), locks: Mutex::default(), tracker: Mutex::new(None), began: std::time::Instant::now() };
     for (ci, c) in plan.curves.iter().enumerate() {
         if c.model.is_none() {
             cx.log.lock().unwrap().warnings.push(format!("{}: no base motion (shaker), so no FRF fit", c.label));
@@ -392,12 +378,12 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         }
     }
     let beds = deposits(&cx, plan)?;
-    // the DEM runs not in the cache, for the progress
+    // the account of the DEM runs not in the cache, for the progress
     let keys = super::keys::plan_keys(plan, store, &opts.versions);
     let families = super::lid::families(plan, &opts.versions);
-    let (budget, total) = Budget::of(plan, store, &keys, &opts.versions, &families);
-    opts.progress.start(total, budget.counted.len());
-    let cx = Ctx { budget, ..cx };
+    let tracker = Tracker::new(plan, super::estimate::samples(plan, store, &keys.dem), &to_run(plan, store, &keys, &opts.versions, &families));
+    opts.progress.start(tracker.open(), tracker.left_s(0.0));
+    *cx.tracker.lock().unwrap() = Some(tracker);
     let mut jobs = jobs_of(plan, &families);
     longest_first(&mut jobs, plan, store, &keys, &opts.versions);
     let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
@@ -437,7 +423,7 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
         report.cancelled = true;
         return Ok(report);
     }
-    let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default(), budget: Budget::none() };
+    let cx = Ctx { store, opts, log: Mutex::new(report), locks: Mutex::default(), tracker: Mutex::new(None), began: std::time::Instant::now() };
     let fitted = fits(&cx, plan, &steady)?;
     let mut report = cx.log.into_inner().unwrap();
     report.warnings.extend(fit_warnings::fit_warnings(plan, &fitted));

@@ -108,7 +108,7 @@ fn point(cx: &Ctx, plan: &Plan, i: usize, beds: &BTreeMap<Hash, (Hash, Bed)>, st
         cx.reused("rigid");
         return Ok(PointResult::Done(h, sp, None));
     }
-    let mut ticket = cx.ticket(plan, i);
+    let mut ticket = cx.ticket(i);
     let (dem_key, bed) = dem_key_of(cx, p, beds, start);
     let dem_input = DemInput::of(&p.scene);
     let lock = cx.key_lock(&dem_key);
@@ -203,10 +203,13 @@ fn run_dem_entry(
     let guards = p.scene.params.guards;
     let steps = dem_input.steps();
     let mut last = 0u64;
+    ticket.start();
     let progress = |frac: f64| {
         let now = (frac * steps as f64) as u64;
-        ticket.steps(now.saturating_sub(last));
-        last = now;
+        if now > last {
+            ticket.steps(now);
+            last = now;
+        }
     };
     let trace = std::env::var_os("PDLAB_TRACE").is_some();
     if trace {
@@ -221,6 +224,7 @@ fn run_dem_entry(
         Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(None),
         r => r?.0,
     };
+    ticket.ran(out.work as u64);
     Ok(Some(cx.put("dem", dem_key, &p.label, dem_input, out, wall)?))
 }
 
