@@ -96,14 +96,18 @@ fn a_rerun_with_bit_identical_output_does_not_rerun_what_follows() {
 }
 
 #[test]
-fn one_and_two_threads_publish_identical_bytes() {
-    let a = tmp("j1");
+fn one_two_and_three_threads_publish_identical_bytes() {
+    // -j 3 on two cores: more workers than cores, the runs finishing in
+    // yet another order
     let b = seeded("j2");
-    run_in(&a, TINY, Versions::default(), 1);
-    for f in ["frf.parquet", "fits.parquet", "timeseries.parquet", "snapshot.parquet", "manifest.json"] {
-        let x = std::fs::read(a.join("results/tiny").join(f)).unwrap();
-        let y = std::fs::read(b.join("results/tiny").join(f)).unwrap();
-        assert!(x == y, "{f} differs between -j 1 and -j 2");
+    for j in [1, 3] {
+        let a = tmp(&format!("j{j}"));
+        run_in(&a, TINY, Versions::default(), j);
+        for f in ["frf.parquet", "fits.parquet", "optimum.parquet", "timeseries.parquet", "snapshot.parquet", "manifest.json"] {
+            let x = std::fs::read(a.join("results/tiny").join(f)).unwrap();
+            let y = std::fs::read(b.join("results/tiny").join(f)).unwrap();
+            assert!(x == y, "{f} differs between -j {j} and -j 2");
+        }
     }
 }
 
