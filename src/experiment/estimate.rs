@@ -2,7 +2,9 @@
 //! order): a prior cost per DEM step from the scene alone, and the
 //! calibration the experiment's cached runs give it, per class of scene and
 //! by the cached run nearest in box height. [`super::status`] sums it over
-//! the runs to do; nothing here enters a key or a result.
+//! the runs to do, and the runner's progress account
+//! ([`super::runner::Tracker`]) recalibrates it as its runs end; nothing
+//! here enters a key or a result.
 
 use std::collections::BTreeMap;
 
