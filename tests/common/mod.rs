@@ -69,6 +69,8 @@ pub struct Events {
     pub left: f64,
     /// Each update: (done, left).
     pub updates: Vec<(f64, f64)>,
+    /// Each update's runs not yet ended.
+    pub open: Vec<usize>,
     pub finished: bool,
 }
 
@@ -83,8 +85,10 @@ impl Progress for Recorder {
         e.runs = runs;
         e.left = left_s;
     }
-    fn update(&self, done_s: f64, left_s: f64) {
-        self.0.lock().unwrap().updates.push((done_s, left_s));
+    fn update(&self, done_s: f64, left_s: f64, open: usize) {
+        let mut e = self.0.lock().unwrap();
+        e.updates.push((done_s, left_s));
+        e.open.push(open);
     }
     fn finish(&self) {
         self.0.lock().unwrap().finished = true;

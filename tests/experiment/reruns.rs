@@ -366,6 +366,7 @@ fn the_progress_starts_at_the_estimate_and_ends_with_nothing_left() {
     };
     let (done, left) = ends(&e);
     assert!(done > 0.0 && left == 0.0, "{e:?}");
+    assert!(e.open.windows(2).all(|w| w[1] <= w[0]) && e.open.first() <= Some(&8) && e.open.last() == Some(&0), "{:?}", e.open);
     // all cached: nothing to count
     let (_, again) = common::run_recorded(&d, &text, "tiny.yaml");
     assert_eq!((again.runs, again.left), (0, 0.0), "{again:?}");

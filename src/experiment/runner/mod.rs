@@ -186,7 +186,7 @@ impl<'a> Ctx<'a> {
         if let Some(t) = g.as_mut() {
             let now = self.began.elapsed().as_secs_f64();
             f(t, now);
-            self.opts.progress.update(t.done_s(now), t.left_s(now));
+            self.opts.progress.update(t.done_s(now), t.left_s(now), t.open());
         }
     }
 

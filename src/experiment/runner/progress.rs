@@ -25,8 +25,9 @@ use super::super::stages::DemInput;
 pub trait Progress: Send + Sync {
     /// `runs` DEM runs to do, expected to take `left_s` core-seconds.
     fn start(&self, runs: usize, left_s: f64);
-    /// `done_s` core-seconds spent on them so far, `left_s` expected still.
-    fn update(&self, done_s: f64, left_s: f64);
+    /// `done_s` core-seconds spent on them so far, `left_s` expected still,
+    /// `open` of the runs not yet ended.
+    fn update(&self, done_s: f64, left_s: f64, open: usize);
     fn finish(&self);
 }
 
@@ -34,7 +35,7 @@ pub trait Progress: Send + Sync {
 pub struct Silent;
 impl Progress for Silent {
     fn start(&self, _: usize, _: f64) {}
-    fn update(&self, _: f64, _: f64) {}
+    fn update(&self, _: f64, _: f64, _: usize) {}
     fn finish(&self) {}
 }
 
