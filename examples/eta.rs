@@ -2,8 +2,10 @@
 //! ETA), replayed from the cache of a finished run. Each DEM run of the plan
 //! takes the wall time it recorded; two workers take the runner's jobs in
 //! its order ([`pdlab::experiment::runner::schedule`] on an empty cache: the
-//! order of a fresh run), a job's runs one after the other. The bar follows
-//! one of two accounts:
+//! order of a fresh run) front to back as each becomes free, as the runner
+//! does (`--rayon`: as the runner's rayon `par_iter` handed them out until
+//! 2026-12-24), a job's runs one after the other. The bar follows one of two
+//! accounts:
 //! - `tracker`: the runner's own, [`pdlab::experiment::runner::Tracker`], fed
 //!   each run's start, its steps at every 1% and its end: core-seconds
 //!   spent against core-seconds expected still, recalibrated as runs end;
@@ -12,12 +14,13 @@
 //!   never advancing.
 //!
 //! The ETA is what remains of the bar over its rate in the last 15 s
-//! (indicatif, which draws the bar, weighs the last 15 s by 90%), and for the
-//! tracker also what it expects still over the two workers; against the time
-//! that really remained. No DEM runs: run the experiment first.
+//! (indicatif, which draws the bar, weighs the last 15 s by 90%; for the
+//! tracker the rate is the busy workers), against the time that really
+//! remained. No DEM runs: run the experiment first.
 //!
 //! cargo run --release --example eta -- experiments/paper.yaml                                  # make figures from a fresh clone
 //! cargo run --release --example eta -- experiments/paper.yaml all-heights --cached-from fast    # all-heights after make figures
+//! cargo run --release --example eta -- experiments/paper.yaml --rayon                          # the runner's order before
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -83,12 +86,39 @@ fn main() -> anyhow::Result<()> {
     if runs.iter().all(Option::is_none) {
         anyhow::bail!("no cached DEM runs of {file} to replay: run it first");
     }
-    // two workers take the jobs in the runner's order of a fresh run
+    // two workers take the jobs of the runner's order of a fresh run front
+    // to back as each becomes free (the runner since 2026-12-24); with
+    // `--rayon` as a rayon `par_iter` hands them out (the runner before): a
+    // worker splits the range it holds in halves down to one job, keeping
+    // the halves on its own deque; it takes its newest piece first, and an
+    // idle worker steals the other's oldest (the largest piece)
     let order = pdlab::experiment::runner::schedule(&plan, &Store::new(std::env::temp_dir().join("pdlab-eta-empty")), &v);
+    let queue = !args.iter().any(|a| a == "--rayon");
+    let mut deques: [std::collections::VecDeque<(usize, usize)>; 2] = Default::default();
+    deques[0].push_back((0, order.len()));
+    let mut next = 0;
     let mut free = [0.0f64; 2];
-    for job in &order {
-        let w = if free[0] <= free[1] { 0 } else { 1 };
-        for &i in job {
+    let mut busy = [true; 2];
+    while busy[0] || busy[1] {
+        let w = if busy[0] && (!busy[1] || free[0] <= free[1]) { 0 } else { 1 };
+        let job = if queue {
+            next += 1;
+            (next <= order.len()).then(|| next - 1)
+        } else {
+            deques[w].pop_back().or_else(|| deques[1 - w].pop_front()).map(|(a, mut b)| {
+                while b - a > 1 {
+                    let mid = a + (b - a) / 2;
+                    deques[w].push_back((mid, b));
+                    b = mid;
+                }
+                a
+            })
+        };
+        let Some(j) = job else {
+            busy[w] = false;
+            continue;
+        };
+        for &i in &order[j] {
             if let Some(r) = runs[i].as_mut() {
                 r.start = free[w];
                 r.end = free[w] + r.wall;
@@ -128,19 +158,19 @@ fn main() -> anyhow::Result<()> {
         let pos: f64 = runs.iter().map(|r| if r.wall == 0.0 { 0.0 } else if r.end <= t { r.full } else { frac(r, t) * r.work }).sum();
         (pos, runs.iter().map(|r| r.full).sum::<f64>())
     };
-    let mut next = 0;
+    let mut next_event = 0;
     let mut track: Vec<(f64, f64)> = Vec::new();
     let mut bar: Vec<(f64, f64)> = Vec::new();
     for s in 0..=(t_end.ceil() as usize) {
         let t = s as f64;
-        while next < events.len() && events[next].0 <= t {
-            let (at, _, i, e) = &events[next];
+        while next_event < events.len() && events[next_event].0 <= t {
+            let (at, _, i, e) = &events[next_event];
             match e {
                 Event::Start => tracker.started(*i, *at),
                 Event::Steps(n) => tracker.stepped(*i, *n),
                 Event::End(n) => tracker.ended(*i, *at, *n),
             }
-            next += 1;
+            next_event += 1;
         }
         track.push((tracker.done_s(t), tracker.left_s(t)));
         let (p, l) = steps(t);
@@ -152,16 +182,15 @@ fn main() -> anyhow::Result<()> {
         let rate = (h[s].0 - h[s.saturating_sub(window)].0) / window as f64;
         if rate > 0.0 { h[s].1 / rate } else { f64::INFINITY }
     };
-    let split = |s: usize| track[s].1 / 2.0;
-    println!("{:>6} {:>7} {:>8} {:>16} {:>16} {:>13}", "at", "t, s", "remains", "tracker, 15 s", "tracker, left/2", "steps, 15 s");
+    println!("{:>6} {:>7} {:>8} {:>13} {:>13}", "at", "t, s", "remains", "tracker, 15 s", "steps, 15 s");
     for f in [0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.95] {
         let s = (f * t_end) as usize;
-        println!("{:>5.0}% {s:>7} {:>8.0} {:>16.0} {:>16.0} {:>13.0}", 100.0 * f, t_end - s as f64, eta(&track, s), split(s), eta(&bar, s));
+        println!("{:>5.0}% {s:>7} {:>8.0} {:>13.0} {:>13.0}", 100.0 * f, t_end - s as f64, eta(&track, s), eta(&bar, s));
     }
     // over 10-90% of the run, each second: |ETA / remaining - 1|
     let lo = (0.1 * t_end) as usize;
     let hi = (0.9 * t_end) as usize;
-    let schemes: [(&str, &dyn Fn(usize) -> f64); 3] = [("tracker, 15 s", &|s| eta(&track, s)), ("tracker, left/2", &split), ("steps, 15 s", &|s| eta(&bar, s))];
+    let schemes: [(&str, &dyn Fn(usize) -> f64); 2] = [("tracker, 15 s", &|s| eta(&track, s)), ("steps, 15 s", &|s| eta(&bar, s))];
     for (name, f) in schemes {
         let mut err: Vec<f64> = (lo..=hi).map(|s| (f(s) / (t_end - s as f64) - 1.0).abs()).collect();
         err.sort_by(f64::total_cmp);

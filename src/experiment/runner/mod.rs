@@ -289,10 +289,10 @@ pub(crate) fn jobs_of<'a>(plan: &'a Plan, families: &'a [Vec<usize>]) -> Vec<Job
 }
 
 /// Orders `jobs` by their estimated compute, largest first (a stable sort:
-/// ties keep the plan's order). rayon's first thread works through the
-/// front of the list and the others steal the largest pieces left, so the
-/// long runs start early and none starts last to leave a core idle at the
-/// end (an incremental rerun of a few 24 s runs among short ones, say). A
+/// ties keep the plan's order). The workers take them in that order
+/// (`in_order`), so the long runs start early and none starts last to
+/// leave a core idle at the end (an incremental rerun of a few 24 s runs
+/// among short ones, say). A
 /// job's estimate: the steps of its points' missing DEM runs times their
 /// prior cost per step ([`super::status::prior_s_per_step`]), a run shared
 /// with a job before it in the plan counted there only (the later job finds
@@ -362,6 +362,30 @@ fn to_run(plan: &Plan, store: &Store, keys: &super::keys::PlanKeys, v: &Versions
         .collect()
 }
 
+/// Runs `work` on every job with `workers` workers of the current pool,
+/// each taking the next job in order as it becomes free, so the jobs start
+/// in the order given (a `par_iter` would have rayon split the list in
+/// halves, the second worker starting from its middle). A job's own
+/// parallel work (a family's lower boxes) goes to whichever worker is idle.
+/// The results come back in job order.
+fn in_order<J: Sync, R: Send>(jobs: &[J], workers: usize, work: impl Fn(&J) -> R + Sync) -> Vec<R> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let out: Mutex<Vec<(usize, R)>> = Mutex::new(Vec::with_capacity(jobs.len()));
+    rayon::scope(|s| {
+        for _ in 0..workers.clamp(1, jobs.len().max(1)) {
+            s.spawn(|_| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some(j) = jobs.get(k) else { break };
+                let r = work(j);
+                out.lock().unwrap_or_else(|e| e.into_inner()).push((k, r));
+            });
+        }
+    });
+    let mut out = out.into_inner().unwrap_or_else(|e| e.into_inner());
+    out.sort_by_key(|r| r.0);
+    out.into_iter().map(|r| r.1).collect()
+}
+
 /// Runs every missing stage of `plan` and publishes the results.
 pub fn run(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, RunError> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().map_err(|e| RunError::Pool { jobs: opts.jobs, error: e })?;
@@ -386,14 +410,10 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
     *cx.tracker.lock().unwrap() = Some(tracker);
     let mut jobs = jobs_of(plan, &families);
     longest_first(&mut jobs, plan, store, &keys, &opts.versions);
-    let done: Vec<Vec<(usize, Result<PointResult, RunError>)>> = jobs
-        .par_iter()
-        .with_max_len(1)
-        .map(|j| match j {
-            Job::Chain(c) => chain(&cx, plan, c, &beds),
-            Job::Family(m) => family(&cx, plan, m, &beds),
-        })
-        .collect();
+    let done = in_order(&jobs, opts.jobs, |j| match j {
+        Job::Chain(c) => chain(&cx, plan, c, &beds),
+        Job::Family(m) => family(&cx, plan, m, &beds),
+    });
     opts.progress.finish();
     let mut results: Vec<Option<Result<PointResult, RunError>>> = (0..plan.points.len()).map(|_| None).collect();
     for (i, r) in done.into_iter().flatten() {
@@ -439,6 +459,30 @@ fn run_in_pool(plan: &Plan, store: &Store, opts: &RunOptions) -> Result<Report, 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_workers_run_every_job_once_and_return_the_results_in_job_order() {
+        // (that they take the jobs in order is by construction: one shared
+        // counter hands out the indices; a test of the start order would
+        // race with the OS's scheduling of the threads)
+        let jobs: Vec<u64> = (0..40).collect();
+        for workers in [1, 2, 3, 64] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(workers.min(4)).build().unwrap();
+            let ran = Mutex::new(Vec::new());
+            // each job does parallel work of its own, as a family does
+            let out = pool.install(|| {
+                in_order(&jobs, workers, |&j| {
+                    ran.lock().unwrap().push(j);
+                    (0..1000u64).into_par_iter().map(|x| x * j).sum::<u64>()
+                })
+            });
+            assert_eq!(out, jobs.iter().map(|j| j * 499_500).collect::<Vec<_>>(), "{workers} workers");
+            let mut ran = ran.into_inner().unwrap();
+            ran.sort();
+            assert_eq!(ran, jobs, "{workers} workers");
+        }
+        assert!(in_order(&[] as &[u64], 2, |&j| j).is_empty());
+    }
 
     #[test]
     fn jobs_run_longest_first_and_a_shared_run_counts_once() {
