@@ -195,6 +195,21 @@ pub struct Sample {
     pub length: Option<(String, f64)>,
 }
 
+impl Sample {
+    /// The sample of point `p`'s run, which took `wall` s for `steps` steps
+    /// (`here`: on this CPU).
+    pub fn of(p: &super::plan::Point, wall: f64, steps: f64, here: bool) -> Sample {
+        Sample {
+            class: cost_class(p),
+            f: p.f,
+            lz: p.scene.params.geom.lz,
+            ratio: wall / steps / prior_s_per_step(&p.scene.params),
+            here,
+            length: p.scene.run.steady_stop.is_some().then(|| (length_class(p), steps / DemInput::of(&p.scene).steps() as f64)),
+        }
+    }
+}
+
 /// The class whose self-stopping runs' lengths predict a run's:
 /// [`cost_class`] and the stop's settings.
 pub fn length_class(point: &super::plan::Point) -> String {
@@ -258,14 +273,7 @@ pub fn samples(plan: &Plan, store: &Store, dem_keys: &[Option<Hash>]) -> Vec<Sam
         .zip(&plan.points)
         .filter_map(|(k, p)| k.as_ref().and_then(|k| store.meta("dem", k)).map(|m| (m, p)))
         .filter(|(m, _)| m.work > 0.0 && m.wall_s > 0.0)
-        .map(|(m, p)| Sample {
-            class: cost_class(p),
-            f: p.f,
-            lz: p.scene.params.geom.lz,
-            ratio: m.wall_s / m.work / prior_s_per_step(&p.scene.params),
-            here: m.cpu == cpu,
-            length: p.scene.run.steady_stop.is_some().then(|| (length_class(p), m.work / DemInput::of(&p.scene).steps() as f64)),
-        })
+        .map(|(m, p)| Sample::of(p, m.wall_s, m.work, m.cpu == cpu))
         .collect()
 }
 

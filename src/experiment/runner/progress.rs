@@ -15,9 +15,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::super::estimate::{calibration, cost_class, length_class, run_cost, Calibration, Sample};
+use super::super::estimate::{calibration, run_cost, Calibration, Sample};
 use super::super::plan::Plan;
-use super::super::stages::DemInput;
 
 /// The progress of the DEM runs, in core-seconds (the CLI draws it as a
 /// bar whose ETA is what is left over its rate: about the number of busy
@@ -98,24 +97,12 @@ impl<'p> Tracker<'p> {
         let Some(r) = self.running.remove(&i) else { return };
         let took = (t - r.start).max(0.0);
         self.ended_s += took;
-        let p = &self.plan.points[i];
-        match steps {
-            Some(n) if n > 0 && took > 0.0 => {
-                let stops = p.scene.run.steady_stop.is_some();
-                self.samples.push(Sample {
-                    class: cost_class(p),
-                    f: p.f,
-                    lz: p.scene.params.geom.lz,
-                    ratio: took / n as f64 / super::super::estimate::prior_s_per_step(&p.scene.params),
-                    here: true,
-                    length: stops.then(|| (length_class(p), n as f64 / DemInput::of(&p.scene).steps() as f64)),
-                });
-                self.cal = calibration(&self.samples);
-                for (&j, c) in self.pending.iter_mut() {
-                    *c = run_cost(&self.cal, &self.plan.points[j]).seconds();
-                }
+        if let Some(n) = steps.filter(|&n| n > 0 && took > 0.0) {
+            self.samples.push(Sample::of(&self.plan.points[i], took, n as f64, true));
+            self.cal = calibration(&self.samples);
+            for (&j, c) in self.pending.iter_mut() {
+                *c = run_cost(&self.cal, &self.plan.points[j]).seconds();
             }
-            _ => {}
         }
     }
 
