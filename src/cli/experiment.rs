@@ -190,6 +190,10 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     if s.lid_free > 0 {
         println!("lid-free {:>6} dem runs will be stored from their family's tallest box's cached run (its bed never came within reach of their lid): no compute", s.lid_free);
     }
+    if s.steps == 0 {
+        println!("estimate: no DEM steps to compute");
+        return;
+    }
     let cs = s.steps as f64 * s.s_per_step_at(scale);
     // the core-seconds shared evenly, or the longest job where that is longer
     // (the runner starts the longest jobs first)
