@@ -29,6 +29,7 @@ pub mod dem;
 pub mod experiment;
 pub mod figures;
 pub mod io;
+pub mod keydoc;
 pub mod machine;
 pub mod random;
 pub mod suggest;

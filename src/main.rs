@@ -34,6 +34,8 @@ enum Cmd {
     Archive(cli::experiment::ArchiveArgs),
     /// Print a Parquet table (a published result) in full.
     Show(cli::show::ShowArgs),
+    /// List every key of the scene and experiment files: unit, default, reason.
+    Keys(cli::keys::KeysArgs),
 }
 
 fn main() {
@@ -49,6 +51,7 @@ fn main() {
         Cmd::Gc(a) => cli::experiment::gc(a),
         Cmd::Archive(a) => cli::experiment::archive(a),
         Cmd::Show(a) => cli::show::run(a),
+        Cmd::Keys(a) => cli::keys::run(a),
     };
     if let Err(e) = res {
         eprintln!("error: {e:#}");

@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod experiment;
+pub mod keys;
 pub mod progress;
 pub mod show;
 pub mod sim;

@@ -22,6 +22,7 @@ pub mod neighbor;
 pub mod params;
 pub mod record;
 pub mod scene;
+pub mod scene_keys;
 pub mod start;
 pub mod state;
 pub mod steady_stop;

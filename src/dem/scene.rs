@@ -3,60 +3,10 @@
 //! value as default), then [`RawScene::resolve`] validates it into a
 //! [`Scene`] of [`Params`], deposition settings and a [`RunSpec`].
 //!
-//! Keys (SI units; default — reason):
-//! - `particles.n` 250, `radius` 0.003 m, `density` 8030 kg/m³ — paper Table 1;
-//!   `positions` (list of [x, y, z], box frame) replaces the deposition.
-//! - `material.young` 2.03e11 Pa, `poisson` 0.28, `friction` 0.3,
-//!   `gamma_n` 3660, `gamma_s` 10980 kg s⁻¹ m⁻¹ᐟ² — Table 1.
-//! - `contact.stiffness` `hertz` | `paper-literal` (default `hertz`: Hertz's law
-//!   for equal materials, equal to the printed k_n when its R is the particle
-//!   radius); `contact.clamp_normal` true — the normal force is never attractive.
-//! - `box.lx`, `box.ly` 0.03675 m, `box.lz` 0.1225 m — §3 (the optimal Lz).
-//! - `sdof.m` 2.37 kg, `k` 21500 N/m, `c` 7.6 N s/m — §3.
-//! - `drive.mode` `coupled` | `shaker` | `empty` | `fixed` (default coupled);
-//!   `drive.f` 15 Hz; `drive.u` 0.0045 m (base, coupled/empty); `drive.a`
-//!   0.02 m (box, shaker). `empty` is the coupled system with no particles.
-//! - `gravity` 9.8 m/s².
-//! - `time.dt` 8.75e-8 s — Table 1; `time.duration` 13.12 s — Table 1;
-//!   `time.max_impact_speed` (m/s, default estimated from the drive);
-//!   `time.min_steps_per_contact` 30.
-//! - `deposition.seed` 1, `fill_fraction` 0.15 (packing fraction of the dilute
-//!   start; up to about 0.36 in the paper's box, see `deposit.rs`), `v_rest` 2e-3 m/s,
-//!   `check_interval` 2e-3 s, `hold` 5, `max_time` 3 s, `dt` (default: 1/50 of
-//!   the contact time at the fill's free-fall speed, whatever time.dt is, so one
-//!   bed serves runs of any δt).
-//! - Shortcuts (issue 6; defaults are the paper's model):
-//!   - `material.softening` s, 1 — softer grains: E/s, and γ_n, γ_s × s^(−3/5),
-//!     which keeps the restitution of every binary collision (it depends only
-//!     on D ∝ γ_n k_n^(−3/5)); contact times grow by s^(2/5).
-//!   - `time.steps_per_contact` N (unset) — δt = t_c/N, with t_c the Hertz
-//!     contact time at the expected impact speed (the one the δt check uses);
-//!     replaces `time.dt`. With softening, the same N gives δt × s^(2/5).
-//!   - `time.steady_stop` (unset) `{rule: blocks, tolerance: 0.01, periods: 5,
-//!     min_time: 0}` — stop once the box's motion is steady; `duration` is
-//!     then the upper limit (see `steady_stop`). `rule: blocks`: the mean of
-//!     the last `periods` per-period amplitudes within `tolerance` of the
-//!     `periods` before (stops early near resonance: kept for its cached
-//!     runs); `rule: transient`: the analysis window's remaining transient
-//!     plus two standard errors within `tolerance` of the steady first
-//!     harmonic (one harmonic per `cycle` drive periods, default 2), the
-//!     window (`window`, a fraction of the run so far: the experiment's
-//!     `analysis.window.fraction`, 0.5 alone) holding at least `periods`
-//!     periods.
-//!   - `time.adaptive` (unset) `{max_factor: 64, margin: 0.5}` — while no
-//!     contact is active, steps of up to `max_factor` δt, as long as no
-//!     contact can begin within `margin` of the guaranteed contact-free
-//!     displacement (see `adaptive`); time stays on the δt grid.
-//!   - `time.linear_start` φ (unset) — start the primary mass on the steady
-//!     orbit of the linear system of mass M + φ m_p (C, K, the drive), the
-//!     bed moving with the box, instead of at rest: the spring–mass
-//!     transient, the slowest part of a run near resonance, starts from the
-//!     misfit of that guess instead of from the whole response. φ = 1 for a
-//!     bed that rides the floor, 0 for one that flies free. Coupled drive only.
-//! - `output.sample_rate` 2000 Hz; `output.window` [start, end] s (default the
-//!   whole run); `output.snapshot` false; `output.orientations` false.
-//! - `checks.max_overlap` 0.1 (fraction of R) — beyond it Hertz theory fails.
-//! - `neighbor.skin` 0.1 (fraction of R).
+//! Every key, with its unit, default and reason, is in
+//! [`super::scene_keys`] (printed by `pdlab keys`, and `docs/keys.md`);
+//! `tests/keys.rs` checks that table against [`RawScene`] and the defaults
+//! [`RawScene::resolve`] applies, so a key added here must be added there.
 
 use serde::Deserialize;
 

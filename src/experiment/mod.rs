@@ -18,6 +18,7 @@ pub mod chain;
 pub mod compare;
 pub mod canon;
 pub mod config;
+pub mod config_keys;
 pub mod estimate;
 mod fidelity;
 mod figure_plan;
