@@ -58,7 +58,7 @@ fn the_experiment_table_holds_exactly_the_keys_the_experiment_reader_accepts() {
 
 /// The leading number of a documented default ("2.03e11 (Table 1)"), if any.
 fn leading_number(s: &str) -> Option<f64> {
-    s.split([' ', '(']).next()?.parse().ok()
+    s.split([' ', '(', ',']).next()?.parse().ok()
 }
 
 #[test]
@@ -143,4 +143,44 @@ fn docs_keys_md_is_the_generated_reference() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md");
     let committed = std::fs::read_to_string(path).unwrap_or_default();
     assert!(committed == generated, "docs/keys.md is not the reference the code holds: run `./target/release/pdlab keys --markdown > docs/keys.md`");
+}
+
+#[test]
+fn the_experiment_tables_defaults_are_the_resolvers() {
+    // the least experiment: a scene and a frequency sweep
+    let plan = pdlab::experiment::plan::from_text("scene: {time: {duration: 1.0}}\nsweep: {drive.f: [10, 15, 20]}\n", "least.yaml").unwrap();
+    let doc = |path: &str| -> f64 {
+        let k = pdlab::experiment::config_keys::TABLE.keys.iter().find(|k| k.path == path).unwrap_or_else(|| panic!("{path} not documented"));
+        leading_number(k.default).unwrap_or_else(|| panic!("{path}: no number in its default `{}`", k.default))
+    };
+    assert_eq!(plan.name, "least", "name defaults to the file's stem");
+    assert_eq!(plan.steady.window.fraction, doc("analysis.window.fraction"));
+    assert_eq!(plan.steady.window.min_periods as f64, doc("analysis.window.min_periods"));
+    assert_eq!(plan.steady.window.skip, doc("analysis.window.skip"));
+    assert_eq!(plan.steady.steady_tol, doc("analysis.steady_tol"));
+    assert_eq!(plan.steady.min_samples_per_period, doc("analysis.min_samples_per_period"));
+    assert_eq!(plan.max_iters as f64, doc("analysis.max_iters"));
+    assert_eq!(plan.record.fraction, doc("record.fraction"));
+    assert_eq!(plan.record.min_periods as f64, doc("record.min_periods"));
+    assert_eq!(plan.figure_curves.c, doc("figure_curves.c"));
+    assert_eq!(plan.figure_curves.lz, [0.057, 0.1225, 0.372], "figure_curves.lz: its documented default");
+    assert_eq!(plan.steady.amplitude, pdlab::analysis::Amplitude::FirstHarmonic);
+    assert_eq!(plan.numerator, pdlab::analysis::Numerator::Effective);
+    assert_eq!(plan.weights, pdlab::analysis::Weights::Uniform);
+    assert_eq!(plan.fidelity, "as-written");
+    assert!(plan.points.iter().all(|p| p.rigid.is_none()) && plan.figures.is_empty() && plan.timeseries.is_empty() && plan.snapshot.is_none());
+    // the record widens to the analysis window where that is wider, and
+    // holds the whole run where the window has a skip: a tail of fraction +
+    // skip (0.7 of 1 s) trimmed to whole periods from the run's end starts
+    // after this window at 15 Hz (0.3333 s against 0.3 s), which the default
+    // of fraction + skip had refused
+    let wide = pdlab::experiment::plan::from_text("scene: {time: {duration: 1.0}}\nsweep: {drive.f: [10, 15, 20]}\nanalysis: {window: {fraction: 0.6, min_periods: 3}}\n", "w.yaml").unwrap();
+    assert!((wide.record.fraction - 0.6).abs() < 1e-12 && wide.record.min_periods == 3, "{:?}", wide.record);
+    let skipped = pdlab::experiment::plan::from_text("scene: {time: {duration: 1.0}}\nsweep: {drive.f: [10, 15, 20]}\nanalysis: {window: {fraction: 0.6, skip: 0.1, min_periods: 3}}\n", "s.yaml").unwrap();
+    assert!(skipped.record.fraction == 1.0 && skipped.record.min_periods == 3, "{:?}", skipped.record);
+    assert!(skipped.points.iter().all(|p| p.scene.run.window.0 == 0.0), "the whole run recorded");
+    // as the old default, the same window with its record given is refused
+    // where the trimmed tail starts after it, naming the fix
+    let e = pdlab::experiment::plan::from_text("scene: {time: {duration: 1.0}}\nsweep: {drive.f: [10, 15, 20]}\nrecord: {fraction: 0.7}\nanalysis: {window: {fraction: 0.6, skip: 0.1, min_periods: 3}}\n", "r.yaml").unwrap_err().to_string();
+    assert!(e.contains("starts before the recorded tail") && e.contains("raise record.fraction"), "{e}");
 }

@@ -259,9 +259,14 @@ fn points_of(
     // the recorded tail is part of every DEM key: by default the last half
     // of the run (two periods at least), or more where the analysis window
     // needs more, so an analysis change reruns DEM only when the runs do
-    // not hold the data it asks for
+    // not hold the data it asks for. A window with a skip (a window-to-window
+    // study of one long run) gets the whole run: the tail is trimmed to whole
+    // periods back from the run's end and the window back from the skip, so
+    // a tail of fraction + skip can start up to a period after the window
+    // (until 2026-12-24 that default was refused at such points)
+    let default_fraction = if window.skip > 0.0 { 1.0 } else { window.fraction.max(DEFAULT_RECORD.0) };
     let record = WindowSpec::last(
-        raw.record.fraction.unwrap_or((window.fraction + window.skip).max(DEFAULT_RECORD.0)),
+        raw.record.fraction.unwrap_or(default_fraction),
         raw.record.min_periods.unwrap_or(window.min_periods.max(DEFAULT_RECORD.1)),
     );
     check_window(ctx, &["record"], &record)?;
