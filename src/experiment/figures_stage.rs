@@ -36,7 +36,9 @@ use crate::figures::{draw, FigureData, FigureError};
 /// Pareto figure titled at the caption size; Fig. 1b's title gives f and
 /// its colours; the added-mass figure's key names its fitted lines; the Lz
 /// ticks of Figs. 4 and 5 with one number of decimals.
-pub const FIGURES_VERSION: u32 = 8;
+/// 9 (2026-12-24): each legend box where it hides the fewest drawn points,
+/// its former place tried first (`figures::legend`).
+pub const FIGURES_VERSION: u32 = 9;
 
 #[derive(Serialize)]
 struct FiguresInput<'a> {

@@ -11,6 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::data::FigureData;
+use super::legend::{Legend, Spot};
 use super::style::{self, render, DrawResult, Figure, BLUE_, GREEN_, RED_};
 use super::FigureError;
 use crate::analysis::Numerator;
@@ -80,7 +81,7 @@ fn cross(k: i32) -> (PathElement<(i32, i32)>, PathElement<(i32, i32)>) {
 /// Markers at `pts` with a legend entry: filled where a steady DEM run gave
 /// the point, filled and crossed where the run was flagged not steady,
 /// hollow where the rigid shortcut gave it (no DEM run).
-fn markers<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, m: Marker, pts: &[(f64, f64, Kind)], c: RGBColor, label: String) -> DrawResult
+fn markers<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, m: Marker, pts: &[(f64, f64, Kind)], c: RGBColor, label: String, lg: &mut Legend) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -91,6 +92,7 @@ where
         if these.is_empty() {
             continue;
         }
+        lg.points(chart, these.iter().copied());
         if kind == Kind::Rigid {
             // white inside, so a hollow marker reads as hollow over others
             chart.draw_series(these.iter().map(|&p| EmptyElement::at(p) + glyph::<DB>(m, (0, 0), WHITE.filled())))?;
@@ -100,7 +102,7 @@ where
         if !labelled {
             labelled = true;
             let fill = c.filled();
-            ann.label(label.clone()).legend(move |(x, y)| glyph::<DB>(m, (x + 12, y), fill));
+            ann.label(lg.entry(label.clone())).legend(move |(x, y)| glyph::<DB>(m, (x + 12, y), fill));
         }
         if kind == Kind::Unsteady {
             let k = s - 1;
@@ -114,7 +116,7 @@ where
 }
 
 /// Legend entries (grey) for the marker kinds present in `rows`.
-fn kind_key<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, rows: &[&FrfRow]) -> DrawResult
+fn kind_key<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, rows: &[&FrfRow], lg: &mut Legend) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -123,13 +125,13 @@ where
     if rows.iter().any(|r| kind(r) == Kind::Rigid) {
         chart
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
-            .label("hollow: rigid bed, no DEM run")
+            .label(lg.entry("hollow: rigid bed, no DEM run"))
             .legend(move |(x, y)| Circle::new((x + 12, y), s, g.stroke_width(2)));
     }
     if rows.iter().any(|r| kind(r) == Kind::Unsteady) {
         chart
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
-            .label("crossed: run not steady")
+            .label(lg.entry("crossed: run not steady"))
             .legend(move |(x, y)| {
                 let (a, b) = cross(s - 1);
                 EmptyElement::at((x + 12, y)) + Circle::new((0, 0), s, g.filled()) + a + b
@@ -200,11 +202,14 @@ impl Figure for FrfFigure<'_> {
             .y_label_formatter(&|v| format!("{v:.3}"))
             .draw()?;
         let clip = |v: f64| v.min(yr.end);
+        let mut lg = Legend::default();
         if self.with_references {
             let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+            lg.line(&chart, fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m, c0)))));
+            lg.line(&chart, fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m + k.mp, c0)))));
             chart
                 .draw_series(LineSeries::new(fs.iter().map(|&f| (f, clip(empty.amplitude(w(f), k.m, c0)))), BLACK.stroke_width(style::LINE)))?
-                .label("no particles (M, C)")
+                .label(lg.entry("no particles (M, C)"))
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(style::LINE)));
             chart
                 .draw_series(DashedLineSeries::new(
@@ -213,7 +218,7 @@ impl Figure for FrfFigure<'_> {
                     5,
                     BLACK.stroke_width(style::LINE),
                 ))?
-                .label("added mass (M + m_p, C)")
+                .label(lg.entry("added mass (M + m_p, C)"))
                 .legend(|(x, y)| {
                     EmptyElement::at((x, y))
                         + PathElement::new(vec![(0, 0), (9, 0)], BLACK.stroke_width(style::LINE))
@@ -225,12 +230,13 @@ impl Figure for FrfFigure<'_> {
             let pts = d.curve(c0, lz);
             let label = format!("Lz = {lz} m");
             let xy: Vec<(f64, f64, Kind)> = pts.iter().map(|r| (r.point.f, r.point.x, kind(r))).collect();
-            markers(&mut chart, m, &xy, c, label)?;
+            markers(&mut chart, m, &xy, c, label, &mut lg)?;
             if !self.with_references {
                 if let Some(fit) = d.fit(c0, lz) {
                     let model = k.model(c0, d.numerator);
                     let w = |f: f64| 2.0 * std::f64::consts::PI * f;
                     let curve = fs.iter().map(|&f| (f, clip(model.amplitude(w(f), fit.fit.m_eff, fit.fit.c_eff))));
+                    lg.line(&chart, curve.clone());
                     if fit.fit.converged {
                         chart.draw_series(LineSeries::new(curve, c.stroke_width(style::LINE)))?;
                     } else {
@@ -244,7 +250,7 @@ impl Figure for FrfFigure<'_> {
         if unconverged {
             chart
                 .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
-                .label("dashed: the fit did not converge")
+                .label(lg.entry("dashed: the fit did not converge"))
                 .legend(|(x, y)| {
                     EmptyElement::at((x, y))
                         + PathElement::new(vec![(0, 0), (6, 0)], BLACK.stroke_width(style::LINE))
@@ -252,8 +258,8 @@ impl Figure for FrfFigure<'_> {
                 });
         }
         let rows: Vec<&FrfRow> = self.curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
-        kind_key(&mut chart, &rows)?;
-        style::legend(&mut chart)?;
+        kind_key(&mut chart, &rows, &mut lg)?;
+        lg.draw(&mut chart, &[Spot::UpperRight])?;
         Ok(())
     }
 }
@@ -337,30 +343,32 @@ impl Figure for AddedMass<'_> {
                 .label_style((style::FAMILY, style::TICK))
                 .axis_desc_style((style::FAMILY, style::LABEL))
                 .draw()?;
+            let mut lg = Legend::default();
             for &(lz, mk, c) in &curves {
                 let cp = d.curve(c0, lz);
                 let xy: Vec<(f64, f64, Kind)> = cp.iter().map(|r| (r.point.f, value(r), kind(r))).collect();
-                markers(&mut chart, mk, &xy, c, format!("Lz = {lz} m"))?;
+                markers(&mut chart, mk, &xy, c, format!("Lz = {lz} m"), &mut lg)?;
                 if let Some(f) = d.fit(c0, lz) {
                     let v = fitted(f);
+                    lg.line(&chart, [(fr.start, v), (fr.end, v)]);
                     chart.draw_series(LineSeries::new([(fr.start, v), (fr.end, v)], c.stroke_width(style::LINE)))?;
                 }
             }
             let g = style::GREY;
             chart
                 .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
-                .label(if pi == 0 { "lines: fitted M_eff (Eq. 5), Lz's colour" } else { "lines: fitted C_eff / C (Eq. 5), Lz's colour" })
+                .label(lg.entry(if pi == 0 { "lines: fitted M_eff (Eq. 5), Lz's colour" } else { "lines: fitted C_eff / C (Eq. 5), Lz's colour" }))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], g.stroke_width(style::LINE)));
             // the levels over the fitted lines, so M stays visible where a
             // fitted M_eff lies on it
             if pi == 0 {
-                style::mass_levels(&mut chart, fr.clone(), m, mp)?;
+                style::mass_levels(&mut chart, fr.clone(), m, mp, &mut lg)?;
             }
             if pi == 0 {
                 let rows: Vec<&FrfRow> = curves.iter().flat_map(|&(lz, _, _)| d.curve(c0, lz)).collect();
-                kind_key(&mut chart, &rows)?;
+                kind_key(&mut chart, &rows, &mut lg)?;
             }
-            style::legend_at(&mut chart, if pi == 0 { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
+            lg.draw(&mut chart, &[if pi == 0 { Spot::MiddleRight } else { Spot::UpperRight }])?;
         }
         Ok(())
     }

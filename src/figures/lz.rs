@@ -10,6 +10,7 @@ use plotters::prelude::*;
 
 use super::data::{fits_of, FigureData};
 use crate::io::analysis::FitRow;
+use super::legend::{Legend, Spot};
 use super::style::{self, render, DrawResult, Figure};
 use super::FigureError;
 
@@ -152,17 +153,20 @@ where
         .label_style((style::FAMILY, style::TICK))
         .axis_desc_style((style::FAMILY, style::LABEL))
         .draw()?;
+    let mut lg = Legend::default();
     if q == Quantity::Mass {
-        style::levels(&mut chart, xr.clone(), &m_levels, &mp_levels)?;
+        style::levels(&mut chart, xr.clone(), &m_levels, &mp_levels, &mut lg)?;
     }
     let mut all: Vec<Vec<(f64, f64, f64)>> = Vec::new();
     for (i, (l, line)) in lines.iter().zip(&pts).enumerate() {
         let col = colour(i);
         let drawn: Vec<(f64, f64, f64)> = line.iter().map(|&(lz, v, se, _)| (lz, value(l.c, v), value(l.c, se))).collect();
         let ok = |k: usize| line[k].3;
+        lg.line(&chart, drawn.iter().map(|p| (p.0, p.1)));
+        lg.points(&chart, drawn.iter().flat_map(|p| [(p.0, p.1 - p.2), (p.0, p.1 + p.2)]));
         chart
             .draw_series(LineSeries::new(drawn.iter().map(|p| (p.0, p.1)), col.stroke_width(style::LINE)))?
-            .label(l.label.clone())
+            .label(lg.entry(l.label.clone()))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(style::LINE)));
         chart.draw_series(drawn.iter().enumerate().filter(|&(k, _)| ok(k)).map(|(_, p)| ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, col.stroke_width(1), 8)))?;
         chart.draw_series(drawn.iter().enumerate().map(|(k, p)| if ok(k) { Circle::new((p.0, p.1), 3, col.filled()) } else { Circle::new((p.0, p.1), 5, col.stroke_width(2)) }))?;
@@ -172,23 +176,32 @@ where
         // hollow markers: the fits `pdlab run` warned of
         chart
             .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
-            .label("hollow: the fit did not converge (no error bar)")
+            .label(lg.entry("hollow: the fit did not converge (no error bar)"))
             .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.stroke_width(2)));
     }
-    style::legend_at(&mut chart, if q == Quantity::Mass && !crowded { SeriesLabelPosition::MiddleRight } else { SeriesLabelPosition::UpperRight })?;
-    // the arrows of Fig. 6(h), drawn last (over the legend, which would hide
-    // a letter behind it): at each marked height, down onto the highest of
-    // the curves' points there (error bar included), so no arrow crosses a
-    // marker
-    for (lz, letter) in marks {
-        let at = |p: &&(f64, f64, f64)| (p.0 - lz).abs() <= 5e-3 * lz;
-        if all.first().and_then(|first| first.iter().find(at)).is_none() {
-            continue;
-        }
-        let top = all.iter().filter_map(|pts| pts.iter().find(at)).map(|p| p.1 + p.2).fold(f64::NEG_INFINITY, f64::max);
+    // the arrows of Fig. 6(h): at each marked height, down onto the highest
+    // of the curves' points there (error bar included), so no arrow crosses
+    // a marker; drawn last, over the legend, which avoids them
+    let arrows: Vec<(f64, f64, &String)> = marks
+        .iter()
+        .filter_map(|(lz, letter)| {
+            let at = |p: &&(f64, f64, f64)| (p.0 - lz).abs() <= 5e-3 * lz;
+            all.first().and_then(|first| first.iter().find(at))?;
+            let top = all.iter().filter_map(|pts| pts.iter().find(at)).map(|p| p.1 + p.2).fold(f64::NEG_INFINITY, f64::max);
+            Some((*lz, top, letter))
+        })
+        .collect();
+    for &(lz, top, _) in &arrows {
+        let (x, y) = chart.backend_coord(&(lz, top));
+        lg.pixels((0..=52).step_by(4).map(|dy| (x, y - dy)));
+    }
+    // the paper's rows fit beside the data at the middle right; a crowded
+    // legend goes to the headroom made for it at the upper right
+    lg.draw(&mut chart, &[if q == Quantity::Mass && !crowded { Spot::MiddleRight } else { Spot::UpperRight }])?;
+    for &(lz, top, letter) in &arrows {
         let style_ = TextStyle::from((style::FAMILY, style::LABEL).into_font()).color(&style::RED_);
         chart.draw_series([
-            (EmptyElement::at((*lz, top))
+            (EmptyElement::at((lz, top))
                 + PathElement::new(vec![(0, -8), (0, -30)], style::RED_.stroke_width(2))
                 + Polygon::new(vec![(-4, -12), (4, -12), (0, -6)], style::RED_.filled())
                 + Text::new(letter.clone(), (-6, -52), style_)),

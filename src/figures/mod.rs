@@ -16,6 +16,7 @@
 pub mod data;
 pub mod frf;
 pub mod labels;
+pub mod legend;
 pub mod lz;
 pub mod pareto;
 pub mod snapshot;

@@ -12,6 +12,7 @@ use plotters::prelude::*;
 
 use super::data::FigureData;
 use super::labels;
+use super::legend::{Legend, Spot};
 use super::style::{self, render, DrawResult, Figure, BLUE_, GREY, RED_};
 use super::FigureError;
 use crate::experiment::compare::{pareto, GOAL_C_REL, GOAL_M_MP};
@@ -103,17 +104,20 @@ where
         .label_style((style::FAMILY, style::TICK))
         .axis_desc_style((style::FAMILY, style::LABEL))
         .draw()?;
+    let mut lg = Legend::default();
+    lg.line(&chart, [(lo, goal), (hi, goal)]);
     chart
         .draw_series(DashedLineSeries::new([(lo, goal), (hi, goal)], 6, 4, BLACK.stroke_width(1)))?
-        .label(format!("goal {goal}, or twice a curve's scatter where larger"))
+        .label(lg.entry(format!("goal {goal}, or twice a curve's scatter where larger")))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(1)));
     let items: Vec<(f64, f64)> = shown.iter().map(|p| if p.role == "shortcut" && p.full { (p.cost, p.score) } else { (f64::NAN, f64::NAN) }).collect();
     let front = pareto(&items);
     let mut line: Vec<(f64, f64)> = shown.iter().zip(&front).filter(|(_, &f)| f).map(|(p, _)| (p.cost, err(p))).collect();
     line.sort_by(|a, b| a.0.total_cmp(&b.0));
+    lg.line(&chart, line.iter().copied());
     chart
         .draw_series(LineSeries::new(line, RED_.stroke_width(style::LINE)))?
-        .label("Pareto front (cost, score)")
+        .label(lg.entry("Pareto front (cost, score)"))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], RED_.stroke_width(style::LINE)));
     // labels placed so that they do not cover each other: the reference and
     // the front first, then by cost
@@ -133,6 +137,12 @@ where
         sizes.push((w as i32, h as i32));
     }
     let offsets = labels::place(&anchors, &sizes, bounds, style::MARK as i32);
+    // the markers and their name labels (each label's box, sampled)
+    for ((a, o), s) in anchors.iter().zip(&offsets).zip(&sizes) {
+        lg.pixels([*a]);
+        let (x0, y0) = (a.0 + o.0, a.1 + o.1);
+        lg.pixels((0..=s.0).step_by(6).flat_map(|dx| [(x0 + dx, y0), (x0 + dx, y0 + s.1)]));
+    }
     for (k, &i) in order.iter().enumerate() {
         let p = shown[i];
         let col = match p.role.as_str() {
@@ -151,7 +161,7 @@ where
         }
         chart.draw_series([EmptyElement::at(at) + Circle::new((0, 0), style::MARK, fill) + Text::new(names[i].clone(), offsets[k], font)])?;
     }
-    style::legend(&mut chart)?;
+    lg.draw(&mut chart, &[Spot::UpperRight])?;
     Ok(())
 }
 

@@ -8,6 +8,7 @@ use std::sync::Once;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::legend::Legend;
 use super::FigureError;
 
 /// DejaVu Sans (Bitstream Vera licence, see assets/fonts/DejaVu-LICENSE.txt).
@@ -95,33 +96,6 @@ pub fn render(out: &Path, stem: &str, size: (u32, u32), f: &impl Figure) -> Resu
     Ok(vec![png, svg])
 }
 
-/// The legend box every chart uses (upper right, white, framed).
-pub fn legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> DrawResult
-where
-    DB: DrawingBackend + 'a,
-    DB::ErrorType: 'static,
-    CT: plotters::coord::CoordTranslate,
-{
-    legend_at(chart, SeriesLabelPosition::UpperRight)
-}
-
-/// The same legend box at `pos` (where the upper right holds data).
-pub fn legend_at<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>, pos: SeriesLabelPosition) -> DrawResult
-where
-    DB: DrawingBackend + 'a,
-    DB::ErrorType: 'static,
-    CT: plotters::coord::CoordTranslate,
-{
-    chart
-        .configure_series_labels()
-        .position(pos)
-        .label_font((FAMILY, TICK))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
-    Ok(())
-}
-
 /// The reference levels M (dashed) and M + m_p (dotted), black, across
 /// `x`, with legend entries that tell them apart (Fig. 5, 6(h), added mass).
 pub fn mass_levels<'a, DB>(
@@ -129,12 +103,13 @@ pub fn mass_levels<'a, DB>(
     x: std::ops::Range<f64>,
     m: f64,
     mp: f64,
+    lg: &mut Legend,
 ) -> DrawResult
 where
     DB: DrawingBackend + 'a,
     DB::ErrorType: 'static,
 {
-    levels(chart, x, &[(m, "M".into())], &[(m + mp, "M + m_p".into())])
+    levels(chart, x, &[(m, "M".into())], &[(m + mp, "M + m_p".into())], lg)
 }
 
 /// Horizontal levels across `x`: each of `dashed` (M) and `dotted`
@@ -146,6 +121,7 @@ pub fn levels<'a, DB>(
     x: std::ops::Range<f64>,
     dashed: &[(f64, String)],
     dotted: &[(f64, String)],
+    lg: &mut Legend,
 ) -> DrawResult
 where
     DB: DrawingBackend + 'a,
@@ -161,9 +137,10 @@ where
         .map(|(i, (v, n))| (*v, n, 8u32, 5u32, dashed_glyph, if i == 0 { BLACK } else { GREY }))
         .chain(dotted.iter().enumerate().map(|(i, (v, n))| (*v, n, 2, 4 + 3 * i as u32, if i == 0 { dotted_glyph } else { wide_glyph }, if i == 0 { BLACK } else { GREY })));
     for (level, name, dash, gap, segs, colour) in lines {
+        lg.line(chart, [(x.start, level), (x.end, level)]);
         chart
             .draw_series(DashedLineSeries::new([(x.start, level), (x.end, level)], dash, gap, colour.stroke_width(LINE)))?
-            .label(name.as_str())
+            .label(lg.entry(name.as_str()))
             .legend(move |(x0, y)| {
                 let seg = |k: usize| PathElement::new(vec![(segs[k].0, 0), (segs[k].1, 0)], colour.stroke_width(LINE));
                 EmptyElement::at((x0, y)) + seg(0) + seg(1) + seg(2) + seg(3)
