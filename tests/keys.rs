@@ -184,3 +184,22 @@ fn the_experiment_tables_defaults_are_the_resolvers() {
     let e = pdlab::experiment::plan::from_text("scene: {time: {duration: 1.0}}\nsweep: {drive.f: [10, 15, 20]}\nrecord: {fraction: 0.7}\nanalysis: {window: {fraction: 0.6, skip: 0.1, min_periods: 3}}\n", "r.yaml").unwrap_err().to_string();
     assert!(e.contains("starts before the recorded tail") && e.contains("raise record.fraction"), "{e}");
 }
+
+#[test]
+fn pdlab_keys_prints_the_reference_or_the_keys_that_match() {
+    let run = |args: &[&str]| std::process::Command::new(env!("CARGO_BIN_EXE_pdlab")).args(args).output().unwrap();
+    let all = run(&["keys"]);
+    assert!(all.status.success());
+    let text = String::from_utf8(all.stdout).unwrap();
+    for k in pdlab::dem::scene_keys::TABLE.keys.iter().chain(pdlab::experiment::config_keys::TABLE.keys) {
+        assert!(text.contains(&format!("{}  [", k.path)), "{} missing from `pdlab keys`", k.path);
+    }
+    let some = String::from_utf8(run(&["keys", "steady_stop"]).stdout).unwrap();
+    assert!(some.contains("time.steady_stop.rule") && !some.contains("box.lz") && !some.contains("Experiment file"), "{some}");
+    let md = run(&["keys", "--markdown"]);
+    assert_eq!(String::from_utf8(md.stdout).unwrap(), keydoc::markdown(&keydoc::tables()));
+    // a filter that matches nothing: an error that says how to list them all
+    let none = run(&["keys", "lzz"]);
+    let err = String::from_utf8(none.stderr).unwrap();
+    assert!(!none.status.success() && err.contains("no key contains `lzz`") && err.contains("pdlab keys"), "{err}");
+}

@@ -1,7 +1,8 @@
 //! `pdlab archive`: one self-describing tar bundle of an experiment — its
 //! YAML, the published tables and figures, the manifest, a README describing
-//! the schema, and `BLAKE3SUMS` listing every member's hash. `--check`
-//! re-hashes the members against that list.
+//! the schema, `KEYS.md` (every key of the YAML: [`crate::keydoc`]), and
+//! `BLAKE3SUMS` listing every member's hash. `--check` re-hashes the members
+//! against that list.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -53,6 +54,8 @@ pub fn archive(plan: &Plan, results: &Path, figures: &Path, out: &Path) -> Resul
     let mut members: Vec<(String, Vec<u8>)> = vec![
         ("README.md".into(), README.replace("{name}", &plan.name).replace("{code}", crate::CODE_VERSION).into_bytes()),
         ("experiment.yaml".into(), plan.source.clone().into_bytes()),
+        // what every key of experiment.yaml means, as this code reads it
+        ("KEYS.md".into(), crate::keydoc::markdown(&crate::keydoc::tables()).into_bytes()),
     ];
     for (dir, prefix) in [(rdir.clone(), "results"), (figures.join(&plan.name), "figures")] {
         for f in files_under(&dir) {

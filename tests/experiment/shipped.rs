@@ -233,6 +233,19 @@ fn a_presets_published_results_are_archived_and_checked() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let names: Vec<String> = tar::Archive::new(std::fs::File::open(&tar).unwrap()).entries().unwrap().map(|e| e.unwrap().path().unwrap().to_string_lossy().into_owned()).collect();
     assert!(names.iter().any(|n| n.ends_with("results/fits.parquet")) && names.iter().any(|n| n.ends_with("figures/fig5.png")), "{names:?}");
+    // the key reference travels with the YAML it describes
+    let keys = tar::Archive::new(std::fs::File::open(&tar).unwrap())
+        .entries()
+        .unwrap()
+        .map(|e| e.unwrap())
+        .find(|e| e.path().unwrap().ends_with("KEYS.md"))
+        .map(|mut e| {
+            let mut s = String::new();
+            std::io::Read::read_to_string(&mut e, &mut s).unwrap();
+            s
+        })
+        .expect("KEYS.md in the bundle");
+    assert_eq!(keys, pdlab::keydoc::markdown(&pdlab::keydoc::tables()));
     let m = String::from_utf8_lossy(&std::fs::read(root.join("results/paper-all-heights/manifest.json")).unwrap()).into_owned();
     assert!(m.contains("all-heights"), "the manifest names its preset");
 }
