@@ -1,5 +1,6 @@
-//! `pdlab show FILE.parquet [--columns a,b,...]`: prints a published table
-//! (every row) so results can be read without Python.
+//! `pdlab show FILE.parquet [--columns a,b,...] [--csv]`: prints a published
+//! table (every row) so results can be read without Python, or writes it as
+//! CSV for tools that do not read Parquet.
 
 use std::path::PathBuf;
 
@@ -13,6 +14,10 @@ pub struct ShowArgs {
     /// Only these columns, comma-separated.
     #[arg(long, value_delimiter = ',')]
     pub columns: Vec<String>,
+    /// Write CSV (RFC 4180; floats that read back to the same bits) instead
+    /// of a table, e.g. `pdlab show results/paper/fits.parquet --csv > fits.csv`.
+    #[arg(long)]
+    pub csv: bool,
 }
 
 pub fn run(a: ShowArgs) -> Result<()> {
@@ -22,6 +27,11 @@ pub fn run(a: ShowArgs) -> Result<()> {
         anyhow::bail!("--columns: {} has no column `{bad}`; its columns are {}", a.file.display(), names.join(", "));
     }
     let df = if a.columns.is_empty() { df } else { df.select(a.columns.iter().map(String::as_str)).context("selecting --columns")? };
+    if a.csv {
+        let mut buf = Vec::new();
+        pdlab::io::csv::write_csv(&df, &mut buf).map_err(|e| anyhow::anyhow!("{e}")).with_context(|| format!("writing {} as CSV", a.file.display()))?;
+        return print_to_stdout(String::from_utf8_lossy(&buf).trim_end_matches('\n'));
+    }
     std::env::set_var("POLARS_FMT_MAX_ROWS", "-1");
     std::env::set_var("POLARS_FMT_MAX_COLS", "-1");
     std::env::set_var("POLARS_FMT_STR_LEN", "60");

@@ -5,6 +5,7 @@
 //! tables (`frf`, `fits`) are in [`analysis`].
 
 pub mod analysis;
+pub mod csv;
 
 use std::fs::File;
 use std::path::{Path, PathBuf};

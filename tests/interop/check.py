@@ -15,13 +15,18 @@ readers into a virtual environment). For every `results/<name>/manifest.json`:
    start of its own (not pdlab's), to Eq. 5 with the curve's K, U and C from
    the manifest's resolved scenes and the experiment's weights; M_eff and
    C_eff must agree, and the standard errors computed here from the sandwich
-   covariance of weighted least squares (all-ones weights: s²(JᵀJ)⁻¹).
+   covariance of weighted least squares (all-ones weights: s²(JᵀJ)⁻¹);
+6. `frf` and `fits` as `pdlab show --csv` writes them (where the binary is
+   built), read back by pandas: every float the same bits, every other
+   value the same text.
 
 Exits 1 and names the table, row and column of any disagreement.
 """
 
+import io
 import json
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -206,6 +211,13 @@ def self_test(root):
     i = int(np.flatnonzero(~frf["rigid"].to_numpy())[0])
     bad_add.loc[i, "c_add"] += 1e-9 * bad_add.loc[i, "f_h1"] / bad_add.loc[i, "x_h1"] / (2 * np.pi * bad_add.loc[i, "f"])
     cases.append(("c_add off by 1e-9 of |F/Z|/ω", lambda: check_added_mass("frf", bad_add)))
+    if CSV_EXE.is_file():
+        bad_ulp = fits.copy()
+        bad_ulp.loc[2, "c_eff"] = np.nextafter(bad_ulp.loc[2, "c_eff"], np.inf)
+        cases.append(("c_eff one ulp off its CSV", lambda: check_csv(d / "fits.parquet", bad_ulp)))
+        bad_text = fits.copy()
+        bad_text.loc[1, "curve"] = bad_text.loc[1, "curve"] + " "
+        cases.append(("a curve's name off its CSV by a space", lambda: check_csv(d / "fits.parquet", bad_text)))
     global quiet
     quiet, ok = True, True
     for what, run in cases:
@@ -222,6 +234,41 @@ def self_test(root):
     caught = blake3.blake3(bytes(data)).hexdigest() != digest
     print(f"self-test: one bit flipped in fits.parquet: {'caught' if caught else 'MISSED'}")
     return ok and caught
+
+
+# the binary `make test` builds; without it the CSV check is skipped (said so)
+CSV_EXE = Path(__file__).resolve().parents[2] / "target" / "release" / "pdlab"
+
+
+def check_csv(path, frame):
+    """`pdlab show --csv` of the table read back by pandas as text: every
+    float the same bits, every other value the same text; the largest
+    difference (0 where they agree)."""
+    if not CSV_EXE.is_file():
+        return float("nan")
+    out = subprocess.run([str(CSV_EXE), "show", "--csv", str(path)], capture_output=True, check=False)
+    if out.returncode != 0:
+        fail(f"{path}: pdlab show --csv failed: {out.stderr.decode(errors='replace')}")
+        return float("nan")
+    back = pd.read_csv(io.BytesIO(out.stdout), dtype=str, keep_default_na=False)
+    if list(back.columns) != list(frame.columns) or len(back) != len(frame):
+        fail(f"{path}: CSV shape {back.shape} {list(back.columns)} vs {frame.shape}")
+        return float("nan")
+    worst = 0.0
+    for col in frame.columns:
+        x = frame[col].to_numpy()
+        if x.dtype.kind == "f":
+            y = np.array([float(v) for v in back[col]])
+            same = (x.view(np.uint64) == y.view(np.uint64)) | (np.isnan(x) & np.isnan(y))
+            if not same.all():
+                fail(f"{path}: CSV column {col} differs")
+                worst = max(worst, float(np.nanmax(np.abs(x - y))))
+        else:
+            text = ["true" if v is True or v is np.True_ else "false" if v is False or v is np.False_ else str(v) for v in x]
+            if text != list(back[col]):
+                fail(f"{path}: CSV column {col} differs")
+                worst = float("inf")
+    return worst
 
 
 def main(root):
@@ -249,9 +296,12 @@ def main(root):
                 fail(f"{d}: columns {missing} missing")
         if frf is None or fits is None:
             continue
+        for name in ("frf.parquet", "fits.parquet"):
+            check_csv(d / name, frames[name])
         add = check_added_mass(d / "frf.parquet", frf)
         fit, se = check_fits(d / "fits.parquet", fits, frf, manifest)
         print(f"{d.name:<{w}} {len(frames):>6} {rows:>7} {len(fits):>5} {fit:>9.1e} {se:>9.1e} {add:>9.1e}")
+    print("CSV (pdlab show --csv): frf and fits checked" if CSV_EXE.is_file() else "CSV: skipped, target/release/pdlab not built")
     print(f"{len(failures)} failures" if failures else "all agree")
     return 1 if failures else 0
 
