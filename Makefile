@@ -6,7 +6,8 @@
 #                  results/paper/ and figures/paper/; cached, so a rerun takes seconds
 #   make quick     a small preview study (experiments/quick.yaml): results/quick/, figures/quick/
 #   make interop   the published results read by pyarrow, pandas and DuckDB and re-fitted
-#                  by scipy (tests/interop/; Python 3 and PyPI, skipped without them)
+#                  by scipy, a LAMMPS dump by ASE (tests/interop/; Python 3 and PyPI,
+#                  skipped without them)
 #   make lint      clippy over every target and rustdoc's link checks, warnings as errors
 #                  (needs the clippy component)
 

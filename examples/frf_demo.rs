@@ -32,7 +32,7 @@ fn main() -> anyhow::Result<()> {
             let mut p = base.clone();
             p.drive = Drive::Coupled { f, u: 0.0045 };
             let w = window(duration, f, &opts.window)?;
-            let spec = RunSpec { duration, sample_rate: 20_000.0, window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false };
+            let spec = RunSpec { duration, sample_rate: 20_000.0, window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false, frames: None };
             let run = run_scene(&p, &bed.positions, &spec, |_| {})?;
             let point = steady_point(&run.series, duration, f, &opts)?;
             eprintln!("f {f:5.2} Hz: X {:.3e} m (pp {:.3e}), m_add {:.4} kg, c_add {:.2} N s/m, steady {} ({:.3}), {:.0} s",

@@ -17,7 +17,7 @@ fn adaptive(p: &Params, max_factor: u32) -> Params {
 }
 
 fn spec(duration: f64, sample_rate: f64) -> RunSpec {
-    RunSpec { duration, sample_rate, window: (0.0, duration), snapshot: true, steady_stop: None, keep_end: false }
+    RunSpec { duration, sample_rate, window: (0.0, duration), snapshot: true, steady_stop: None, keep_end: false, frames: None }
 }
 
 /// Runs `p` from `pos` with velocities `vel` for `n` steps of δt, sampling

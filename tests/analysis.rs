@@ -376,7 +376,7 @@ fn steady_point_input_errors_are_named() {
 
 fn coupled_run(p: &Params, positions: &[[f64; 3]], duration: f64, f: f64, opts: &SteadyOptions) -> pdlab::analysis::SteadyPoint {
     let w = window(duration, f, &opts.window).unwrap();
-    let spec = RunSpec { duration, sample_rate: 20.0 * f.max(50.0), window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false };
+    let spec = RunSpec { duration, sample_rate: 20.0 * f.max(50.0), window: (w.t0 - 1e-3, duration), snapshot: false, steady_stop: None, keep_end: false, frames: None };
     let out = run_scene(p, positions, &spec, |_| {}).unwrap();
     steady_point(&out.series, duration, f, opts).unwrap()
 }

@@ -84,6 +84,14 @@ fn bad_experiments_get_clear_errors() {
 }
 
 #[test]
+fn particle_frames_are_refused_in_an_experiment() {
+    let t = edited("output: {sample_rate: 2000}", "output: {sample_rate: 2000, frames: {interval: 0.01}}");
+    let e = err(&t);
+    assert!(e.contains("scene.output.frames") && e.contains("pdlab sim") && e.contains("publish.snapshot"), "{e}");
+    assert!(e.contains(&format!("line {}", line_of(&t, "output:"))), "{e}");
+}
+
+#[test]
 fn a_wrongly_typed_scene_value_is_named_at_its_line() {
     // the merged scene of a sweep point has lost the file's positions; the
     // error is read from the base scene itself

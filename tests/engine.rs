@@ -27,7 +27,7 @@ fn coupled(f: f64) -> Params {
 }
 
 fn spec(snapshot: bool) -> RunSpec {
-    RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot, steady_stop: None, keep_end: false }
+    RunSpec { duration: 0.01, sample_rate: 20_000.0, window: (0.0, 0.01), snapshot, steady_stop: None, keep_end: false, frames: None }
 }
 
 /// The bytes of the three tables `pdlab sim` writes: time series, snapshot
@@ -274,4 +274,24 @@ fn an_unstable_run_stops_with_an_error_not_numbers() {
         matches!(e, DemError::OverlapTooLarge { .. } | DemError::ParticleEscaped { .. } | DemError::NonFinite { .. }),
         "{e}"
     );
+}
+
+#[test]
+fn every_shipped_scene_resolves_and_passes_the_time_step_check() {
+    // the scene files in experiments/ are documentation users copy: each
+    // must read, validate and be accepted by `pdlab sim`'s first check
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<_> = std::fs::read_dir(root.join("experiments"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with("scene-"))
+        .collect();
+    files.sort();
+    for f in &files {
+        let s = pdlab::dem::scene::parse_scene(&std::fs::read_to_string(f).unwrap()).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        pdlab::dem::checks::check_time_step(&s.params, 0.0).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+    }
+    assert!(files.len() >= 8, "{files:?}");
+    assert!(files.iter().any(|f| f.ends_with("scene-frames.yaml")));
 }

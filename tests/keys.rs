@@ -119,6 +119,7 @@ fn the_scene_tables_numeric_defaults_are_the_readers() {
             "deposition.hold" => dep.hold as f64,
             "deposition.max_time" => dep.max_time,
             "output.sample_rate" => empty.run.sample_rate,
+            "output.frames.interval" => parse_scene("output: {frames: {}}").unwrap().run.frames?.interval,
             "checks.max_overlap" => p.guards.max_overlap,
             "neighbor.skin" => p.skin,
             _ => return None,
@@ -133,7 +134,8 @@ fn the_scene_tables_numeric_defaults_are_the_readers() {
     }
     assert!(checked >= 35, "{checked} defaults checked");
     // the booleans and choices
-    assert!(p.law.clamp_normal && !p.orientations && !empty.run.snapshot);
+    assert!(p.law.clamp_normal && !p.orientations && !empty.run.snapshot && empty.run.frames.is_none());
+    assert_eq!(parse_scene("output: {frames: {}}").unwrap().frame_formats, vec![pdlab::dem::frames::FrameFormat::Parquet]);
     assert_eq!(p.law.stiffness, pdlab::dem::params::StiffnessModel::Hertz);
 }
 

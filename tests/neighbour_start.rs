@@ -29,7 +29,7 @@ fn scene(f: f64) -> Scene {
 }
 
 fn spec(duration: f64) -> RunSpec {
-    RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: true }
+    RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: true, frames: None }
 }
 
 fn go(s: &Scene, start: Start, duration: f64) -> RunOutput {

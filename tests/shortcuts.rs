@@ -35,7 +35,7 @@ fn soft_bed() -> &'static Bed {
 }
 
 fn run(s: &Scene, bed: &Bed, duration: f64) -> Result<RunOutput, DemError> {
-    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: false }, |_| {})
+    run_scene(&s.params, &bed.positions, &RunSpec { duration, sample_rate: 4000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: false, frames: None }, |_| {})
 }
 
 /// The energy balance of a driven run: |ΔE + dissipated − work| ≤ 1e-3 of the work.

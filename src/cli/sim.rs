@@ -1,6 +1,7 @@
 //! `pdlab sim SCENE.yaml [--out run.parquet]`: deposit (unless positions are
 //! given), run, write `run.parquet` (time series), `run.snapshot.parquet`
-//! (when `output.snapshot`) and `run.summary.json`, print the summary.
+//! (when `output.snapshot`), `run.frames.parquet` and/or `run.lammpstrj`
+//! (when `output.frames`) and `run.summary.json`, print the summary.
 
 use std::path::PathBuf;
 
@@ -8,6 +9,7 @@ use anyhow::Context;
 use clap::Args;
 
 use pdlab::dem::deposit::deposit;
+use pdlab::dem::frames::FrameFormat;
 use pdlab::dem::record::run_scene;
 use pdlab::dem::scene::parse_scene;
 use pdlab::io;
@@ -55,6 +57,22 @@ pub fn run(a: SimArgs) -> anyhow::Result<()> {
     if let Some(s) = &out.snapshot {
         let mut sdf = io::snapshot_frame(s)?;
         io::write_parquet(&a.out.with_extension("snapshot.parquet"), &mut sdf)?;
+    }
+    for format in &scene.frame_formats {
+        let g = scene.params.geom;
+        let path = match format {
+            FrameFormat::Parquet => {
+                let p = a.out.with_extension("frames.parquet");
+                io::write_parquet(&p, &mut io::frames::frames_frame(&out.frames)?)?;
+                p
+            }
+            FrameFormat::LammpsDump => {
+                let p = a.out.with_extension("lammpstrj");
+                io::frames::write_dump(&p, &out.frames, [g.lx, g.ly, g.lz], scene.params.radius)?;
+                p
+            }
+        };
+        eprintln!("wrote {} ({} frames of {} spheres)", path.display(), out.frames.len(), scene.params.n);
     }
     let summary = serde_json::to_string_pretty(&out.summary)?;
     let spath = a.out.with_extension("summary.json");

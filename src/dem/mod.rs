@@ -16,6 +16,7 @@ pub mod deposit;
 pub mod diagnostics;
 pub mod engine;
 pub mod forces;
+pub mod frames;
 pub mod error;
 pub mod handoff;
 pub mod neighbor;

@@ -1,7 +1,8 @@
 //! What a run writes: the sampled [`TimeSeries`], an optional particle
-//! [`Snapshot`] and the [`Summary`]. [`run_scene`] drives a
-//! [`Simulation`] over a [`RunSpec`] and collects all three; the Parquet
-//! writing lives in [`crate::io`]. The summary's wall time is the only
+//! [`Snapshot`], optional particle frames ([`super::frames`]) and the
+//! [`Summary`]. [`run_scene`] drives a [`Simulation`] over a [`RunSpec`]
+//! and collects them; the Parquet (and LAMMPS dump) writing lives in
+//! [`crate::io`]. The summary's wall time is the only
 //! clock-dependent number and is kept out of the Parquet tables (it is in
 //! `pdlab sim`'s JSON summary and on stdout only).
 
@@ -10,6 +11,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use serde::Serialize;
 
 use super::engine::Simulation;
+use super::frames::{FrameRecorder, FrameSpec, Frames};
 use super::error::DemError;
 use super::handoff::{end_state, resume_time, EndState};
 use super::params::Params;
@@ -36,6 +38,10 @@ pub struct RunSpec {
     /// it. Not serialised when false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub keep_end: bool,
+    /// Particle frames to take (`output.frames`; None: none). Left out of
+    /// the serialisation when unset.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frames: Option<FrameSpec>,
 }
 
 /// Time series at the sample rate. `f_part` is the mean over the interval
@@ -142,6 +148,8 @@ pub struct AdaptiveStats {
 pub struct RunOutput {
     pub series: TimeSeries,
     pub snapshot: Option<Snapshot>,
+    /// The frames of [`RunSpec::frames`] (empty without it).
+    pub frames: Frames,
     pub summary: Summary,
     /// The end state, when [`RunSpec::keep_end`].
     pub end: Option<EndState>,
@@ -266,6 +274,13 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
     let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
     let window = (t_start + window.0, t_start + window.1);
     let mut rec = Recorder { window, last_impulse: 0.0, last_t: t_start, series: TimeSeries::default() };
+    let mut framer = match spec.frames {
+        Some(f) => {
+            f.validate(spec.duration, spec.sample_rate, params.n)?;
+            Some(FrameRecorder::new(f, every as f64 * params.dt, t_start))
+        }
+        None => None,
+    };
     let mut watch = match (spec.steady_stop, params.drive.omega()) {
         (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
         _ => None,
@@ -275,6 +290,9 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
     let chunk = chunk - chunk % every;
     let start = std::time::Instant::now();
     rec.sample(&sim);
+    if let Some(fr) = framer.as_mut() {
+        fr.sample(&sim);
+    }
     let mut done = 0;
     while done < n_steps {
         let k = chunk.min(n_steps - done);
@@ -284,6 +302,9 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
         while sim.steps < end {
             if sim.advance_until(every, end)? {
                 rec.sample(&sim);
+                if let Some(fr) = framer.as_mut() {
+                    fr.sample(&sim);
+                }
                 if let Some(w) = watch.as_mut() {
                     if w.feed(sim.t - t_start, sim.boxs.z) {
                         stopped = true;
@@ -335,5 +356,6 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: imp
     };
     let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
     let end = if spec.keep_end { Some(end_state(&sim)) } else { None };
-    Ok(RunOutput { series: rec.series, snapshot: snap, summary, end, top_at_builds: sim.top_at_builds() })
+    let frames = framer.map(|f| f.frames).unwrap_or_default();
+    Ok(RunOutput { series: rec.series, snapshot: snap, frames, summary, end, top_at_builds: sim.top_at_builds() })
 }

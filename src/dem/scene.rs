@@ -13,6 +13,7 @@ use serde::Deserialize;
 use super::deposit::DepositionParams;
 use super::error::DemError;
 use super::params::{Adaptive, BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
+use super::frames::{FrameFormat, FrameSpec};
 use super::record::{RunSpec, SteadyStop, StopRule};
 
 #[derive(Debug, Default, Deserialize)]
@@ -189,6 +190,15 @@ pub struct RawOutput {
     pub window: Option<[f64; 2]>,
     pub snapshot: Option<bool>,
     pub orientations: Option<bool>,
+    pub frames: Option<RawFrames>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawFrames {
+    pub interval: Option<f64>,
+    pub window: Option<[f64; 2]>,
+    pub format: Option<Vec<FrameFormat>>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -211,6 +221,9 @@ pub struct Scene {
     pub run: RunSpec,
     /// Given initial positions (box frame); `None` = deposit.
     pub positions: Option<Vec<[f64; 3]>>,
+    /// The files the frames of `run.frames` go to (empty without frames),
+    /// sorted, each once.
+    pub frame_formats: Vec<FrameFormat>,
 }
 
 /// Scene-file errors: YAML syntax or types (with line and column), or a
@@ -378,7 +391,21 @@ impl RawScene {
             snapshot: self.output.snapshot.unwrap_or(false),
             steady_stop: self.time.steady_stop.map(|s| s.resolve()).transpose()?,
             keep_end: false,
+            frames: None,
         };
+        let mut run = run;
+        let mut frame_formats = Vec::new();
+        if let Some(f) = self.output.frames {
+            let spec = FrameSpec { interval: f.interval.unwrap_or(0.005), window: f.window.map_or((0.0, duration), |w| (w[0], w[1])) };
+            spec.validate(duration, sample_rate, params.n)?;
+            frame_formats = f.format.unwrap_or_else(|| vec![FrameFormat::Parquet]);
+            if frame_formats.is_empty() {
+                return Err(DemError::invalid("output.frames.format", "[]", "name at least one of parquet, lammps-dump, or leave the key out for parquet").into());
+            }
+            frame_formats.sort();
+            frame_formats.dedup();
+            run.frames = Some(spec);
+        }
         let positions = if n == 0 { Some(Vec::new()) } else { self.particles.positions };
         if let Some(pos) = &positions {
             // given positions are an arrangement, not a settled bed: no more
@@ -386,7 +413,7 @@ impl RawScene {
             params.validate()?;
             super::start::check_positions_within(&params, pos, super::start::given_overlap_tolerance(&params))?;
         }
-        Ok(Scene { params, deposition, run, positions })
+        Ok(Scene { params, deposition, run, positions, frame_formats })
     }
 }
 

@@ -68,6 +68,14 @@ pub(super) fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Sce
     if raw.output.window.is_some() || raw.output.snapshot.is_some() {
         return Err(ctx.err(&["scene", "output"], "scene.output", "window/snapshot", "in an experiment these are set by `record` and `publish.snapshot`; remove them"));
     }
+    if raw.output.frames.is_some() {
+        return Err(ctx.err(
+            &["scene", "output", "frames"],
+            "scene.output.frames",
+            "(given)",
+            "particle frames are for `pdlab sim`; an experiment publishes the bed's extent in timeseries.parquet (publish.timeseries) and the final particles in snapshot.parquet (publish.snapshot); remove frames, or run the point's scene with `pdlab sim`",
+        ));
+    }
     if raw.particles.positions.is_some() {
         return Err(ctx.err(&["scene", "particles"], "scene.particles.positions", "(given)", "experiments deposit their beds; remove positions"));
     }

@@ -6,6 +6,7 @@
 
 pub mod analysis;
 pub mod csv;
+pub mod frames;
 
 use std::fs::File;
 use std::path::{Path, PathBuf};

@@ -18,7 +18,12 @@ readers into a virtual environment). For every `results/<name>/manifest.json`:
    covariance of weighted least squares (all-ones weights: s²(JᵀJ)⁻¹);
 6. `frf` and `fits` as `pdlab show --csv` writes them (where the binary is
    built), read back by pandas: every float the same bits, every other
-   value the same text.
+   value the same text;
+7. particle frames (where the binary is built): `pdlab sim` of
+   tests/fixtures/frames-scene.yaml writes `run.frames.parquet` and the
+   LAMMPS text dump `run.lammpstrj`; ASE's LAMMPS dump reader and pyarrow
+   must give the same frames: times, steps, box, ids, positions (lab frame)
+   to the bit, velocities within ASE's unit conversion.
 
 Exits 1 and names the table, row and column of any disagreement.
 """
@@ -28,8 +33,10 @@ import json
 import math
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
+import ase
 import blake3
 import duckdb
 import numpy as np
@@ -218,6 +225,13 @@ def self_test(root):
         bad_text = fits.copy()
         bad_text.loc[1, "curve"] = bad_text.loc[1, "curve"] + " "
         cases.append(("a curve's name off its CSV by a space", lambda: check_csv(d / "fits.parquet", bad_text)))
+        tmp = tempfile.TemporaryDirectory()
+        table, dump = read_frames(CSV_EXE, tmp.name)
+        if table is not None:
+            bad_z = table.copy()
+            bad_z.loc[len(bad_z) // 2, "z"] = np.nextafter(bad_z.loc[len(bad_z) // 2, "z"], np.inf)
+            cases.append(("a sphere's z one ulp off the LAMMPS dump", lambda: check_frames(bad_z, dump)))
+            cases.append(("a frame missing from the dump", lambda: check_frames(table, dump[:-1])))
     global quiet
     quiet, ok = True, True
     for what, run in cases:
@@ -271,6 +285,50 @@ def check_csv(path, frame):
     return worst
 
 
+def read_frames(exe, workdir):
+    """`pdlab sim` of the frames fixture in `workdir`: the Parquet table and
+    the dump as ASE reads it."""
+    from ase.io import read as ase_read
+
+    scene = Path(__file__).resolve().parents[1] / "fixtures" / "frames-scene.yaml"
+    out = Path(workdir) / "run.parquet"
+    run = subprocess.run([str(exe), "sim", "--quiet", str(scene), "--out", str(out)], capture_output=True, check=False)
+    if run.returncode != 0:
+        fail(f"pdlab sim {scene}: {run.stderr.decode(errors='replace')}")
+        return None, None
+    table = pq.read_table(out.with_suffix(".frames.parquet")).to_pandas()
+    dump = ase_read(out.with_suffix(".lammpstrj"), index=":", format="lammps-dump-text", units="metal")
+    return table, dump
+
+
+def check_frames(table, dump):
+    """The frames table against the dump as ASE reads it: the frame count,
+    each frame's TIMESTEP, box (celldisp = floor, cell = lx, ly, lz), ids and
+    lab-frame positions (box-frame z + box_z) to the bit; velocities to
+    1e-14 after ASE's metal-unit conversion. The number of frames checked."""
+    from ase.calculators.lammps import convert
+
+    frames = sorted(table["frame"].unique())
+    if len(frames) != len(dump) or not frames:
+        fail(f"frames: {len(frames)} in run.frames.parquet, {len(dump)} read by ASE from run.lammpstrj")
+        return 0
+    vfac = convert(1.0, "velocity", "metal", "ASE")
+    for k, atoms in zip(frames, dump):
+        rows = table[table["frame"] == k].sort_values("id")
+        zb = rows["box_z"].to_numpy()
+        pos = np.column_stack([rows["x"], rows["y"], rows["z"].to_numpy() + zb])
+        vel = np.column_stack([rows["vx"], rows["vy"], rows["vz"]]) * vfac
+        if atoms.info.get("timestep") != int(rows["step"].iloc[0]):
+            fail(f"frame {k}: TIMESTEP {atoms.info.get('timestep')}, step {rows['step'].iloc[0]}")
+        if not np.array_equal(atoms.positions, pos):
+            fail(f"frame {k}: positions differ by up to {np.abs(atoms.positions - pos).max():.3e} m")
+        if not np.allclose(atoms.get_velocities(), vel, rtol=1e-14, atol=0):
+            fail(f"frame {k}: velocities differ")
+        if atoms.get_celldisp().ravel()[2] != zb[0]:
+            fail(f"frame {k}: the box's floor {atoms.get_celldisp().ravel()[2]} in the dump, box_z {zb[0]}")
+    return len(frames)
+
+
 def main(root):
     manifests = sorted(Path(root).glob("*/manifest.json"))
     if not manifests:
@@ -302,6 +360,14 @@ def main(root):
         fit, se = check_fits(d / "fits.parquet", fits, frf, manifest)
         print(f"{d.name:<{w}} {len(frames):>6} {rows:>7} {len(fits):>5} {fit:>9.1e} {se:>9.1e} {add:>9.1e}")
     print("CSV (pdlab show --csv): frf and fits checked" if CSV_EXE.is_file() else "CSV: skipped, target/release/pdlab not built")
+    if CSV_EXE.is_file():
+        with tempfile.TemporaryDirectory() as tmp:
+            table, dump = read_frames(CSV_EXE, tmp)
+            if table is not None:
+                n = check_frames(table, dump)
+                print(f"frames (pdlab sim, read by ASE {ase.__version__} and pyarrow): {n} frames of {table['id'].nunique()} spheres agree")
+    else:
+        print("frames: skipped, target/release/pdlab not built")
     print(f"{len(failures)} failures" if failures else "all agree")
     return 1 if failures else 0
 

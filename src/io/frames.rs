@@ -1,0 +1,114 @@
+//! The frames of a run (`output.frames`) as files: [`frames_frame`] is the
+//! Parquet table `run.frames.parquet` (one row per sphere and frame) and
+//! [`write_dump`] the LAMMPS text dump `run.lammpstrj` (the `dump custom`
+//! layout, which OVITO, VMD, ParaView and LAMMPS's `read_dump` read).
+//! Both come from [`Frames`] (`crate::dem::frames`); `pdlab sim` writes them.
+
+use std::io::Write;
+use std::path::Path;
+
+use polars::prelude::*;
+
+use super::{col, snapshot_frame, IoError};
+use crate::dem::frames::Frames;
+
+/// The frames as one table: `frame`, `step`, `t` (s), `box_z` (m, the floor
+/// in the lab frame), then the columns of `snapshot.parquet` (`id`, x…wz in
+/// the box frame, `q_*` when orientations are tracked), frame after frame.
+pub fn frames_frame(f: &Frames) -> PolarsResult<DataFrame> {
+    let mut out: Option<DataFrame> = None;
+    for (k, s) in f.snaps.iter().enumerate() {
+        let mut df = snapshot_frame(s)?;
+        let n = df.height();
+        let head = [
+            Column::new("frame".into(), vec![k as u32; n]),
+            Column::new("step".into(), vec![f.step[k]; n]),
+            col("t", &vec![s.t; n]),
+            col("box_z", &vec![f.box_z[k]; n]),
+        ];
+        for (i, c) in head.into_iter().enumerate() {
+            df.insert_column(i, c)?;
+        }
+        match out.as_mut() {
+            Some(o) => {
+                o.vstack_mut(&df)?;
+            }
+            None => out = Some(df),
+        }
+    }
+    match out {
+        Some(mut o) => {
+            o.align_chunks();
+            Ok(o)
+        }
+        None => {
+            // no frame in the window: the columns, no rows
+            let empty: Vec<f64> = Vec::new();
+            DataFrame::new(vec![
+                Column::new("frame".into(), Vec::<u32>::new()),
+                Column::new("step".into(), Vec::<u64>::new()),
+                col("t", &empty),
+                col("box_z", &empty),
+            ])
+        }
+    }
+}
+
+/// Writes the frames as a LAMMPS text dump to `path` (through a temporary
+/// file and a rename): per frame `ITEM: TIME` (s), `ITEM: TIMESTEP` (steps
+/// of δt), the box bounds (x in [0, lx], y in [0, ly], z from the floor to
+/// the lid, lab frame, `ff` walls) and the columns `id type x y z vx vy vz
+/// omegax omegay omegaz radius`, then `quatw quati quatj quatk` when
+/// orientations are tracked. SI units (LAMMPS `units si`); z in the lab
+/// frame (box frame plus the floor's position); ids from 1, type 1; floats
+/// in the shortest form that reads back to the same bits.
+pub fn write_dump(path: &Path, f: &Frames, geom: [f64; 3], radius: f64) -> Result<(), IoError> {
+    let werr = |e: std::io::Error| IoError::Write { path: path.to_path_buf(), error: e.into() };
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(werr)?;
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let res = (|| {
+        let mut w = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
+        dump_to(&mut w, f, geom, radius)?;
+        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if res.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    res.map_err(werr)
+}
+
+/// The dump's text, written to `w` ([`write_dump`]).
+pub fn dump_to(w: &mut impl Write, f: &Frames, geom: [f64; 3], radius: f64) -> std::io::Result<()> {
+    let [lx, ly, lz] = geom;
+    for (k, s) in f.snaps.iter().enumerate() {
+        let zb = f.box_z[k];
+        writeln!(w, "ITEM: TIME\n{:?}\nITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}", s.t, f.step[k], s.x.len())?;
+        writeln!(w, "ITEM: BOX BOUNDS ff ff ff\n{:?} {lx:?}\n{:?} {ly:?}\n{zb:?} {:?}", 0.0, 0.0, zb + lz)?;
+        let quat = if s.q.is_some() { " quatw quati quatj quatk" } else { "" };
+        writeln!(w, "ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius{quat}")?;
+        for i in 0..s.x.len() {
+            write!(
+                w,
+                "{} 1 {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {radius:?}",
+                i + 1,
+                s.x[i],
+                s.y[i],
+                s.z[i] + zb,
+                s.vx[i],
+                s.vy[i],
+                s.vz[i],
+                s.wx[i],
+                s.wy[i],
+                s.wz[i]
+            )?;
+            if let Some(q) = &s.q {
+                write!(w, " {:?} {:?} {:?} {:?}", q[0][i], q[1][i], q[2][i], q[3][i])?;
+            }
+            writeln!(w)?;
+        }
+    }
+    Ok(())
+}
