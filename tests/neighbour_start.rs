@@ -116,7 +116,7 @@ mod common;
 use common::tmp;
 
 fn run_in(root: &Path, text: &str, jobs: usize) -> Report {
-    let opts = RunOptions { jobs, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
+    let opts = RunOptions { jobs, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None, checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     run(&from_text(text, "tiny.yaml").unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap()
 }
 

@@ -3,7 +3,6 @@
 //! it did; the work itself is in `pdlab::experiment`.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 use anyhow::{bail, Context};
@@ -48,8 +47,22 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Wall-clock seconds between the checkpoints of each DEM run in flight
+    /// (results/cache/dem/<key>.checkpoint), which the next `pdlab run`
+    /// resumes from with the same bits; Ctrl-C writes one regardless; `inf`:
+    /// on Ctrl-C only.
+    #[arg(long, value_name = "SECONDS", default_value_t = runner::CHECKPOINT_EVERY_S, value_parser = parse_seconds)]
+    pub checkpoint_every: f64,
     #[command(flatten)]
     pub dirs: Dirs,
+}
+
+/// `--checkpoint-every S`: a positive number of seconds, or `inf`.
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 => Ok(v),
+        _ => Err("use a number of wall-clock seconds > 0, e.g. 120, or inf for checkpoints on Ctrl-C only".into()),
+    }
 }
 
 /// `-j N`: at least one worker.
@@ -244,18 +257,12 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     if a.dry_run {
         return Ok(());
     }
-    let cancel = Arc::new(AtomicBool::new(false));
-    let c = cancel.clone();
-    ctrlc::set_handler(move || {
-        if c.swap(true, Ordering::SeqCst) {
-            eprintln!("\nsecond interrupt: exiting now (finished entries are safe)");
-            std::process::exit(130);
-        }
-        eprintln!("\ninterrupt: stopping the runs in flight; finished entries are kept (Ctrl-C again to exit at once)");
-    })
-    .context("cannot install the Ctrl-C handler")?;
+    let cancel = super::interrupt::flag(
+        "interrupt: stopping the runs in flight, each with a checkpoint the next run resumes from; finished entries are kept (Ctrl-C again to exit at once)",
+        "second interrupt: exiting now (finished entries are safe)",
+    )?;
     let pb = super::progress::Bar::new(a.quiet, 1, "DEM runs");
-    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(pb), results: a.dirs.results.clone(), figures: Some(a.dirs.figures.clone()) };
+    let opts = RunOptions { jobs: a.jobs, versions, cancel: cancel.clone(), progress: Arc::new(pb), results: a.dirs.results.clone(), figures: Some(a.dirs.figures.clone()), checkpoint_every_s: a.checkpoint_every };
     let t = std::time::Instant::now();
     let report = runner::run(&plan, &store, &opts).with_context(|| format!("running {}", a.experiment.display()))?;
     for w in &report.warnings {
@@ -267,11 +274,14 @@ pub fn run(a: RunArgs) -> anyhow::Result<()> {
     let stages = ["deposit", "dem", "steady", "fit"];
     let summary: Vec<String> = stages.iter().map(|s| format!("{s} {} run / {} cached", report.ran(s), report.reused.get(*s).copied().unwrap_or(0))).collect();
     println!("{} in {:.1} s", summary.join(", "), t.elapsed().as_secs_f64());
+    if report.resumed > 0 {
+        println!("resumed {:>6} of the dem runs from the checkpoint of a cut-off run", report.resumed);
+    }
     if report.lid_free > 0 {
         println!("lid-free {:>6} of the dem runs stored from a taller box's run: the bed never came within reach of their lid", report.lid_free);
     }
     if report.cancelled {
-        println!("interrupted: the finished entries are cached; run the same command to continue");
+        println!("interrupted: the finished entries are cached, and the runs in flight left checkpoints; run the same command to continue");
         std::process::exit(130);
     }
     if let Some(p) = &report.published {

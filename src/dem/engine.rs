@@ -41,7 +41,7 @@ use super::params::{Drive, Params};
 use super::state::{BoxState, Particles, Scratch};
 
 /// Running totals of one simulation (reported in the summary).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Accumulators {
     /// Energy dissipated in contacts, J.
     pub e_contacts: f64,

@@ -82,6 +82,9 @@ pub enum DemError {
 
     #[error("the run was cancelled at t = {t} s (nothing of it was kept)")]
     Cancelled { t: f64 },
+
+    #[error("checkpoint {path}: {reason}")]
+    Checkpoint { path: String, reason: String },
 }
 
 impl DemError {

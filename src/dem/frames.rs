@@ -29,7 +29,7 @@ pub enum FrameFormat {
 }
 
 /// When frames are taken.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrameSpec {
     /// Simulated time between frames, s, at least one sample interval: frame
     /// k is the sample nearest start + k·interval (samples fall on whole
@@ -82,7 +82,7 @@ impl FrameSpec {
 }
 
 /// The frames of a run, in time order.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Frames {
     /// Steps of δt since the simulation's start at each frame (the LAMMPS
     /// dump's TIMESTEP).
@@ -103,6 +103,7 @@ impl Frames {
 }
 
 /// Takes frames at the samples of a run.
+#[derive(Clone, Serialize, Deserialize)]
 pub struct FrameRecorder {
     spec: FrameSpec,
     /// The run's sample interval, s (a whole number of steps).

@@ -10,6 +10,7 @@
 //! is steady.
 
 pub mod checks;
+pub mod checkpoint;
 pub mod adaptive;
 pub mod contact;
 pub mod deposit;
@@ -22,6 +23,7 @@ pub mod handoff;
 pub mod neighbor;
 pub mod params;
 pub mod record;
+pub mod run;
 pub mod scene;
 pub mod scene_keys;
 pub mod start;

@@ -28,7 +28,7 @@ pub const WALLS: [Wall; 6] = [
 ];
 
 /// Verlet lists and the reference positions they were built at.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct NeighborLists {
     /// Candidate pairs (i < j), as parallel arrays sorted by (i, j).
     pub pi: Vec<u32>,
@@ -57,10 +57,16 @@ pub struct NeighborLists {
     /// 27 × the spheres per cell × N (each pair once), so linear in N at a
     /// given density (all pairs would be N(N−1)/2).
     pub pair_tests: u64,
+    // the build's scratch (rewritten by every build, read by nothing
+    // else): not part of a checkpoint
+    #[serde(skip)]
     cell_start: Vec<u32>,
+    #[serde(skip)]
     cell_items: Vec<u32>,
+    #[serde(skip)]
     cell_of: Vec<u32>,
     /// Scratch of the build: (i << 32 | j, surface gap) of the pairs found.
+    #[serde(skip)]
     cand: Vec<(u64, f64)>,
 }
 

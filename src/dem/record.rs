@@ -6,17 +6,13 @@
 //! clock-dependent number and is kept out of the Parquet tables (it is in
 //! `pdlab sim`'s JSON summary and on stdout only).
 
-use std::sync::atomic::{AtomicBool, Ordering};
-
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::engine::Simulation;
-use super::frames::{FrameRecorder, FrameSpec, Frames};
-use super::error::DemError;
-use super::handoff::{end_state, resume_time, EndState};
-use super::params::Params;
+use super::frames::{FrameSpec, Frames};
+use super::handoff::EndState;
 pub use super::steady_stop::{SteadyStop, StopRule};
-use super::steady_stop::StopWatch;
+pub use super::run::{run_from, run_scene, run_scene_cancellable};
 
 /// How long to run and what to record.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -47,7 +43,7 @@ pub struct RunSpec {
 /// Time series at the sample rate. `f_part` is the mean over the interval
 /// ending at the sample (impulse / interval), so that impacts far shorter than
 /// the interval are not missed; the other columns are instantaneous.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TimeSeries {
     /// Time, s.
     pub t: Vec<f64>,
@@ -69,7 +65,7 @@ pub struct TimeSeries {
 
 impl TimeSeries {
     /// Drops the samples before `t0`, s.
-    fn trim_before(&mut self, t0: f64) {
+    pub(super) fn trim_before(&mut self, t0: f64) {
         let k = self.t.iter().position(|&t| t >= t0).unwrap_or(self.t.len());
         for c in [&mut self.t, &mut self.z, &mut self.zdot, &mut self.u, &mut self.f_part, &mut self.z_low, &mut self.z_high, &mut self.ke] {
             c.drain(..k);
@@ -78,7 +74,7 @@ impl TimeSeries {
 }
 
 /// Particle state at the end of a run (box frame: floor at z = 0).
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
     pub t: f64,
     pub x: Vec<f64>,
@@ -167,18 +163,28 @@ pub enum Start<'a> {
     /// The end state of a neighbouring run; the drive's phase carries over
     /// ([`super::handoff::resume_time`]).
     Continue(&'a EndState),
+    /// A run of the same parameters and spec cut off at a checkpoint
+    /// ([`super::checkpoint`]): it goes on exactly as the uncut run would
+    /// have, to the bit.
+    Resume(&'a super::checkpoint::Checkpoint),
 }
 
-/// Collects samples inside the window.
-struct Recorder {
+/// Collects samples inside the window (kept in a checkpoint).
+#[derive(Clone, Serialize, Deserialize)]
+pub(super) struct Recorder {
     window: (f64, f64),
     last_impulse: f64,
     last_t: f64,
-    series: TimeSeries,
+    pub(super) series: TimeSeries,
 }
 
 impl Recorder {
-    fn sample(&mut self, sim: &Simulation) {
+    /// A recorder of the samples with t in `window`, s, for a run starting at `t_start`, s.
+    pub(super) fn new(window: (f64, f64), t_start: f64) -> Recorder {
+        Recorder { window, last_impulse: 0.0, last_t: t_start, series: TimeSeries::default() }
+    }
+
+    pub(super) fn sample(&mut self, sim: &Simulation) {
         let interval = sim.t - self.last_t;
         let f = if interval > 0.0 { (sim.acc.impulse_part - self.last_impulse) / interval } else { sim.f_part };
         self.last_t = sim.t;
@@ -229,133 +235,3 @@ pub fn snapshot(sim: &Simulation) -> Snapshot {
     }
 }
 
-/// Runs `params` from the bed `positions` over `spec`. `progress` gets the
-/// completed fraction about every 1% of the run.
-pub fn run_scene(params: &Params, positions: &[[f64; 3]], spec: &RunSpec, progress: impl FnMut(f64)) -> Result<RunOutput, DemError> {
-    run_scene_cancellable(params, positions, spec, progress, &AtomicBool::new(false))
-}
-
-/// [`run_scene`] that stops with [`DemError::Cancelled`] at the next 1% mark
-/// once `cancel` is set.
-pub fn run_scene_cancellable(
-    params: &Params,
-    positions: &[[f64; 3]],
-    spec: &RunSpec,
-    progress: impl FnMut(f64),
-    cancel: &AtomicBool,
-) -> Result<RunOutput, DemError> {
-    run_from(params, Start::Bed(positions), spec, progress, cancel)
-}
-
-/// Runs `params` from `start` over `spec`: the window, the steady stop and
-/// the duration count from the run's own start time.
-pub fn run_from(params: &Params, start: Start, spec: &RunSpec, mut progress: impl FnMut(f64), cancel: &AtomicBool) -> Result<RunOutput, DemError> {
-    for (f, v) in [("time.duration", spec.duration), ("output.sample_rate", spec.sample_rate)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(DemError::invalid(f, v, "must be a finite number > 0"));
-        }
-    }
-    let mut sim = match start {
-        Start::Bed(positions) => Simulation::new(params.clone(), positions)?,
-        Start::Continue(end) => {
-            let f = params.drive.omega() / (2.0 * std::f64::consts::PI);
-            let n = end.particles.x.len();
-            if n != params.n || !(f > 0.0) {
-                return Err(DemError::invalid("start state", format!("{n} spheres"), "a run continues only from a run of the same scene at another drive frequency"));
-            }
-            Simulation::resume(params.clone(), end, resume_time(end, f))?
-        }
-    };
-    let t_start = sim.t;
-    let n_steps = (spec.duration / params.dt).round() as u64;
-    let every = ((1.0 / (spec.sample_rate * params.dt)).round() as u64).max(1);
-    let e0 = sim.energy().total();
-    // with a steady stop the end is unknown: record everything, trim at the end
-    let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
-    let window = (t_start + window.0, t_start + window.1);
-    let mut rec = Recorder { window, last_impulse: 0.0, last_t: t_start, series: TimeSeries::default() };
-    let mut framer = match spec.frames {
-        Some(f) => {
-            f.validate(spec.duration, spec.sample_rate, params.n)?;
-            Some(FrameRecorder::new(f, every as f64 * params.dt, t_start))
-        }
-        None => None,
-    };
-    let mut watch = match (spec.steady_stop, params.drive.omega()) {
-        (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
-        _ => None,
-    };
-    let mut stopped = false;
-    let chunk = (n_steps / 100).max(every);
-    let chunk = chunk - chunk % every;
-    let start = std::time::Instant::now();
-    rec.sample(&sim);
-    if let Some(fr) = framer.as_mut() {
-        fr.sample(&sim);
-    }
-    let mut done = 0;
-    while done < n_steps {
-        let k = chunk.min(n_steps - done);
-        // sim.steps counts δt; a long step (time.adaptive) stops at the next
-        // sample and at the chunk's end
-        let end = done + k;
-        while sim.steps < end {
-            if sim.advance_until(every, end)? {
-                rec.sample(&sim);
-                if let Some(fr) = framer.as_mut() {
-                    fr.sample(&sim);
-                }
-                if let Some(w) = watch.as_mut() {
-                    if w.feed(sim.t - t_start, sim.boxs.z) {
-                        stopped = true;
-                        break;
-                    }
-                }
-            }
-        }
-        if stopped {
-            // the share of the duration run: a progress bar's total learns
-            // that the rest will not be
-            progress(sim.steps as f64 / n_steps as f64);
-            break;
-        }
-        done += k;
-        progress(done as f64 / n_steps as f64);
-        if cancel.load(Ordering::Relaxed) && done < n_steps {
-            return Err(DemError::Cancelled { t: sim.t });
-        }
-    }
-    let wall = start.elapsed().as_secs_f64();
-    if spec.steady_stop.is_some() {
-        // keep a tail as long as the planned window: it covers any analysis
-        // window the planned one covered, the run being no longer
-        rec.series.trim_before(sim.t - (spec.duration - spec.window.0));
-    }
-    let e1 = sim.energy().total();
-    let a = sim.acc;
-    let summary = Summary {
-        steps: sim.steps,
-        t_end: sim.t,
-        wall_time_s: wall,
-        max_overlap_rel: a.max_overlap / params.radius,
-        max_impact_speed: a.max_impact_speed,
-        e_dissipated_contacts: a.e_contacts,
-        e_dissipated_dashpot: a.e_dashpot,
-        w_drive: a.w_drive,
-        delta_energy: e1 - e0,
-        energy_residual: (e1 - e0) + a.e_contacts + a.e_dashpot - a.w_drive,
-        contacts_per_step: a.contact_evals as f64 / sim.steps.max(1) as f64,
-        contact_free_fraction: a.contact_free as f64 / (sim.steps + 1) as f64,
-        list_builds: sim.list_builds(),
-        adaptive: params.adaptive.map(|_| AdaptiveStats {
-            integrator_steps: sim.integrator_steps(),
-            long_steps: a.long_steps,
-            long_time_fraction: a.long_ticks as f64 / sim.steps.max(1) as f64,
-            long_step_contacts: a.long_step_contacts,
-        }),
-    };
-    let snap = if spec.snapshot { Some(snapshot(&sim)) } else { None };
-    let end = if spec.keep_end { Some(end_state(&sim)) } else { None };
-    let frames = framer.map(|f| f.frames).unwrap_or_default();
-    Ok(RunOutput { series: rec.series, snapshot: snap, frames, summary, end, top_at_builds: sim.top_at_builds() })
-}

@@ -107,17 +107,7 @@ impl Simulation {
             }
         }
         checks::check_time_step(&params, vmax)?;
-        let m = params.particle_mass();
-        let i = 0.4 * m * params.radius * params.radius;
-        let mat = params.material;
-        let mk = |kn| ContactConsts {
-            kn,
-            gamma_n: mat.gamma_n,
-            gamma_s: mat.gamma_s,
-            mu: mat.friction,
-            clamp: params.law.clamp_normal,
-        };
-        let k = Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i };
+        let k = consts(&params);
         let n = params.n;
         let dt = params.dt;
         let mut sim = Simulation {
@@ -160,6 +150,55 @@ impl Simulation {
             p.hwz[i] -= hi * f.tz[i];
         }
         Ok(sim)
+    }
+}
+
+/// The constants of the contact loop and the kicks that `params` give.
+fn consts(params: &Params) -> Consts {
+    let m = params.particle_mass();
+    let i = 0.4 * m * params.radius * params.radius;
+    let mat = params.material;
+    let mk = |kn| ContactConsts {
+        kn,
+        gamma_n: mat.gamma_n,
+        gamma_s: mat.gamma_s,
+        mu: mat.friction,
+        clamp: params.law.clamp_normal,
+    };
+    Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i }
+}
+
+impl Simulation {
+    /// A simulation of `params` from the parts of a checkpoint
+    /// ([`super::checkpoint`]), which sets the rest of its state; the
+    /// parts must have `params.n` spheres.
+    pub(super) fn from_parts(params: Params, particles: Particles, boxs: BoxState, lists: NeighborLists, scratch: Scratch) -> Result<Self, DemError> {
+        params.validate()?;
+        if particles.len() != params.n || scratch.now.fx.len() != params.n {
+            return Err(DemError::invalid("particles.n", params.n, &format!("the checkpoint holds {} spheres; resume it with the scene it was taken from", particles.len())));
+        }
+        let k = consts(&params);
+        let dt = params.dt;
+        Ok(Simulation {
+            params,
+            particles,
+            boxs,
+            t: 0.0,
+            t0: 0.0,
+            steps: 0,
+            acc: Accumulators::default(),
+            f_part: 0.0,
+            lists,
+            scratch,
+            k,
+            f_box: 0.0,
+            f_spring: 0.0,
+            du_now: 0.0,
+            contacts: 0,
+            active: Vec::new(),
+            dt_last: dt,
+            vmax_rel: 0.0,
+        })
     }
 }
 

@@ -7,7 +7,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// Struct-of-arrays particle state. All lengths equal `n`.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Particles {
     /// Position, m (lab frame).
     pub x: Vec<f64>,
@@ -55,7 +55,7 @@ impl Particles {
 }
 
 /// The box and the primary mass it rides on.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BoxState {
     /// Floor height z, m (the primary-mass displacement of Eq. 3).
     pub z: f64,
@@ -64,7 +64,7 @@ pub struct BoxState {
 }
 
 /// Contact forces and torques on each particle (gravity excluded), N and N m.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Forces {
     pub fx: Vec<f64>,
     pub fy: Vec<f64>,
@@ -147,7 +147,7 @@ impl Forces {
 /// Per-step force accumulators, reused every step (never part of the state):
 /// the forces at the current step and those of the step before, which the
 /// contact loop needs for the predicted velocities (see [`super::forces`]).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Scratch {
     /// Forces at the current step t.
     pub now: Forces,

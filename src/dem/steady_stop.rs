@@ -150,8 +150,11 @@ pub fn transient_estimate(z: &[Complex<f64>]) -> Option<TransientEstimate> {
 }
 
 /// Per-period amplitudes and harmonics of the box, and the stop test of
-/// [`SteadyStop`].
+/// [`SteadyStop`]. Serialised into checkpoints without its rule, which the
+/// resumed run's spec gives back ([`StopWatch::with_rule`]).
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct StopWatch {
+    #[serde(skip, default = "unset_rule")]
     rule: SteadyStop,
     omega: f64,
     period: f64,
@@ -172,7 +175,17 @@ pub struct StopWatch {
     passes: u32,
 }
 
+/// The rule of a watch read from a checkpoint, until [`StopWatch::with_rule`].
+fn unset_rule() -> SteadyStop {
+    SteadyStop { tolerance: f64::NAN, periods: 0, min_time: f64::NAN, rule: StopRule::Blocks }
+}
+
 impl StopWatch {
+    /// The watch with `rule` (that of the run a checkpoint resumes).
+    pub fn with_rule(self, rule: SteadyStop) -> Self {
+        StopWatch { rule, ..self }
+    }
+
     /// A watch for a drive of `f` Hz.
     pub fn new(rule: SteadyStop, f: f64) -> Self {
         let cycle = match rule.rule {

@@ -145,6 +145,15 @@ impl Store {
         self.path(stage, key, "meta.json")
     }
 
+    /// Where a DEM run in flight keeps its checkpoint
+    /// ([`crate::dem::checkpoint`]): beside the entry it will be. Not an
+    /// entry (it has no metadata record, so `verify` passes it by and `gc`
+    /// keeps it while a listed experiment uses the key); removed once the
+    /// entry is stored.
+    pub fn checkpoint_path(&self, key: &str) -> PathBuf {
+        self.path("dem", key, "checkpoint")
+    }
+
     /// Is there a metadata record (without verifying the files)?
     pub fn has(&self, stage: &str, key: &str) -> bool {
         self.meta_path(stage, key).is_file()
@@ -273,7 +282,7 @@ impl Store {
     }
 
     /// Every file under the root that belongs to no entry in `live` (including
-    /// stray temporaries), sorted.
+    /// stray temporaries, and checkpoints of runs already stored), sorted.
     pub fn unreferenced(&self, live: &std::collections::BTreeSet<(String, String)>) -> Vec<PathBuf> {
         let mut out = Vec::new();
         let Ok(rd) = std::fs::read_dir(&self.root) else { return out };
@@ -287,7 +296,11 @@ impl Store {
                     if !temp_writer_alive(&n) {
                         out.push(f.path());
                     }
-                } else if !live.contains(&(sname.clone(), key)) {
+                } else if !live.contains(&(sname.clone(), key.clone())) {
+                    out.push(f.path());
+                } else if n.ends_with(".checkpoint") && self.has(&sname, &key) {
+                    // a run's checkpoint left beside the entry it became
+                    // (another process stored it first)
                     out.push(f.path());
                 }
             }

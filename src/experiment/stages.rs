@@ -23,7 +23,9 @@ use crate::analysis::{FrfModel, Numerator, SteadyOptions, SteadyPoint};
 use crate::dem::deposit::{deposit, Bed, DepositionParams};
 use crate::dem::params::{Guards, Sdof};
 use crate::dem::handoff::EndState;
-use crate::dem::record::{run_from, RunSpec, Start, Summary};
+use crate::dem::checkpoint::{inputs_hash, Checkpoint, Checkpointing};
+use crate::dem::record::{RunSpec, Start, Summary};
+use crate::dem::run::run_checkpointed;
 use crate::dem::scene::Scene;
 use crate::dem::{Drive, Params};
 use crate::io;
@@ -150,11 +152,24 @@ impl DemInput {
     }
 }
 
+/// Where a DEM run keeps its checkpoint, and how often (wall-clock s).
+pub struct DemCheckpoint<'a> {
+    pub path: &'a std::path::Path,
+    pub every_s: f64,
+    /// The entry's key: a checkpoint of another key is not resumed.
+    pub key: &'a str,
+}
+
 /// Runs one point under `guards`, from its bed or, when `start` is given,
 /// from its neighbour's end state (whose content hash is then in the key).
+/// With `checkpoint`, the run resumes from the checkpoint there when it is
+/// one of this key and these inputs (else starts afresh and overwrites it),
+/// and keeps one there as it goes; the output is the same to the bit. The
+/// bool says whether it resumed.
 /// Files: `series.parquet`, `summary.json` (deterministic: wall time
 /// zeroed), `snapshot.parquet` when asked and `end.parquet` when the run
 /// keeps its end state (`RunSpec::keep_end`).
+#[allow(clippy::too_many_arguments)] // explicit inputs: the stage reads nothing else
 pub fn run_dem(
     input: &DemInput,
     guards: Guards,
@@ -163,14 +178,29 @@ pub fn run_dem(
     label: &str,
     progress: impl FnMut(f64),
     cancel: &AtomicBool,
-) -> Result<(Output, Summary), StageError> {
+    checkpoint: Option<DemCheckpoint>,
+) -> Result<(Output, Summary, bool), StageError> {
     let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
     let params = Params { guards, ..input.params.clone() };
-    let from = match start {
-        Some(e) => Start::Continue(e),
-        None => Start::Bed(positions),
+    let resume = checkpoint.as_ref().and_then(|c| {
+        let k = Checkpoint::read(c.path).ok()?;
+        (k.label() == c.key && k.inputs() == inputs_hash(&params, &input.run)).then_some(k)
+    });
+    let from = match (&resume, start) {
+        (Some(k), _) => Start::Resume(k),
+        (None, Some(e)) => Start::Continue(e),
+        (None, None) => Start::Bed(positions),
     };
-    let out = run_from(&params, from, &input.run, progress, cancel).map_err(|e| StageError::Dem { stage: "dem", label: label.into(), error: e })?;
+    let dem = |e| StageError::Dem { stage: "dem", label: label.into(), error: e };
+    let out = match checkpoint {
+        Some(c) => {
+            let path = c.path.to_path_buf();
+            let mut ck = Checkpointing { every_s: c.every_s, label: c.key.to_string(), save: Box::new(move |k: &Checkpoint| k.write(&path)) };
+            run_checkpointed(&params, from, &input.run, progress, cancel, Some(&mut ck))
+        }
+        None => run_checkpointed(&params, from, &input.run, progress, cancel, None),
+    }
+    .map_err(dem)?;
     let t = table("dem", label);
     let mut files = vec![("series.parquet", io::parquet_bytes(&mut io::timeseries_frame(&out.series).map_err(&t)?).map_err(&t)?)];
     let mut summary = out.summary.clone();
@@ -183,7 +213,7 @@ pub fn run_dem(
         files.push((END_FILE, io::parquet_bytes(&mut io::end_state_frame(e).map_err(&t)?).map_err(&t)?));
     }
     let extent = super::cache::Extent { top_at_builds: Some(out.top_at_builds), same_as: None };
-    Ok((Output { files, work: out.summary.steps as f64, extent }, out.summary))
+    Ok((Output { files, work: out.summary.steps as f64, extent }, out.summary, resume.is_some()))
 }
 
 /// Whether a cached run passes `guards`: the time-step check before the run

@@ -56,7 +56,7 @@ pub fn tmp(tag: &str) -> Scratch {
 /// Runs the experiment `text` (named `file` in errors) with its results and
 /// cache under `root`.
 pub fn run_text(root: &Path, text: &str, file: &str) -> Report {
-    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
+    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None, checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     run(&from_text(text, file).unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap()
 }
 
@@ -98,7 +98,7 @@ impl Progress for Recorder {
 /// [`run_text`] with a [`Recorder`] for its progress.
 pub fn run_recorded(root: &Path, text: &str, file: &str) -> (Report, Events) {
     let rec = Arc::new(Recorder::default());
-    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: rec.clone(), results: root.join("results"), figures: None };
+    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: rec.clone(), results: root.join("results"), figures: None, checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     let r = run(&from_text(text, file).unwrap(), &Store::new(root.join("results/cache")), &opts).unwrap();
     let e = rec.0.lock().unwrap().clone();
     (r, e)

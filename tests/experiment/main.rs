@@ -38,7 +38,7 @@ fn plan(text: &str) -> Plan {
 }
 
 fn try_run_in(root: &Path, text: &str, versions: Versions, jobs: usize) -> Result<Report, pdlab::experiment::runner::RunError> {
-    let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None };
+    let opts = RunOptions { jobs, versions, cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: None, checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     run(&plan(text), &Store::new(root.join("results/cache")), &opts)
 }
 

@@ -209,6 +209,70 @@ fn ctrl_c_finishes_cleanly_and_keeps_finished_runs() {
     assert_eq!(run_in(&d, TINY, Versions::default(), 2).ran("dem"), 8 - cached_dem);
 }
 
+/// The checkpoint files under the DEM cache of `d`.
+fn checkpoints(d: &Path) -> Vec<PathBuf> {
+    walk(&d.join("results/cache/dem")).into_iter().filter(|p| p.extension().is_some_and(|e| e == "checkpoint")).collect()
+}
+
+#[test]
+fn runs_cut_off_resume_from_their_checkpoints_to_the_same_bytes() {
+    // Ctrl-C: each run in flight writes a checkpoint as it stops; kill -9:
+    // the clock's last checkpoint (every 0.05 s here) is what is left. The
+    // rerun resumes those runs and publishes what a run never cut publishes.
+    let clean = seeded("resume-reference");
+    for (signal, every) in [("-INT", "inf"), ("-KILL", "0.05")] {
+        let mut resumed = 0;
+        for attempt in 0..3 {
+            let d = tmp(&format!("resume{signal}{attempt}"));
+            let exp = write(&d, "tiny.yaml", TINY);
+            let log = std::fs::File::create(d.join("stderr.log")).unwrap();
+            let mut child = pdlab(&d, &["run", exp.to_str().unwrap(), "-j", "1", "--checkpoint-every", every]).env("PDLAB_TRACE", "1").stdout(std::process::Stdio::null()).stderr(log).spawn().unwrap();
+            // the second DEM run in flight (PDLAB_TRACE logs each start)
+            let started = || std::fs::read_to_string(d.join("stderr.log")).unwrap_or_default().matches("dem start").count();
+            for _ in 0..3000 {
+                if started() >= 2 {
+                    break;
+                }
+                assert!(child.try_wait().unwrap().is_none(), "the run finished before it could be cut");
+                std::thread::sleep(std::time::Duration::from_millis(10));
+            }
+            if signal == "-KILL" {
+                // a checkpoint of the run in flight, then the kill
+                for _ in 0..500 {
+                    if !checkpoints(&d).is_empty() {
+                        break;
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(10));
+                }
+            }
+            Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap();
+            child.wait().unwrap();
+            let left = checkpoints(&d);
+            if left.is_empty() {
+                eprintln!("{signal} attempt {attempt}: no checkpoint; {}", std::fs::read_to_string(d.join("stderr.log")).unwrap());
+                continue; // the run in flight had just ended: try again
+            }
+            let store = Store::new(d.join("results/cache"));
+            assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
+            let r = run_in(&d, TINY, Versions::default(), 2);
+            assert!(r.resumed >= 1 && r.resumed <= left.len(), "{signal}: {} resumed of {} checkpoints", r.resumed, left.len());
+            for t in ["frf.parquet", "fits.parquet", "manifest.json", "timeseries.parquet", "snapshot.parquet"] {
+                assert!(std::fs::read(d.join("results/tiny").join(t)).unwrap() == std::fs::read(clean.join("results/tiny").join(t)).unwrap(), "{signal}: {t} differs from a run never cut");
+            }
+            assert!(checkpoints(&d).is_empty(), "{signal}: checkpoints left after their runs were stored");
+            // a checkpoint beside an entry already stored (another process
+            // stored it first) is stray: gc removes it, and it resumes nothing
+            let stale = left[0].clone();
+            std::fs::write(&stale, b"stale").unwrap();
+            let removed = maintenance::gc(&[plan(TINY)], &store, &Versions::default()).removed;
+            assert_eq!(removed, vec![stale], "{signal}");
+            resumed = r.resumed;
+            break;
+        }
+        assert!(resumed >= 1, "{signal}: no attempt left a checkpoint to resume");
+    }
+}
+
 #[test]
 fn two_processes_on_one_cache_do_not_corrupt_each_other() {
     let d = tmp("two");

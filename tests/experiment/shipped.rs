@@ -147,7 +147,7 @@ fn guards_are_checks_not_inputs() {
     let loose = TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000}\n  checks: {max_overlap: 0.5}");
     assert_eq!(counts(&run_in(&d, &loose, Versions::default(), 2)), (0, 0, 0, 0));
     let tight = TINY.replace("output: {sample_rate: 2000}", "output: {sample_rate: 2000}\n  checks: {max_overlap: 0.000001}");
-    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: d.join("results"), figures: None };
+    let opts = RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: d.join("results"), figures: None, checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     let e = run(&plan(&tight), &Store::new(d.join("results/cache")), &opts).unwrap_err().to_string();
     assert!(e.contains("checks.max_overlap") && e.contains("cached run reached"), "{e}");
 }
@@ -185,7 +185,7 @@ fn figures_are_redrawn_from_the_published_tables_alone() {
     // run again without fig1b (on a root that has its cache), the figure the
     // experiment no longer lists is removed, not left to be archived
     let fresh = seeded("redraw-fresh");
-    let opts = |root: &Path| RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: Some(root.join("figures")) };
+    let opts = |root: &Path| RunOptions { jobs: 2, versions: Versions::default(), cancel: Arc::new(AtomicBool::new(false)), progress: Arc::new(Silent), results: root.join("results"), figures: Some(root.join("figures")), checkpoint_every_s: pdlab::experiment::runner::CHECKPOINT_EVERY_S };
     run(&plan(&text), &Store::new(fresh.join("results/cache")), &opts(&fresh)).unwrap();
     assert!(fresh.join("figures/tiny/fig1b.png").is_file());
     run(&plan(&text.replace("fig1b, ", "")), &Store::new(fresh.join("results/cache")), &opts(&fresh)).unwrap();

@@ -78,7 +78,18 @@ pub struct RunOptions {
     pub results: std::path::PathBuf,
     /// Where the figures go, `<figures>/<name>/`; `None`: draw none.
     pub figures: Option<std::path::PathBuf>,
+    /// Wall-clock seconds between the checkpoints of a DEM run in flight
+    /// (`<cache>/dem/<key>.checkpoint`, [`crate::dem::checkpoint`]), which
+    /// the next run of the same entry resumes from, to the same bits; a
+    /// cancel writes one whatever this is. `f64::INFINITY`: on a cancel only.
+    pub checkpoint_every_s: f64,
 }
+
+/// The default of [`RunOptions::checkpoint_every_s`] (`pdlab run
+/// --checkpoint-every`): a kill loses at most this much of a run in flight,
+/// and a checkpoint of the paper's scene (a few MB, a few ms) costs nothing
+/// at this rate.
+pub const CHECKPOINT_EVERY_S: f64 = 120.0;
 
 /// A stage entry that was computed.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
@@ -104,6 +115,8 @@ pub struct Report {
     /// DEM entries stored from a taller box's run, the bed never having come
     /// within reach of their lid ([`super::lid`]); also in `executed`.
     pub lid_free: usize,
+    /// DEM runs resumed from a checkpoint of an earlier, cut-off run.
+    pub resumed: usize,
 }
 
 impl Report {

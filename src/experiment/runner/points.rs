@@ -216,15 +216,25 @@ fn run_dem_entry(
         eprintln!("dem start {}", p.label);
     }
     let from = start.map(|s| &s.1);
-    let (res, wall) = timed(|| stages::run_dem(dem_input, guards, &bed.positions, from, &p.label, progress, &cx.opts.cancel));
+    let ck_path = cx.store.checkpoint_path(dem_key);
+    let ck = stages::DemCheckpoint { path: &ck_path, every_s: cx.opts.checkpoint_every_s, key: dem_key };
+    let (res, wall) = timed(|| stages::run_dem(dem_input, guards, &bed.positions, from, &p.label, progress, &cx.opts.cancel, Some(ck)));
     if trace {
         eprintln!("dem end   {} {wall:.1} s {}", p.label, if res.is_ok() { "ok" } else { "error" });
     }
-    let out = match res {
+    let (out, summary, resumed) = match res {
         Err(StageError::Dem { error: crate::dem::DemError::Cancelled { .. }, .. }) => return Ok(None),
-        r => r?.0,
+        r => r?,
     };
     ticket.ran(out.work as u64);
-    Ok(Some(cx.put("dem", dem_key, &p.label, dem_input, out, wall)?))
+    // a resumed run's time: its stepping over every part of it
+    let wall = if resumed { summary.wall_time_s } else { wall };
+    if resumed {
+        cx.log.lock().unwrap().resumed += 1;
+    }
+    let stored = cx.put("dem", dem_key, &p.label, dem_input, out, wall)?;
+    // the entry holds the run now
+    let _ = std::fs::remove_file(&ck_path);
+    Ok(Some(stored))
 }
 
