@@ -11,7 +11,9 @@
 //! measured in one run. A last set of cases tiles the deposited bed over
 //! boxes k × k times the paper's cross-section (N = 250, 1000, 4000) and times
 //! the steps and the neighbour-list build alone, so the contact search's
-//! growth with N is measured, not assumed.
+//! growth with N is measured, not assumed. The cost of a checkpoint of the
+//! coupled scene ([`checkpoint_cost`]) is measured the same way, against
+//! the same run without.
 
 use std::time::Instant;
 
@@ -226,4 +228,56 @@ pub fn scaling(bed: &Bed, quick: bool) -> Result<Vec<ScaleRow>, DemError> {
         });
     }
     Ok(rows)
+}
+
+/// What a checkpoint of the paper's scene costs ([`checkpoint_cost`]).
+#[derive(Debug, Clone)]
+pub struct CheckpointRow {
+    /// Samples recorded when the last checkpoint was taken.
+    pub samples: usize,
+    /// Its size, bytes.
+    pub bytes: usize,
+    /// Checkpoints taken (one per chunk of 1%).
+    pub checkpoints: usize,
+    /// Median time to encode and write one (to_bytes, write, fsync,
+    /// rename), ms.
+    pub save_ms: f64,
+    /// The slowest, ms.
+    pub save_ms_max: f64,
+}
+
+/// The coupled paper scene at 15 Hz from its bed at rest, its whole time
+/// series recorded at 2 kHz (as a run with a steady stop records it), with a
+/// checkpoint at every chunk of 1% written to a temporary file and timed.
+/// (The run's wall time with and without them differs by less than its
+/// run-to-run scatter, so the writes are timed themselves.)
+pub fn checkpoint_cost(bed: &Bed, quick: bool) -> Result<CheckpointRow, DemError> {
+    use crate::dem::checkpoint::{Checkpoint, Checkpointing};
+    use crate::dem::record::{RunSpec, Start};
+    use crate::dem::run::run_checkpointed;
+    use std::sync::atomic::AtomicBool;
+    let params = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
+    let duration = if quick { 0.005 } else { 0.05 };
+    let spec = RunSpec { duration, sample_rate: 2000.0, window: (0.0, duration), snapshot: false, steady_stop: None, keep_end: false, frames: None };
+    let path = std::env::temp_dir().join(format!("pdlab-bench-{}.checkpoint", std::process::id()));
+    let mut saves = Vec::new();
+    let mut last = (0, 0);
+    {
+        let mut c = Checkpointing {
+            every_s: 0.0,
+            label: "bench".into(),
+            save: Box::new(|c: &Checkpoint| {
+                let s = Instant::now();
+                c.write(&path)?;
+                saves.push(s.elapsed().as_secs_f64() * 1e3);
+                last = (c.steps_done() as usize, std::fs::metadata(&path).map_or(0, |m| m.len() as usize));
+                Ok(())
+            }),
+        };
+        run_checkpointed(&params, Start::Bed(&bed.positions), &spec, |_| {}, &AtomicBool::new(false), Some(&mut c))?;
+    }
+    let _ = std::fs::remove_file(&path);
+    let every = (1.0 / (spec.sample_rate * params.dt)).round() as usize;
+    let max = saves.iter().cloned().fold(0.0, f64::max);
+    Ok(CheckpointRow { samples: last.0 / every + 1, bytes: last.1, checkpoints: saves.len(), save_ms: median(saves), save_ms_max: max })
 }

@@ -50,6 +50,15 @@ pub fn run(a: BenchArgs) -> anyhow::Result<()> {
     }
     println!("us/step: total wall / total steps over the timed segments (driven cases: 3 whole periods after 1 s); median and slowest: per segment");
     println!("contact-free: the share of steps with no active contact, the most an adaptive time step could enlarge");
+    let c = pdlab::bench::checkpoint_cost(&bed, a.quick)?;
+    println!(
+        "checkpoint of the coupled scene ({} samples recorded, {:.0} kB): {:.2} ms to encode and write (median of {}; slowest {:.2})",
+        c.samples,
+        c.bytes as f64 / 1e3,
+        c.save_ms,
+        c.checkpoints,
+        c.save_ms_max
+    );
     println!();
     println!("growth with N: the bed tiled over k x k times the cross-section (it relaxes where the side walls were)");
     println!("build: the same positions built again and again; fresh: renumbered at random before each build (the predictor cannot learn it)");

@@ -203,6 +203,9 @@ fn print_status(plan: &Plan, s: &status::Status, jobs: usize) {
     if s.lid_free > 0 {
         println!("lid-free {:>6} dem runs will be stored from their family's tallest box's cached run (its bed never came within reach of their lid): no compute", s.lid_free);
     }
+    if s.resuming > 0 {
+        println!("resume   {:>6} dem runs go on from the checkpoint of a cut-off run ({:.3e} of their steps done, not in the estimate)", s.resuming, s.resumed_steps as f64);
+    }
     if s.steps == 0 {
         println!("estimate: no DEM steps to compute");
         return;

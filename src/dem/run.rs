@@ -41,6 +41,29 @@ pub fn run_from(params: &Params, start: Start, spec: &RunSpec, progress: impl Fn
     run_checkpointed(params, start, spec, progress, cancel, None)
 }
 
+/// A run's progress at its start: the recorders, the steady stop's watch,
+/// the energy at the start and the first sample (not fed to the watch).
+/// `every`: steps of δt between samples.
+fn fresh(params: &Params, spec: &RunSpec, sim: Simulation, every: u64) -> (Simulation, RunProgress) {
+    let t_start = sim.t;
+    // with a steady stop the end is unknown: record everything, trim at the end
+    let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
+    let mut run = RunProgress {
+        rec: Recorder::new((t_start + window.0, t_start + window.1), t_start),
+        framer: spec.frames.map(|f| FrameRecorder::new(f, every as f64 * params.dt, t_start)),
+        watch: match (spec.steady_stop, params.drive.omega()) {
+            (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
+            _ => None,
+        },
+        done: 0,
+        e0: sim.energy().total(),
+        t_start,
+        wall_s: 0.0,
+    };
+    run.record(&sim);
+    (sim, run)
+}
+
 /// [`run_from`] that hands a [`Checkpoint`] to `checkpoints` at the first
 /// chunk boundary after each of its intervals, and on a cancel before it
 /// returns [`DemError::Cancelled`]. Where the checkpoints are taken
@@ -65,36 +88,14 @@ pub fn run_checkpointed(
     }
     let (mut sim, mut run) = match start {
         Start::Resume(c) => c.restore(params, spec)?,
-        Start::Bed(_) | Start::Continue(_) => {
-            let sim = match start {
-                Start::Continue(end) => {
-                    let f = params.drive.omega() / (2.0 * std::f64::consts::PI);
-                    let n = end.particles.x.len();
-                    if n != params.n || !(f > 0.0) {
-                        return Err(DemError::invalid("start state", format!("{n} spheres"), "a run continues only from a run of the same scene at another drive frequency"));
-                    }
-                    Simulation::resume(params.clone(), end, resume_time(end, f))?
-                }
-                Start::Bed(positions) => Simulation::new(params.clone(), positions)?,
-                Start::Resume(_) => unreachable!(),
-            };
-            let t_start = sim.t;
-            // with a steady stop the end is unknown: record everything, trim at the end
-            let window = if spec.steady_stop.is_some() { (0.0, spec.duration) } else { spec.window };
-            let mut run = RunProgress {
-                rec: Recorder::new((t_start + window.0, t_start + window.1), t_start),
-                framer: spec.frames.map(|f| FrameRecorder::new(f, every as f64 * params.dt, t_start)),
-                watch: match (spec.steady_stop, params.drive.omega()) {
-                    (Some(rule), w) if w > 0.0 => Some(StopWatch::new(rule, w / (2.0 * std::f64::consts::PI))),
-                    _ => None,
-                },
-                done: 0,
-                e0: sim.energy().total(),
-                t_start,
-                wall_s: 0.0,
-            };
-            run.record(&sim);
-            (sim, run)
+        Start::Bed(positions) => fresh(params, spec, Simulation::new(params.clone(), positions)?, every),
+        Start::Continue(end) => {
+            let f = params.drive.omega() / (2.0 * std::f64::consts::PI);
+            let n = end.particles.x.len();
+            if n != params.n || !(f > 0.0) {
+                return Err(DemError::invalid("start state", format!("{n} spheres"), "a run continues only from a run of the same scene at another drive frequency"));
+            }
+            fresh(params, spec, Simulation::resume(params.clone(), end, resume_time(end, f))?, every)
         }
     };
     let mut stopped = false;

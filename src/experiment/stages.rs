@@ -160,6 +160,14 @@ pub struct DemCheckpoint<'a> {
     pub key: &'a str,
 }
 
+/// The checkpoint at `path` when it is one a run of `key` with `params`
+/// (its guards included) and `spec` resumes from: readable, undamaged, of
+/// this format, this key and these inputs.
+pub fn resumable(path: &std::path::Path, key: &str, params: &Params, spec: &RunSpec) -> Option<Checkpoint> {
+    let k = Checkpoint::read(path).ok()?;
+    (k.label() == key && k.inputs() == inputs_hash(params, spec)).then_some(k)
+}
+
 /// Runs one point under `guards`, from its bed or, when `start` is given,
 /// from its neighbour's end state (whose content hash is then in the key).
 /// With `checkpoint`, the run resumes from the checkpoint there when it is
@@ -182,10 +190,7 @@ pub fn run_dem(
 ) -> Result<(Output, Summary, bool), StageError> {
     let positions: &[[f64; 3]] = if input.params.n == 0 { &[] } else { bed };
     let params = Params { guards, ..input.params.clone() };
-    let resume = checkpoint.as_ref().and_then(|c| {
-        let k = Checkpoint::read(c.path).ok()?;
-        (k.label() == c.key && k.inputs() == inputs_hash(&params, &input.run)).then_some(k)
-    });
+    let resume = checkpoint.as_ref().and_then(|c| resumable(c.path, c.key, &params, &input.run));
     let from = match (&resume, start) {
         (Some(k), _) => Start::Resume(k),
         (None, Some(e)) => Start::Continue(e),

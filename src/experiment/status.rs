@@ -65,6 +65,12 @@ pub struct Status {
     /// Their share of the estimated cost (0 to 1): how much the estimate
     /// may overstate.
     pub maybe_share: f64,
+    /// Missing DEM runs that will resume from the checkpoint of a cut-off
+    /// run (`<cache>/dem/<key>.checkpoint`); `steps` counts only what is
+    /// left of them.
+    pub resuming: usize,
+    /// The steps those checkpoints hold done (not in `steps`).
+    pub resumed_steps: u64,
     /// Missing DEM runs that stop themselves once steady
     /// (`time.steady_stop`).
     pub self_stopping: usize,
@@ -179,6 +185,7 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
     let families = super::lid::families(plan, v);
     let outlook = super::lid::outlook(plan, &families, store, &keys.dem);
     let (mut lid_free, mut lid_free_maybe, mut maybe_steps, mut maybe_prior) = (0, 0, 0u64, 0.0);
+    let (mut resuming, mut resumed_steps) = (0, 0u64);
     let (mut self_stopping, mut stopping_known, mut stopping_prior) = (0, 0, 0.0);
     let cal = calibrate(plan, store, &keys.dem);
     // the missing runs' steps weighted by their calibrated cost, s
@@ -214,7 +221,18 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
                 if c.own_class {
                     by_class += 1;
                 }
-                let calibrated = c.seconds();
+                let mut calibrated = c.seconds();
+                let mut c = c;
+                if let Some(k) = keys.dem[i].as_ref().and_then(|k| {
+                    let params = crate::dem::Params { guards: p.scene.params.guards, ..dem_input.params.clone() };
+                    super::stages::resumable(&store.checkpoint_path(k), k, &params, &dem_input.run)
+                }) {
+                    let done = k.steps_done().min(c.steps);
+                    resuming += 1;
+                    resumed_steps += done;
+                    calibrated *= (c.steps - done) as f64 / c.steps.max(1) as f64;
+                    c.steps -= done;
+                }
                 if copied == Some(false) {
                     lid_free_maybe += 1;
                     maybe_steps += c.steps;
@@ -276,6 +294,8 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
         rigid,
         lid_free,
         lid_free_maybe,
+        resuming,
+        resumed_steps,
         maybe_steps,
         maybe_share: if est > 0.0 { maybe_prior / est } else { 0.0 },
         self_stopping,

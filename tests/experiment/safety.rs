@@ -254,6 +254,9 @@ fn runs_cut_off_resume_from_their_checkpoints_to_the_same_bytes() {
             }
             let store = Store::new(d.join("results/cache"));
             assert!(maintenance::verify(&store).unwrap().corrupt.is_empty());
+            // `pdlab status` counts them, and only what is left of them
+            let st = status::status(&plan(TINY), &store, &Versions::default(), &d.join("results"));
+            assert!(st.resuming >= 1 && st.resuming <= left.len() && st.resumed_steps > 0, "{signal}: status resuming {} of {}", st.resuming, left.len());
             let r = run_in(&d, TINY, Versions::default(), 2);
             assert!(r.resumed >= 1 && r.resumed <= left.len(), "{signal}: {} resumed of {} checkpoints", r.resumed, left.len());
             for t in ["frf.parquet", "fits.parquet", "manifest.json", "timeseries.parquet", "snapshot.parquet"] {

@@ -87,8 +87,9 @@ pub struct RunOptions {
 
 /// The default of [`RunOptions::checkpoint_every_s`] (`pdlab run
 /// --checkpoint-every`): a kill loses at most this much of a run in flight,
-/// and a checkpoint of the paper's scene (a few MB, a few ms) costs nothing
-/// at this rate.
+/// and a checkpoint of the paper's scene (62 kB of state plus 64 bytes a
+/// recorded sample, about 1 MB for 8 s recorded at 2 kHz; 1.3 ms to encode
+/// and write on machine E, `make bench`) costs nothing at this rate.
 pub const CHECKPOINT_EVERY_S: f64 = 120.0;
 
 /// A stage entry that was computed.
