@@ -107,29 +107,9 @@ impl Simulation {
             }
         }
         checks::check_time_step(&params, vmax)?;
-        let k = consts(&params);
         let n = params.n;
-        let dt = params.dt;
-        let mut sim = Simulation {
-            params,
-            particles,
-            boxs: BoxState { z: z0, v: v0 },
-            t: t0,
-            t0,
-            steps: 0,
-            acc: Accumulators::default(),
-            f_part: 0.0,
-            lists: NeighborLists::default(),
-            scratch: Scratch::new(n),
-            k,
-            f_box: 0.0,
-            f_spring: 0.0,
-            du_now: 0.0,
-            contacts: 0,
-            active: Vec::new(),
-            dt_last: dt,
-            vmax_rel: vmax,
-        };
+        let mut sim = Simulation::from_parts(params, particles, BoxState { z: z0, v: v0 }, NeighborLists::default(), Scratch::new(n))?;
+        (sim.t, sim.t0, sim.vmax_rel) = (t0, t0, vmax);
         sim.place_box(t0);
         sim.vmax_rel = vmax + sim.boxs.v.abs();
         sim.rebuild()?;
@@ -169,9 +149,11 @@ fn consts(params: &Params) -> Consts {
 }
 
 impl Simulation {
-    /// A simulation of `params` from the parts of a checkpoint
-    /// ([`super::checkpoint`]), which sets the rest of its state; the
-    /// parts must have `params.n` spheres.
+    /// A simulation of `params` from its parts, at t = 0 with no totals
+    /// and no forces yet: the common ground of a start here (which then
+    /// sets the time, evaluates the forces and sets the half-step
+    /// velocities) and of a checkpoint ([`super::checkpoint`], which sets
+    /// the rest of its state). The parts must have `params.n` spheres.
     pub(super) fn from_parts(params: Params, particles: Particles, boxs: BoxState, lists: NeighborLists, scratch: Scratch) -> Result<Self, DemError> {
         params.validate()?;
         if particles.len() != params.n || scratch.now.fx.len() != params.n {
