@@ -384,7 +384,7 @@ impl RawScene {
             )
             .into());
         }
-        let run = RunSpec {
+        let mut run = RunSpec {
             duration,
             sample_rate,
             window: (window[0], window[1]),
@@ -393,7 +393,6 @@ impl RawScene {
             keep_end: false,
             frames: None,
         };
-        let mut run = run;
         let mut frame_formats = Vec::new();
         if let Some(f) = self.output.frames {
             let spec = FrameSpec { interval: f.interval.unwrap_or(0.005), window: f.window.map_or((0.0, duration), |w| (w[0], w[1])) };

@@ -199,8 +199,14 @@ pub fn run_dem(
     let dem = |e| StageError::Dem { stage: "dem", label: label.into(), error: e };
     let out = match checkpoint {
         Some(c) => {
+            // through the cache's own atomic write: its temporaries name a
+            // writer `gc` knows to be alive
             let path = c.path.to_path_buf();
-            let mut ck = Checkpointing { every_s: c.every_s, label: c.key.to_string(), save: Box::new(move |k: &Checkpoint| k.write(&path)) };
+            let save = move |k: &Checkpoint| {
+                super::cache::write_atomic(&path, &k.to_bytes())
+                    .map_err(|e| crate::dem::DemError::Checkpoint { path: path.display().to_string(), reason: format!("cannot be written: {e}") })
+            };
+            let mut ck = Checkpointing { every_s: c.every_s, label: c.key.to_string(), save: Box::new(save) };
             run_checkpointed(&params, from, &input.run, progress, cancel, Some(&mut ck))
         }
         None => run_checkpointed(&params, from, &input.run, progress, cancel, None),

@@ -217,12 +217,11 @@ pub fn status(plan: &Plan, store: &Store, v: &Versions, root: &Path) -> Status {
             if copied == Some(true) {
                 lid_free += 1;
             } else if r.is_some() {
-                let c = super::estimate::run_cost(&cal, p);
+                let mut c = super::estimate::run_cost(&cal, p);
                 if c.own_class {
                     by_class += 1;
                 }
                 let mut calibrated = c.seconds();
-                let mut c = c;
                 if let Some(k) = keys.dem[i].as_ref().and_then(|k| {
                     let params = crate::dem::Params { guards: p.scene.params.guards, ..dem_input.params.clone() };
                     super::stages::resumable(&store.checkpoint_path(k), k, &params, &dem_input.run)

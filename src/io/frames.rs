@@ -9,7 +9,7 @@ use std::path::Path;
 
 use polars::prelude::*;
 
-use super::{col, snapshot_frame, IoError};
+use super::{col, snapshot_frame, write_via_temp, IoError};
 use crate::dem::frames::Frames;
 
 /// The frames as one table: `frame`, `step`, `t` (s), `box_z` (m, the floor
@@ -63,21 +63,12 @@ pub fn frames_frame(f: &Frames) -> PolarsResult<DataFrame> {
 /// frame (box frame plus the floor's position); ids from 1, type 1; floats
 /// in the shortest form that reads back to the same bits.
 pub fn write_dump(path: &Path, f: &Frames, geom: [f64; 3], radius: f64) -> Result<(), IoError> {
-    let werr = |e: std::io::Error| IoError::Write { path: path.to_path_buf(), error: e.into() };
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(werr)?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let res = (|| {
-        let mut w = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
+    write_via_temp(path, |file| {
+        let mut w = std::io::BufWriter::new(file);
         dump_to(&mut w, f, geom, radius)?;
         w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if res.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    res.map_err(werr)
+        Ok(())
+    })
 }
 
 /// The dump's text, written to `w` ([`write_dump`]).

@@ -155,8 +155,9 @@ pub fn read_end_state(df: &DataFrame) -> PolarsResult<EndState> {
     Ok(EndState { f: first("f")?, box_z: first("box_z")?, box_v: first("box_v")?, particles })
 }
 
-/// Writes `df` to `path` atomically (temporary file, then rename).
-pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
+/// Writes `path` through `fill`, which writes a temporary file beside it;
+/// the temporary is renamed into place, or removed when `fill` fails.
+pub(crate) fn write_via_temp(path: &Path, fill: impl FnOnce(File) -> Result<(), Box<dyn std::error::Error + Send + Sync>>) -> Result<(), IoError> {
     let werr = |e: Box<dyn std::error::Error + Send + Sync>| IoError::Write { path: path.to_path_buf(), error: e };
     if let Some(dir) = path.parent() {
         if !dir.as_os_str().is_empty() {
@@ -165,16 +166,21 @@ pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
     }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let res = off_pool(|| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
-        let f = File::create(&tmp)?;
-        ParquetWriter::new(f).finish(df)?;
-        std::fs::rename(&tmp, path)?;
-        Ok(())
-    });
+    let res = File::create(&tmp).map_err(Into::into).and_then(fill).and_then(|()| std::fs::rename(&tmp, path).map_err(Into::into));
     if res.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
     res.map_err(werr)
+}
+
+/// Writes `df` to `path` atomically (temporary file, then rename).
+pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
+    off_pool(|| {
+        write_via_temp(path, |f| {
+            ParquetWriter::new(f).finish(df)?;
+            Ok(())
+        })
+    })
 }
 
 /// Runs a polars call off the caller's rayon pool. polars runs on its own
