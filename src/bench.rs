@@ -197,7 +197,7 @@ pub fn time_builds(pos: &[[f64; 3]], geom: &BoxGeom, params: &Params, builds: us
         let pick = |a: usize| order.iter().map(|&i| pos[i][a]).collect::<Vec<f64>>();
         let (x, y, z) = (pick(0), pick(1), pick(2));
         let t0 = Instant::now();
-        nl.build(&x, &y, &z, 0.0, params.radius, params.skin * params.radius, geom);
+        nl.build(&x, &y, &z, 0.0, crate::dem::neighbor::Radii::One(params.radius), params.skin * params.radius, geom);
         t.push(t0.elapsed().as_secs_f64() * 1e6);
     }
     (median(t), nl)

@@ -81,6 +81,7 @@ fn fixture() -> FigureData {
         x: (0..n).map(|i| 0.004 + 0.006 * (i % 5) as f64).collect(),
         y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
         z: (0..n).map(|i| 0.003 + 0.006 * (i / 25) as f64).collect(),
+        radius: None,
     });
     let setting = |s: &str, role: &str, cost: f64, dm: f64, dc: f64| SettingPoint {
         setting: s.into(),

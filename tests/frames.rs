@@ -129,7 +129,7 @@ fn parse_dump(text: &str) -> Vec<DumpFrame> {
 
 fn dump_text(p: &Params, f: &Frames) -> String {
     let mut buf = Vec::new();
-    io::frames::dump_to(&mut buf, f, [p.geom.lx, p.geom.ly, p.geom.lz], p.radius).unwrap();
+    io::frames::dump_to(&mut buf, f, p).unwrap();
     String::from_utf8(buf).unwrap()
 }
 
@@ -172,7 +172,7 @@ fn the_dump_holds_the_frames_to_the_bit() {
 fn the_parquet_table_holds_the_frames_to_the_bit() {
     let (p, out) = shaken(every_50(), false);
     let f = &out.frames;
-    let mut df = io::frames::frames_frame(f).unwrap();
+    let mut df = io::frames::frames_frame(f, &p).unwrap();
     let back = io::frame_from_bytes(&io::parquet_bytes(&mut df).unwrap()).unwrap();
     assert_eq!(back.height(), f.len() * p.n);
     let names: Vec<String> = back.get_column_names().iter().map(|s| s.to_string()).collect();
@@ -187,7 +187,7 @@ fn the_parquet_table_holds_the_frames_to_the_bit() {
         assert!(box_z[rows].iter().all(|b| b.to_bits() == f.box_z[k].to_bits()));
     }
     // no frame in the window: the columns and no rows
-    assert_eq!(io::frames::frames_frame(&Frames::default()).unwrap().height(), 0);
+    assert_eq!(io::frames::frames_frame(&Frames::default(), &p).unwrap().height(), 0);
 }
 
 #[test]

@@ -142,20 +142,19 @@ fn write_outputs(out_path: &Path, scene: &Scene, out: &RunOutput) -> anyhow::Res
     let mut df = io::timeseries_frame(&out.series)?;
     io::write_parquet(out_path, &mut df)?;
     if let Some(s) = &out.snapshot {
-        let mut sdf = io::snapshot_frame(s)?;
+        let mut sdf = io::sized_snapshot_frame(s, &scene.params)?;
         io::write_parquet(&out_path.with_extension("snapshot.parquet"), &mut sdf)?;
     }
     for format in &scene.frame_formats {
-        let g = scene.params.geom;
         let path = match format {
             FrameFormat::Parquet => {
                 let p = out_path.with_extension("frames.parquet");
-                io::write_parquet(&p, &mut io::frames::frames_frame(&out.frames)?)?;
+                io::write_parquet(&p, &mut io::frames::frames_frame(&out.frames, &scene.params)?)?;
                 p
             }
             FrameFormat::LammpsDump => {
                 let p = out_path.with_extension("lammpstrj");
-                io::frames::write_dump(&p, &out.frames, [g.lx, g.ly, g.lz], scene.params.radius)?;
+                io::frames::write_dump(&p, &out.frames, &scene.params)?;
                 p
             }
         };

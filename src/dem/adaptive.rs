@@ -47,8 +47,7 @@ impl Simulation {
         let v_list = self.vmax_rel + dv;
         let mut t_ok = if v_list > 0.0 { (l.half_skin - l.drift) / v_list } else { f64::INFINITY };
         let p = &self.particles;
-        let r = self.params.radius;
-        let d = 2.0 * r;
+        let rad = &self.sizes.radius;
         let mut t_close = f64::INFINITY;
         for (&i, &j) in l.pi.iter().zip(&l.pj) {
             let (i, j) = (i as usize, j as usize);
@@ -56,7 +55,8 @@ impl Simulation {
             let dist = (rx * rx + ry * ry + rz * rz).sqrt();
             let closing = -((p.hvx[i] - p.hvx[j]) * rx + (p.hvy[i] - p.hvy[j]) * ry + (p.hvz[i] - p.hvz[j]) * rz) / dist;
             if closing > 0.0 {
-                t_close = t_close.min((dist - d) / closing);
+                // one size: r + r is 2r to the bit
+                t_close = t_close.min((dist - (rad[i] + rad[j])) / closing);
             }
         }
         let g = self.params.geom;
@@ -65,6 +65,7 @@ impl Simulation {
             let l_axis = dims[wall.axis];
             for &iu in &l.walls[w] {
                 let i = iu as usize;
+                let r = rad[i];
                 let (q, v) = match wall.axis {
                     0 => (p.x[i], p.hvx[i]),
                     1 => (p.y[i], p.hvy[i]),

@@ -57,12 +57,13 @@ pub fn expected_impact_speed(p: &Params, initial_particle_speed: f64) -> f64 {
 }
 
 /// The shortest Hertz contact time and tangential relaxation time at impact
-/// speed `v` over sphere–sphere and sphere–wall contacts, s.
+/// speed `v` over sphere–sphere and sphere–wall contacts (of every species,
+/// [`Params::contact_kinds`]), s.
 pub fn contact_times(p: &Params, v: f64) -> (f64, f64) {
-    let m = p.particle_mass();
     let mut tc = f64::INFINITY;
     let mut tau = f64::INFINITY;
-    for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
+    // with species, every pair of them and each against a wall
+    for (m_eff, kn) in p.contact_kinds() {
         tc = tc.min(hertz_contact_time(m_eff, kn, v));
         let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {

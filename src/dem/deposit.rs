@@ -103,9 +103,29 @@ pub fn dilute_arrangement(p: &Params, height: f64, seed: u64) -> Result<Vec<[f64
     jittered_lattice(p, height, &mut rng).map_err(|capacity| DemError::PlacementFailed { n: p.n, attempts: max_attempts, capacity })
 }
 
+/// The height of the dilute fill at packing `fill`, m: the spheres'
+/// volume over fill × Lx Ly, plus 2.2 of the largest R.
+pub fn fill_height(p: &Params, fill: f64) -> f64 {
+    match &p.species {
+        None => {
+            let vs = 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3);
+            p.n as f64 * vs / (fill * p.geom.lx * p.geom.ly) + 2.2 * p.radius
+        }
+        Some(list) => {
+            let v: f64 = list.iter().map(|s| s.n as f64 * s.volume()).sum();
+            v / (fill * p.geom.lx * p.geom.ly) + 2.2 * p.radius
+        }
+    }
+}
+
 /// Random sequential addition: uniform draws, each kept if it is at least
 /// 2.1 R from every sphere kept so far; None after `max_attempts` draws.
+/// With species, sphere i (in index order, species by species) is kept
+/// 1.05 (R_i + R_j) from every sphere j kept and 1.05 R_i from the walls.
 fn random_sequential(p: &Params, height: f64, rng: &mut crate::random::Stream, max_attempts: usize) -> Option<Vec<[f64; 3]>> {
+    if p.species.is_some() {
+        return random_sequential_mixed(p, height, rng, max_attempts);
+    }
     let r = p.radius;
     let m = 1.05 * r;
     let dmin2 = (2.1 * r).powi(2);
@@ -129,12 +149,38 @@ fn random_sequential(p: &Params, height: f64, rng: &mut crate::random::Stream, m
     Some(pos)
 }
 
+/// [`random_sequential`] for spheres of several sizes.
+fn random_sequential_mixed(p: &Params, height: f64, rng: &mut crate::random::Stream, max_attempts: usize) -> Option<Vec<[f64; 3]>> {
+    let radii = p.radii();
+    let mut pos: Vec<[f64; 3]> = Vec::with_capacity(p.n);
+    let mut attempts = 0;
+    while pos.len() < p.n {
+        attempts += 1;
+        if attempts > max_attempts {
+            return None;
+        }
+        let ri = radii[pos.len()];
+        let m = 1.05 * ri;
+        let q = [rng.uniform(m, p.geom.lx - m), rng.uniform(m, p.geom.ly - m), rng.uniform(m, height - m)];
+        let free = pos.iter().zip(&radii).all(|(o, &rj)| {
+            let d = 1.05 * (ri + rj);
+            (o[0] - q[0]).powi(2) + (o[1] - q[1]).powi(2) + (o[2] - q[2]).powi(2) >= d * d
+        });
+        if free {
+            pos.push(q);
+        }
+    }
+    Some(pos)
+}
+
 /// `n` of the sites of the simple lattice with the most sites a line that
 /// fit the centres' range [1.05 R, L − 1.05 R] at spacing s ≥ 2.1 R with a
 /// jitter of ±(s − 2.1 R)/2 on each axis inside it, chosen at random, each
 /// moved at random within that jitter (so two sites a lattice step apart on
 /// some axis stay 2.1 R apart there, and every centre stays in its range).
-/// Err(the lattice's number of sites) where it has fewer than `n`.
+/// Err(the lattice's number of sites) where it has fewer than `n`. With
+/// species, R is the largest radius: every pair then stays 1.05 (R_i + R_j)
+/// apart, every sphere 1.05 R_i from the walls.
 fn jittered_lattice(p: &Params, height: f64, rng: &mut crate::random::Stream) -> Result<Vec<[f64; 3]>, usize> {
     let (m, d) = (1.05 * p.radius, 2.1 * p.radius);
     // per axis: sites k, spacing s, the jitter's half-width a; the sites at
@@ -181,9 +227,8 @@ const SETTLE_STEPS_PER_CONTACT: f64 = 50.0;
 fn auto_step(p: &Params, height: f64) -> f64 {
     use super::checks::{hertz_contact_time, hertz_peak_overlap};
     let v = (2.0 * p.gravity * height).sqrt().max(1e-3);
-    let m = p.particle_mass();
     let mut dt = f64::INFINITY;
-    for (m_eff, kn) in [(0.5 * m, p.kn_pair()), (m, p.kn_wall())] {
+    for (m_eff, kn) in p.contact_kinds() {
         dt = dt.min(hertz_contact_time(m_eff, kn, v) / SETTLE_STEPS_PER_CONTACT);
         let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {
@@ -197,8 +242,7 @@ fn auto_step(p: &Params, height: f64) -> f64 {
 /// options are ignored) and returns the settled bed.
 pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
     dp.validate()?;
-    let vs = 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3);
-    let height = p.n as f64 * vs / (dp.fill_fraction * p.geom.lx * p.geom.ly) + 2.2 * p.radius;
+    let height = fill_height(p, dp.fill_fraction);
     let mut q = p.clone();
     q.geom.lz = height;
     q.drive = Drive::Fixed;
@@ -238,7 +282,7 @@ pub fn deposit(p: &Params, dp: &DepositionParams) -> Result<Bed, DemError> {
         calm = if vmax < dp.v_rest { calm + 1 } else { 0 };
         if calm >= dp.hold {
             let positions = sim.positions_box_frame();
-            let top = positions.iter().map(|q| q[2]).fold(f64::NEG_INFINITY, f64::max) + p.radius;
+            let top = p.bed_top(&positions);
             let mean = positions.iter().map(|q| q[2]).sum::<f64>() / positions.len().max(1) as f64;
             return Ok(Bed { positions, top, height: 2.0 * mean, settle_time: sim.t, steps: sim.steps, final_speed: vmax });
         }

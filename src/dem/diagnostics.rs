@@ -50,7 +50,8 @@ impl Simulation {
         let p = &self.particles;
         let f = &self.scratch.now;
         let h = 0.5 * self.dt_last;
-        let (hm, hi, hg) = (h * self.k.inv_m, h * self.k.inv_i, h * self.params.gravity);
+        let s = &self.sizes;
+        let (hm, hi, hg) = (h * s.inv_m[i], h * s.inv_i[i], h * self.params.gravity);
         (
             [p.hvx[i] + hm * f.fx[i], p.hvy[i] + hm * f.fy[i], p.hvz[i] + (hm * f.fz[i] - hg)],
             [p.hwx[i] + hi * f.tx[i], p.hwy[i] + hi * f.ty[i], p.hwz[i] + hi * f.tz[i]],
@@ -93,22 +94,25 @@ impl Simulation {
     /// Visits every positive overlap in the current lists and at the walls:
     /// `f(i, alpha, wall)`, α in m. Diagnostics only; the contact loop does
     /// its own, faster pass.
-    pub(super) fn for_each_overlap(&self, mut f: impl FnMut(usize, f64, bool)) {
+    /// `f(i, j, alpha, wall)`: j = i at a wall.
+    pub(super) fn for_each_overlap(&self, mut f: impl FnMut(usize, usize, f64, bool)) {
         let p = &self.particles;
-        let r = self.params.radius;
+        let rad = &self.sizes.radius;
         for k in 0..self.lists.pi.len() {
             let (i, j) = (self.lists.pi[k] as usize, self.lists.pj[k] as usize);
-            let a = 2.0 * r - ((p.x[i] - p.x[j]).powi(2) + (p.y[i] - p.y[j]).powi(2) + (p.z[i] - p.z[j]).powi(2)).sqrt();
+            // one size: r + r is 2r to the bit
+            let a = (rad[i] + rad[j]) - ((p.x[i] - p.x[j]).powi(2) + (p.y[i] - p.y[j]).powi(2) + (p.z[i] - p.z[j]).powi(2)).sqrt();
             if a > 0.0 {
-                f(i, a, false);
+                f(i, j, a, false);
             }
         }
         let g = self.params.geom;
         for i in 0..p.len() {
+            let r = rad[i];
             let zr = p.z[i] - self.boxs.z;
             for d in [p.x[i], g.lx - p.x[i], p.y[i], g.ly - p.y[i], zr, g.lz - zr] {
                 if d < r {
-                    f(i, r - d, true);
+                    f(i, i, r - d, true);
                 }
             }
         }
@@ -116,7 +120,7 @@ impl Simulation {
 
     pub(super) fn worst_overlap_particle(&self) -> usize {
         let mut best = (0usize, f64::MIN);
-        self.for_each_overlap(|i, a, _| {
+        self.for_each_overlap(|i, _, a, _| {
             if a > best.1 {
                 best = (i, a);
             }
@@ -149,7 +153,7 @@ impl Simulation {
     pub fn energy(&self) -> Energy {
         let mut e = Energy::default();
         (e.kinetic, e.rotational) = self.kinetic_energy();
-        e.gravity = self.particles.z.iter().map(|z| self.k.m * self.params.gravity * z).sum();
+        e.gravity = self.particles.z.iter().zip(&self.sizes.mass).map(|(z, m)| m * self.params.gravity * z).sum();
         e.elastic = self.elastic_energy();
         if let Drive::Coupled { .. } = self.params.drive {
             let (u, _) = self.base(self.t);
@@ -160,17 +164,26 @@ impl Simulation {
     }
 
     fn elastic_energy(&self) -> f64 {
-        let (kp, kw) = (self.k.pair.kn, self.k.wall.kn);
+        let s = &self.sizes;
         let mut e = 0.0;
-        self.for_each_overlap(|_, a, wall| e += contact::elastic_energy(if wall { kw } else { kp }, a));
+        self.for_each_overlap(|i, j, a, wall| {
+            let kn = if s.mono {
+                if wall { self.k.wall.kn } else { self.k.pair.kn }
+            } else if wall {
+                s.wall_consts(i).kn
+            } else {
+                s.pair_consts(i, j).kn
+            };
+            e += contact::elastic_energy(kn, a)
+        });
         e
     }
 
     /// Translational and rotational kinetic energy of the particles, J.
     pub fn kinetic_energy(&self) -> (f64, f64) {
-        let (m, i) = (self.k.m, self.k.i);
         let (mut t, mut r) = (0.0, 0.0);
         for k in 0..self.particles.len() {
+            let (m, i) = (self.sizes.mass[k], self.sizes.inertia[k]);
             let (v, w) = self.velocity(k);
             t += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
             r += 0.5 * i * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);

@@ -36,7 +36,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 use super::contact::ContactConsts;
 use super::error::DemError;
-use super::neighbor::NeighborLists;
+use super::neighbor::{NeighborLists, Radii};
+use super::species::Sizes;
 use super::params::{Drive, Params};
 use super::state::{BoxState, Particles, Scratch};
 
@@ -78,8 +79,6 @@ pub(super) struct Consts {
     pub(super) wall: ContactConsts,
     pub(super) inv_m: f64,
     pub(super) inv_i: f64,
-    pub(super) m: f64,
-    pub(super) i: f64,
 }
 
 
@@ -100,6 +99,10 @@ pub struct Simulation {
     pub(super) lists: NeighborLists,
     pub(super) scratch: Scratch,
     pub(super) k: Consts,
+    /// Every sphere's radius, mass and inertia, and the contact constants by
+    /// species; the contact loop and the kicks read them only where
+    /// `sizes.mono` is false (`k` holds the one size's).
+    pub(super) sizes: Sizes,
     /// Total force on the primary mass at the current step, N.
     pub(super) f_box: f64,
     /// Spring force at the current step, N (for the base-work trapezoid).
@@ -160,7 +163,8 @@ impl Simulation {
             }
         }
         let r = self.params.radius;
-        self.lists.build(&p.x, &p.y, &p.z, self.boxs.z, r, self.params.skin * r, &g);
+        let radii = if self.sizes.mono { Radii::One(r) } else { Radii::Each(&self.sizes.radius) };
+        self.lists.build(&p.x, &p.y, &p.z, self.boxs.z, radii, self.params.skin * r, &g);
         Ok(())
     }
 
@@ -207,17 +211,31 @@ impl Simulation {
         let f = &mut self.scratch.now;
         let n = p.len();
         let (dt_m, dt_i) = (kdt * inv_m, kdt * inv_i);
+        let sz = &self.sizes;
+        // each sphere's 1/m and 1/I where the bed has several sizes
+        let ks = |i: usize| if sz.mono { (dt_m, dt_i) } else { (kdt * sz.inv_m[i], kdt * sz.inv_i[i]) };
         if f.dedup_touched() {
             // an untouched particle's force is exactly zero: v + 0 = v, so
             // both branches give the same bits
             for &i in f.touched() {
                 let i = i as usize;
+                let (dt_m, dt_i) = ks(i);
                 p.hvx[i] += dt_m * f.fx[i];
                 p.hvy[i] += dt_m * f.fy[i];
                 p.hvz[i] += dt_m * f.fz[i];
                 p.hwx[i] += dt_i * f.tx[i];
                 p.hwy[i] += dt_i * f.ty[i];
                 p.hwz[i] += dt_i * f.tz[i];
+            }
+        } else if !sz.mono {
+            for i in 0..n {
+                let (km, ki) = ks(i);
+                p.hvx[i] += km * f.fx[i];
+                p.hvy[i] += km * f.fy[i];
+                p.hvz[i] += km * f.fz[i];
+                p.hwx[i] += ki * f.tx[i];
+                p.hwy[i] += ki * f.ty[i];
+                p.hwz[i] += ki * f.tz[i];
             }
         } else {
             for (v, a, k) in [

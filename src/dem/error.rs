@@ -44,10 +44,12 @@ pub enum DemError {
     FrictionStepTooLarge { dt: f64, tau: f64, suggested: f64 },
 
     #[error(
-        "at t = {t:.6} s particle {particle} overlaps by {overlap_rel:.4} of its radius (limit {limit}): \
-         the time step is too large or the grains too soft; reduce time.dt or raise checks.max_overlap"
+        "at t = {t:.6} s particle {particle} overlaps by {overlap_rel:.4} of R = {radius} m (limit {limit}; with \
+         particles.species R is the smallest radius): the time step is too large or the grains too soft; reduce \
+         time.dt or raise checks.max_overlap"
     )]
-    OverlapTooLarge { t: f64, particle: usize, overlap_rel: f64, limit: f64 },
+    /// `radius`: the R that `checks.max_overlap` is a fraction of, m.
+    OverlapTooLarge { t: f64, particle: usize, overlap_rel: f64, limit: f64, radius: f64 },
 
     #[error("at t = {t:.6} s {what} became non-finite: the integration is unstable; reduce time.dt")]
     NonFinite { t: f64, what: String },

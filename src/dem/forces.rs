@@ -9,11 +9,12 @@
 
 use nalgebra::Vector3;
 
-use super::contact;
+use super::contact::{self, ContactConsts};
 use super::engine::Simulation;
 use super::error::DemError;
 use super::neighbor::WALLS;
 use super::params::Drive;
+use super::species::Sizes;
 use super::state::{Forces, Particles};
 
 /// Runs `$body` for every entry k, in ascending order, of `$recheck` that is
@@ -77,6 +78,118 @@ fn due_mask(c: &[f64; 8], drift: f64) -> u32 {
     }
 }
 
+/// What the contact loop reads of the spheres' sizes: [`One`] (a single
+/// R, m and I in registers: the paper's bed and every scene of one size)
+/// or [`Mixed`] (each sphere's, and the contact constants by species,
+/// [`super::species`]). The loop is compiled once for each, so a bed of one
+/// size runs the arithmetic it always did, to the bit.
+trait Sizing {
+    /// (hh/m, hh/I) of sphere `i`, for its predicted velocity.
+    fn kick(&self, i: usize) -> (f64, f64);
+    /// The touching distance R_i + R_j, m, and its square.
+    fn contact_distance(&self, i: usize, j: usize) -> (f64, f64);
+    /// The constants of the pair's contact.
+    fn pair(&self, i: usize, j: usize) -> &ContactConsts;
+    /// The rotational part of the relative velocity at the contact point,
+    /// (R_i ω_i + R_j ω_j) × n, m/s.
+    fn spin_velocity(&self, i: usize, j: usize, wi: Vector3<f64>, wj: Vector3<f64>, nv: Vector3<f64>) -> Vector3<f64>;
+    /// Torques on i and j of the tangential force `ft` on i, N m: −R_i n × F_t
+    /// and −R_j n × F_t (the same sense on both: the force on j is −F_t at
+    /// its contact point, on the other side of its centre).
+    fn pair_torques(&self, i: usize, j: usize, nv: Vector3<f64>, ft: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>);
+    /// Radius of sphere `i`, m, and its constants against a wall.
+    fn wall(&self, i: usize) -> (f64, &ContactConsts);
+}
+
+/// One size.
+struct One {
+    r: f64,
+    d: f64,
+    d2: f64,
+    hm: f64,
+    hi: f64,
+    pair: ContactConsts,
+    wall: ContactConsts,
+}
+
+impl Sizing for One {
+    #[inline(always)]
+    fn kick(&self, _: usize) -> (f64, f64) {
+        (self.hm, self.hi)
+    }
+    #[inline(always)]
+    fn contact_distance(&self, _: usize, _: usize) -> (f64, f64) {
+        (self.d, self.d2)
+    }
+    #[inline(always)]
+    fn pair(&self, _: usize, _: usize) -> &ContactConsts {
+        &self.pair
+    }
+    #[inline(always)]
+    fn spin_velocity(&self, _: usize, _: usize, wi: Vector3<f64>, wj: Vector3<f64>, nv: Vector3<f64>) -> Vector3<f64> {
+        self.r * (wi + wj).cross(&nv)
+    }
+    #[inline(always)]
+    fn pair_torques(&self, _: usize, _: usize, nv: Vector3<f64>, ft: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let tq = -self.r * nv.cross(&ft);
+        (tq, tq)
+    }
+    #[inline(always)]
+    fn wall(&self, _: usize) -> (f64, &ContactConsts) {
+        (self.r, &self.wall)
+    }
+}
+
+/// Several sizes: each sphere's.
+struct Mixed<'a> {
+    s: &'a Sizes,
+    hh: f64,
+}
+
+impl Sizing for Mixed<'_> {
+    #[inline(always)]
+    fn kick(&self, i: usize) -> (f64, f64) {
+        (self.hh * self.s.inv_m[i], self.hh * self.s.inv_i[i])
+    }
+    #[inline(always)]
+    fn contact_distance(&self, i: usize, j: usize) -> (f64, f64) {
+        let d = self.s.radius[i] + self.s.radius[j];
+        (d, d * d)
+    }
+    #[inline(always)]
+    fn pair(&self, i: usize, j: usize) -> &ContactConsts {
+        self.s.pair_consts(i, j)
+    }
+    #[inline(always)]
+    fn spin_velocity(&self, i: usize, j: usize, wi: Vector3<f64>, wj: Vector3<f64>, nv: Vector3<f64>) -> Vector3<f64> {
+        (self.s.radius[i] * wi + self.s.radius[j] * wj).cross(&nv)
+    }
+    #[inline(always)]
+    fn pair_torques(&self, i: usize, j: usize, nv: Vector3<f64>, ft: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let c = nv.cross(&ft);
+        (-self.s.radius[i] * c, -self.s.radius[j] * c)
+    }
+    #[inline(always)]
+    fn wall(&self, i: usize) -> (f64, &ContactConsts) {
+        (self.s.radius[i], self.s.wall_consts(i))
+    }
+}
+
+/// What one evaluation of the contact loop found.
+#[derive(Default)]
+struct LoopTotals {
+    /// Power dissipated in the contacts, W.
+    diss: f64,
+    /// Largest overlap, m.
+    amax: f64,
+    /// Largest approach speed, m/s.
+    vimp: f64,
+    /// Active contacts (pairs and walls).
+    nc: usize,
+    /// z-sum of the wall forces on the spheres, N.
+    fz_walls: f64,
+}
+
 impl Simulation {
     /// Evaluates every force at the current positions with predicted
     /// velocities ṽ = v(t − δt/2) + `hh` a(t − δt) (`hh` = δt/2; 0 at the
@@ -85,14 +198,68 @@ impl Simulation {
         let s = &mut self.scratch;
         std::mem::swap(&mut s.now, &mut s.prev);
         s.now.clear(self.contacts);
+        let lt = if self.sizes.mono {
+            let r = self.params.radius;
+            let d = 2.0 * r;
+            let one = One { r, d, d2: d * d, hm: hh * self.k.inv_m, hi: hh * self.k.inv_i, pair: self.k.pair, wall: self.k.wall };
+            self.contact_loop(&one, vb_eval, hh)
+        } else {
+            let sizes = std::mem::take(&mut self.sizes);
+            let lt = self.contact_loop(&Mixed { s: &sizes, hh }, vb_eval, hh);
+            self.sizes = sizes;
+            lt
+        };
+        let LoopTotals { diss, amax, vimp, nc, fz_walls } = lt;
+        self.f_part = -fz_walls;
+        self.contacts = nc;
+        let dt = self.dt_last;
+        self.acc.e_contacts += diss * dt;
+        self.acc.contact_evals += nc as u64;
+        self.acc.contact_free += (nc == 0) as u64;
+        self.acc.max_impact_speed = self.acc.max_impact_speed.max(vimp);
+        self.acc.max_overlap = self.acc.max_overlap.max(amax);
+        let r = self.sizes.r_min;
+        if amax > self.params.guards.max_overlap * r {
+            let particle = self.worst_overlap_particle();
+            return Err(DemError::OverlapTooLarge {
+                t: self.t,
+                particle,
+                overlap_rel: amax / r,
+                limit: self.params.guards.max_overlap,
+                radius: r,
+            });
+        }
+        if !self.f_part.is_finite() {
+            return Err(DemError::NonFinite { t: self.t, what: "F_part".into() });
+        }
+        if let Drive::Coupled { .. } = self.params.drive {
+            let (u, du) = self.base(self.t);
+            let sd = self.params.sdof;
+            let f_spring = -sd.k * (self.boxs.z - u);
+            // base work through the spring: trapezoid of F_s u̇
+            if self.steps > 0 {
+                self.acc.w_drive += 0.5 * (self.f_spring * self.du_now + f_spring * du) * dt;
+            }
+            self.f_spring = f_spring;
+            self.du_now = du;
+            self.f_box = f_spring - sd.c * (vb_eval - du) + self.f_part;
+        }
+        Ok(())
+    }
+
+    /// The contact loop over the lists: which candidate pairs and wall
+    /// entries touch, and the contact law on those, summed into the
+    /// scratch's current forces in (i, j) order.
+    #[inline(always)]
+    fn contact_loop<S: Sizing>(&mut self, sz: &S, vb_eval: f64, hh: f64) -> LoopTotals {
+        let s = &mut self.scratch;
         let (fp, out) = (&s.prev, &mut s.now);
         let p = &self.particles;
-        let kick = [hh * self.k.inv_m, hh * self.k.inv_i, hh * self.params.gravity];
-        let pred = |i: usize| predicted(p, fp, kick, i);
-        let r = self.params.radius;
-        let d = 2.0 * r;
-        let d2 = d * d;
-        let pc = self.k.pair;
+        let hg = hh * self.params.gravity;
+        let pred = |i: usize| {
+            let (hm, hi) = sz.kick(i);
+            predicted(p, fp, [hm, hi, hg], i)
+        };
         let mut diss = 0.0;
         let mut amax: f64 = 0.0;
         let mut vimp: f64 = 0.0;
@@ -114,6 +281,7 @@ impl Simulation {
             let dy = py[i] - py[j];
             let dz = pz[i] - pz[j];
             let r2 = dx * dx + dy * dy + dz * dz;
+            let (d, d2) = sz.contact_distance(i, j);
             if r2 < d2 {
                 active.push(k as u32);
             } else {
@@ -132,14 +300,14 @@ impl Simulation {
             let dist = r2.sqrt();
             let inv = 1.0 / dist;
             let nv = Vector3::new(dx * inv, dy * inv, dz * inv);
-            let alpha = d - dist;
+            let alpha = sz.contact_distance(i, j).0 - dist;
             let ((vi, wi), (vj, wj)) = (pred(i), pred(j));
-            let vc = (vi - vj) - r * (wi + wj).cross(&nv);
-            let cf = contact::evaluate(&pc, alpha, nv, vc);
+            let vc = (vi - vj) - sz.spin_velocity(i, j, wi, wj, nv);
+            let cf = contact::evaluate(sz.pair(i, j), alpha, nv, vc);
             let f = cf.fn_total() * nv + cf.ft;
-            let tq = -r * nv.cross(&cf.ft);
-            out.add(i, f, tq);
-            out.add(j, -f, tq);
+            let (ti, tj) = sz.pair_torques(i, j, nv, cf.ft);
+            out.add(i, f, ti);
+            out.add(j, -f, tj);
             diss += cf.dissipation;
             amax = amax.max(alpha);
             vimp = vimp.max(cf.alpha_dot);
@@ -147,7 +315,6 @@ impl Simulation {
         nc += active.len();
         let g = self.params.geom;
         let dims = [g.lx, g.ly, g.lz];
-        let wc = self.k.wall;
         let mut fz_walls = 0.0;
         for (w, wall) in WALLS.iter().enumerate() {
             let l = dims[wall.axis];
@@ -168,6 +335,7 @@ impl Simulation {
                 }
                 let i = iu as usize;
                 let dist = sd * coord[i] + od;
+                let (r, wc) = sz.wall(i);
                 let alpha = r - dist;
                 if alpha <= 0.0 {
                     wre[e] = drift - alpha;
@@ -175,7 +343,7 @@ impl Simulation {
                 }
                 let (vi, wi) = pred(i);
                 let vc = Vector3::new(vi.x, vi.y, vi.z - vb_eval) - r * wi.cross(&nv);
-                let cf = contact::evaluate(&wc, alpha, nv, vc);
+                let cf = contact::evaluate(wc, alpha, nv, vc);
                 let f = cf.fn_total() * nv + cf.ft;
                 let tq = -r * nv.cross(&cf.ft);
                 out.add(i, f, tq);
@@ -186,39 +354,7 @@ impl Simulation {
                 nc += 1;
             }
         }
-        self.f_part = -fz_walls;
-        self.contacts = nc;
-        let dt = self.dt_last;
-        self.acc.e_contacts += diss * dt;
-        self.acc.contact_evals += nc as u64;
-        self.acc.contact_free += (nc == 0) as u64;
-        self.acc.max_impact_speed = self.acc.max_impact_speed.max(vimp);
-        self.acc.max_overlap = self.acc.max_overlap.max(amax);
-        if amax > self.params.guards.max_overlap * r {
-            let particle = self.worst_overlap_particle();
-            return Err(DemError::OverlapTooLarge {
-                t: self.t,
-                particle,
-                overlap_rel: amax / r,
-                limit: self.params.guards.max_overlap,
-            });
-        }
-        if !self.f_part.is_finite() {
-            return Err(DemError::NonFinite { t: self.t, what: "F_part".into() });
-        }
-        if let Drive::Coupled { .. } = self.params.drive {
-            let (u, du) = self.base(self.t);
-            let sd = self.params.sdof;
-            let f_spring = -sd.k * (self.boxs.z - u);
-            // base work through the spring: trapezoid of F_s u̇
-            if self.steps > 0 {
-                self.acc.w_drive += 0.5 * (self.f_spring * self.du_now + f_spring * du) * dt;
-            }
-            self.f_spring = f_spring;
-            self.du_now = du;
-            self.f_box = f_spring - sd.c * (vb_eval - du) + self.f_part;
-        }
-        Ok(())
+        LoopTotals { diss, amax, vimp, nc, fz_walls }
     }
 }
 

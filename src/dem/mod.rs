@@ -26,6 +26,7 @@ pub mod record;
 pub mod run;
 pub mod scene;
 pub mod scene_keys;
+pub mod species;
 pub mod start;
 pub mod state;
 pub mod steady_stop;

@@ -27,6 +27,33 @@ pub const WALLS: [Wall; 6] = [
     Wall { axis: 2, upper: true },
 ];
 
+/// The radii a build reads: one for every sphere (the monodisperse path,
+/// whose arithmetic is that of a single R), or each sphere's, m.
+#[derive(Debug, Clone, Copy)]
+pub enum Radii<'a> {
+    One(f64),
+    Each(&'a [f64]),
+}
+
+impl Radii<'_> {
+    /// Radius of sphere `i`, m.
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> f64 {
+        match self {
+            Radii::One(r) => *r,
+            Radii::Each(r) => r[i],
+        }
+    }
+
+    /// The largest radius, m.
+    pub fn max(&self) -> f64 {
+        match self {
+            Radii::One(r) => *r,
+            Radii::Each(r) => r.iter().copied().fold(0.0, f64::max),
+        }
+    }
+}
+
 /// Verlet lists and the reference positions they were built at.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct NeighborLists {
@@ -71,10 +98,15 @@ pub struct NeighborLists {
 }
 
 impl NeighborLists {
-    /// Rebuild from box-frame coordinates (x, y, z − z_box). `radius` R, `skin` in m.
+    /// Rebuild from box-frame coordinates (x, y, z − z_box). `radii` R
+    /// (one, or each sphere's), `skin` in m. A pair is listed when its
+    /// surface gap is below the skin, a sphere for a wall when its centre is
+    /// nearer than its radius plus the skin; the cells are as wide as the
+    /// largest pair's reach.
     #[allow(clippy::too_many_arguments)] // explicit inputs: the build reads nothing else
-    pub fn build(&mut self, x: &[f64], y: &[f64], z: &[f64], z_box: f64, radius: f64, skin: f64, geom: &BoxGeom) {
+    pub fn build(&mut self, x: &[f64], y: &[f64], z: &[f64], z_box: f64, radii: Radii, skin: f64, geom: &BoxGeom) {
         let n = x.len();
+        let radius = radii.max();
         let cut = 2.0 * radius + skin;
         let dims = [geom.lx, geom.ly, geom.lz];
         let nc: [usize; 3] = dims.map(|l| ((l / cut).floor() as usize).clamp(1, 1 << 20));
@@ -148,6 +180,14 @@ impl NeighborLists {
                         tests += 1;
                         let (ddx, ddy, ddz) = (xi - x[j], yi - y[j], zi - (z[j] - z_box));
                         let r2 = ddx * ddx + ddy * ddy + ddz * ddz;
+                        // one size: the single R's reach (r + r is 2r exactly)
+                        let (cut2, d) = match radii {
+                            Radii::One(_) => (cut2, d),
+                            Radii::Each(r) => {
+                                let d = r[i] + r[j];
+                                ((d + skin) * (d + skin), d)
+                            }
+                        };
                         if r2 < cut2 {
                             let (lo, hi) = if i < j { (i, j) } else { (j, i) };
                             cand.push(((lo as u64) << 32 | hi as u64, r2.sqrt() - d));
@@ -199,7 +239,6 @@ impl NeighborLists {
         }
         self.cand = cand;
 
-        let reach = Self::wall_reach(radius, skin);
         for (w, wall) in WALLS.iter().enumerate() {
             let (list, gaps) = (&mut self.walls[w], &mut self.wrecheck[w]);
             list.clear();
@@ -218,9 +257,10 @@ impl NeighborLists {
                     self.top_at_builds = self.top_at_builds.max(p);
                 }
                 let d = if wall.upper { l - p } else { p };
-                if d < reach {
+                let ri = radii.of(i);
+                if d < Self::wall_reach(ri, skin) {
                     list.push(i as u32);
-                    gaps.push(d - radius);
+                    gaps.push(d - ri);
                 }
             }
         }
@@ -275,7 +315,7 @@ mod tests {
             let y: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.ly)).collect();
             let z: Vec<f64> = (0..n).map(|_| 0.2 + rng.uniform(0.0, lz)).collect();
             let mut nl = NeighborLists::default();
-            nl.build(&x, &y, &z, 0.2, 0.003, 0.0003, &geom);
+            nl.build(&x, &y, &z, 0.2, Radii::One(0.003), 0.0003, &geom);
             let cut2 = 0.0063f64.powi(2);
             let mut brute = Vec::new();
             for i in 0..n {
@@ -291,6 +331,46 @@ mod tests {
             let floor: Vec<u32> = (0..n as u32).filter(|&i| z[i as usize] - 0.2 < 0.0033).collect();
             assert_eq!(nl.walls[4], floor);
         }
+    }
+
+    /// Spheres of two sizes: the pairs whose surface gap is below the skin
+    /// and the spheres within their radius plus the skin of the floor, as
+    /// brute force finds them, with each pair's gap.
+    #[test]
+    fn cell_list_of_two_sizes_matches_brute_force() {
+        let mut rng = crate::random::Stream::seeded(9);
+        let geom = BoxGeom { lx: 0.03675, ly: 0.03675, lz: 0.06 };
+        let n = 400;
+        let r: Vec<f64> = (0..n).map(|i| if i % 3 == 0 { 0.003 } else { 0.001 }).collect();
+        let x: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.lx)).collect();
+        let y: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.ly)).collect();
+        let z: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, geom.lz)).collect();
+        let skin = 0.0003;
+        let mut nl = NeighborLists::default();
+        nl.build(&x, &y, &z, 0.0, Radii::Each(&r), skin, &geom);
+        let mut brute = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                let d = ((x[i] - x[j]).powi(2) + (y[i] - y[j]).powi(2) + (z[i] - z[j]).powi(2)).sqrt();
+                if d - (r[i] + r[j]) < skin {
+                    brute.push((i as u32, j as u32, 0.5 * (d - (r[i] + r[j]))));
+                }
+            }
+        }
+        let got: Vec<(u32, u32)> = nl.pi.iter().zip(&nl.pj).map(|(&a, &b)| (a, b)).collect();
+        let want: Vec<(u32, u32)> = brute.iter().map(|b| (b.0, b.1)).collect();
+        assert_eq!(got, want);
+        assert!(got.iter().any(|&(i, j)| r[i as usize] != r[j as usize]), "no mixed pair listed");
+        for (k, b) in brute.iter().enumerate() {
+            assert!((nl.precheck[k] - b.2).abs() < 1e-15, "pair {k}: {} vs {}", nl.precheck[k], b.2);
+        }
+        let floor: Vec<u32> = (0..n as u32).filter(|&i| z[i as usize] < r[i as usize] + skin).collect();
+        assert_eq!(nl.walls[4], floor);
+        // the largest spheres set the cells: as many pairs as a build with
+        // every sphere at 3 mm would test, at most
+        let mut big = NeighborLists::default();
+        big.build(&x, &y, &z, 0.0, Radii::One(0.003), skin, &geom);
+        assert_eq!(nl.pair_tests, big.pair_tests);
     }
 
     /// The build's work grows linearly with N: at the density of a settled
@@ -309,7 +389,7 @@ mod tests {
             let y: Vec<f64> = (0..n).map(|_| rng.uniform(0.003, geom.ly - 0.003)).collect();
             let z: Vec<f64> = (0..n).map(|_| rng.uniform(0.003, 0.037)).collect();
             let mut nl = NeighborLists::default();
-            nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
+            nl.build(&x, &y, &z, 0.0, Radii::One(0.003), 0.0003, &geom);
             assert!(nl.pi.windows(2).zip(nl.pj.windows(2)).all(|(a, b)| (a[0], b[0]) < (a[1], b[1])), "sorted (i, j)");
             per_sphere.push(nl.pair_tests as f64 / n as f64);
         }
@@ -325,7 +405,7 @@ mod tests {
         let y: Vec<f64> = (0..300).map(|_| rng.uniform(0.0, geom.ly)).collect();
         let z: Vec<f64> = (0..300).map(|_| rng.uniform(0.0, geom.lz)).collect();
         let mut nl = NeighborLists::default();
-        nl.build(&x, &y, &z, 0.0, 0.003, 0.0003, &geom);
+        nl.build(&x, &y, &z, 0.0, Radii::One(0.003), 0.0003, &geom);
         assert!(nl.pair_tests < 300 * 299 / 2 / 20, "{} of {} pairs tested", nl.pair_tests, 300 * 299 / 2);
     }
 }

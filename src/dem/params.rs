@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 use super::error::DemError;
+use super::species::{reduced, Species};
 
 /// Grain material (paper Table 1); the walls are made of the same material.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -144,12 +145,19 @@ impl Default for Adaptive {
 /// Everything a run needs, validated.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
-    /// Number of spheres.
+    /// Number of spheres (with `species`, their sum).
     pub n: usize,
-    /// Sphere radius R, m.
+    /// Sphere radius R, m; with `species`, the largest of theirs (the R of
+    /// the neighbour lists' skin and cells).
     pub radius: f64,
-    /// Sphere density, kg/m³.
+    /// Sphere density, kg/m³ (with `species`, each species has its own).
     pub density: f64,
+    /// Spheres of several sizes or densities (`particles.species`, in
+    /// [`super::species`]); None: all N of `radius` and `density`. Left out
+    /// of the serialisation when unset, so monodisperse runs keep their
+    /// cache keys.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub species: Option<Vec<Species>>,
     pub material: Material,
     pub law: ContactLaw,
     pub geom: BoxGeom,
@@ -199,17 +207,77 @@ impl Params {
             guards: Guards::default(),
             adaptive: None,
             linear_start: None,
+            species: None,
         }
     }
 
-    /// Mass of one sphere, kg.
+    /// The species of the bed: `species`, or one of N spheres of `radius`
+    /// and `density`.
+    pub fn species_list(&self) -> Vec<Species> {
+        match &self.species {
+            Some(s) => s.clone(),
+            None => vec![Species { n: self.n, radius: self.radius, density: self.density }],
+        }
+    }
+
+    /// The smallest sphere radius, m (`radius` for one size): the R that
+    /// `checks.max_overlap` and the overlap tolerances are fractions of.
+    pub fn r_min(&self) -> f64 {
+        match &self.species {
+            Some(s) => s.iter().map(|s| s.radius).fold(f64::INFINITY, f64::min),
+            None => self.radius,
+        }
+    }
+
+    /// Radius of each sphere, m, in index order.
+    pub fn radii(&self) -> Vec<f64> {
+        self.species_list().iter().flat_map(|s| std::iter::repeat_n(s.radius, s.n)).collect()
+    }
+
+    /// The top of a bed at `positions` (box frame), m: the highest centre
+    /// plus its radius.
+    pub fn bed_top(&self, positions: &[[f64; 3]]) -> f64 {
+        match &self.species {
+            None => positions.iter().map(|q| q[2]).fold(f64::NEG_INFINITY, f64::max) + self.radius,
+            Some(_) => positions.iter().zip(self.radii()).map(|(q, r)| q[2] + r).fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// Every kind of contact the bed can make, as (reduced mass kg, k_n):
+    /// sphere–sphere for each pair of species, then sphere–wall for each
+    /// species (one size: R/2 and m/2 between spheres, R and m at a wall).
+    /// What the time-step checks take the shortest contact time over.
+    pub fn contact_kinds(&self) -> Vec<(f64, f64)> {
+        match &self.species {
+            None => {
+                let m = self.particle_mass();
+                vec![(0.5 * m, self.kn_pair()), (m, self.kn_wall())]
+            }
+            Some(list) => {
+                let mut out = Vec::new();
+                for (a, sa) in list.iter().enumerate() {
+                    for sb in &list[a..] {
+                        let (m, r) = reduced(sa.mass(), sa.radius, sb.mass(), sb.radius);
+                        out.push((m, self.stiffness(r)));
+                    }
+                }
+                out.extend(list.iter().map(|s| (s.mass(), self.stiffness(s.radius))));
+                out
+            }
+        }
+    }
+
+    /// Mass of one sphere, kg (of one size; see [`Self::species_list`]).
     pub fn particle_mass(&self) -> f64 {
         self.density * 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3)
     }
 
     /// Total particle mass m_p, kg.
     pub fn total_particle_mass(&self) -> f64 {
-        self.n as f64 * self.particle_mass()
+        match &self.species {
+            None => self.n as f64 * self.particle_mass(),
+            Some(s) => s.iter().map(|s| s.n as f64 * s.mass()).sum(),
+        }
     }
 
     /// Normal stiffness k_n, N m⁻³ᐟ², for reduced radius `r_eff` (Eq. 1).
@@ -250,6 +318,23 @@ impl Params {
         };
         pos("particles.radius", self.radius)?;
         pos("particles.density", self.density)?;
+        if let Some(list) = &self.species {
+            if list.is_empty() {
+                return Err(DemError::invalid("particles.species", "[]", "list at least one species, {n, radius, density}, or remove the key for one size"));
+            }
+            for (k, s) in list.iter().enumerate() {
+                pos(&format!("particles.species[{k}].radius"), s.radius)?;
+                pos(&format!("particles.species[{k}].density"), s.density)?;
+            }
+            if list.len() > u16::MAX as usize {
+                return Err(DemError::invalid("particles.species", list.len(), "use at most 65535 species"));
+            }
+            let total: usize = list.iter().map(|s| s.n).sum();
+            let rmax = list.iter().map(|s| s.radius).fold(0.0, f64::max);
+            if total != self.n || rmax != self.radius {
+                return Err(DemError::invalid("particles.n", self.n, &format!("must equal the species' sum {total} (and particles.radius their largest radius {rmax} m): resolve the scene through Scene, or set both")));
+            }
+        }
         pos("material.young", self.material.young)?;
         let nu = self.material.poisson;
         if !(nu > -1.0 && nu < 0.5) {
@@ -322,7 +407,11 @@ impl Params {
     /// random bed reaches, as the walls lower the packing near them).
     pub fn capacity(&self, lz: f64) -> usize {
         let v = self.geom.lx * self.geom.ly * lz;
-        let vs = 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3);
+        let vs = match &self.species {
+            None => 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3),
+            // the mean volume of a sphere of the bed
+            Some(s) => s.iter().map(|s| s.n as f64 * s.volume()).sum::<f64>() / self.n.max(1) as f64,
+        };
         (0.64 * v / vs).floor() as usize
     }
 }

@@ -150,7 +150,7 @@ pub fn run_checkpointed(
         steps: sim.steps,
         t_end: sim.t,
         wall_time_s: wall,
-        max_overlap_rel: a.max_overlap / params.radius,
+        max_overlap_rel: a.max_overlap / params.r_min(),
         max_impact_speed: a.max_impact_speed,
         e_dissipated_contacts: a.e_contacts,
         e_dissipated_dashpot: a.e_dashpot,

@@ -15,6 +15,7 @@ use super::error::DemError;
 use super::params::{Adaptive, BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
 use super::frames::{FrameFormat, FrameSpec};
 use super::record::{RunSpec, SteadyStop, StopRule};
+use super::species::Species;
 
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -51,6 +52,16 @@ pub struct RawParticles {
     pub radius: Option<f64>,
     pub density: Option<f64>,
     pub positions: Option<Vec<[f64; 3]>>,
+    pub species: Option<Vec<RawSpecies>>,
+}
+
+/// One entry of `particles.species`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSpecies {
+    pub n: usize,
+    pub radius: f64,
+    pub density: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -250,9 +261,37 @@ impl RawScene {
         Ok(serde_yaml::from_str(text)?)
     }
 
+    /// `particles.species` resolved: each entry's density defaults to
+    /// `particles.density` (else the paper's steel); `particles.radius` and a
+    /// `particles.n` other than the species' sum are errors.
+    fn species(&self) -> Result<Option<Vec<Species>>, SceneError> {
+        let Some(list) = &self.particles.species else { return Ok(None) };
+        if let Some(r) = self.particles.radius {
+            return Err(DemError::invalid("particles.radius", r, "is each species' own with particles.species: remove it, or give one size without species").into());
+        }
+        if list.is_empty() {
+            return Err(DemError::invalid("particles.species", "[]", "list at least one species, {n, radius, density}, or remove the key for one size").into());
+        }
+        let density = self.particles.density.unwrap_or(8030.0);
+        let out: Vec<Species> = list.iter().map(|s| Species { n: s.n, radius: s.radius, density: s.density.unwrap_or(density) }).collect();
+        let total: usize = out.iter().map(|s| s.n).sum();
+        if let Some(n) = self.particles.n {
+            if n != total {
+                return Err(DemError::invalid("particles.n", n, &format!("must equal the sum of particles.species' n ({total}) or be left out")).into());
+            }
+        }
+        for (k, s) in out.iter().enumerate() {
+            if s.n == 0 {
+                return Err(DemError::invalid(&format!("particles.species[{k}].n"), 0, "give each species at least one sphere, or remove the entry").into());
+            }
+        }
+        Ok(Some(out))
+    }
+
     pub fn resolve(self) -> Result<Scene, SceneError> {
         let d = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
         let pm = Material::paper();
+        let species = self.species()?;
         let m = self.material;
         let stiffness = match self.contact.stiffness.as_deref() {
             None | Some("hertz") => StiffnessModel::Hertz,
@@ -263,7 +302,10 @@ impl RawScene {
         };
         let f = self.drive.f.unwrap_or(15.0);
         let mode = self.drive.mode.as_deref().unwrap_or("coupled");
-        let mut n = self.particles.n.unwrap_or(250);
+        let mut n = match &species {
+            Some(list) => list.iter().map(|s| s.n).sum(),
+            None => self.particles.n.unwrap_or(250),
+        };
         if let Some(p) = &self.particles.positions {
             if self.particles.n.is_some() && n != p.len() {
                 return Err(DemError::invalid(
@@ -278,7 +320,7 @@ impl RawScene {
         let drive = match mode {
             "coupled" => Drive::Coupled { f, u: self.drive.u.unwrap_or(0.0045) },
             "empty" => {
-                if self.particles.n.is_some_and(|n| n > 0) || self.particles.positions.is_some() {
+                if self.particles.n.is_some_and(|n| n > 0) || self.particles.positions.is_some() || species.is_some() {
                     return Err(DemError::invalid(
                         "particles.n",
                         n,
@@ -300,9 +342,13 @@ impl RawScene {
             return Err(DemError::invalid("material.softening", s, "use a factor > 0 (1 = the given stiffness; 1000 = grains 1000 times softer)").into());
         }
         let damping = s.powf(-0.6);
+        let radius = match &species {
+            Some(list) => list.iter().map(|s| s.radius).fold(0.0, f64::max),
+            None => self.particles.radius.unwrap_or(d.radius),
+        };
         let mut params = Params {
             n,
-            radius: self.particles.radius.unwrap_or(d.radius),
+            radius,
             density: self.particles.density.unwrap_or(d.density),
             material: Material {
                 young: m.young.unwrap_or(pm.young) / s,
@@ -334,6 +380,7 @@ impl RawScene {
             },
             adaptive: self.time.adaptive.map(RawAdaptive::resolve),
             linear_start: self.time.linear_start,
+            species,
         };
         if let Some(steps) = self.time.steps_per_contact {
             if self.time.dt.is_some() {

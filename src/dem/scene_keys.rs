@@ -20,8 +20,9 @@ pub const TABLE: Table = Table {
 
 const KEYS: &[Key] = &[
     Key { path: "particles.n", unit: "count", default: "250 (the paper, §3)", about: "Number of spheres. With `particles.positions` it must equal their number or be left out." },
-    Key { path: "particles.radius", unit: "m", default: "0.003 (Table 1)", about: "Sphere radius R; the spheres are monodisperse." },
-    Key { path: "particles.density", unit: "kg/m³", default: "8030 (Table 1)", about: "Steel; with 250 spheres of 3 mm, m_p = 0.227 kg." },
+    Key { path: "particles.radius", unit: "m", default: "0.003 (Table 1)", about: "Sphere radius R of a bed of one size (the paper's). With `particles.species` each species gives its own, and this key is an error." },
+    Key { path: "particles.density", unit: "kg/m³", default: "8030 (Table 1)", about: "Steel; with 250 spheres of 3 mm, m_p = 0.227 kg. With `particles.species`, the density of a species that gives none." },
+    Key { path: "particles.species", unit: "list of {n, radius (m), density (kg/m³)}", default: "unset: N spheres of one size", about: "A bed of several sizes or densities (a binary mixture, or a size distribution in classes), one material for all: sphere–sphere contacts use the pair's reduced radius and mass, sphere–wall contacts the sphere's own. Spheres are numbered species by species in the order given (`particles.positions` follow it); `particles.n`, if given, must be their sum. Outputs gain `species` and `radius` columns; Fig. 1b draws each sphere at its size. A bed of one size keeps its own code path and its cache keys. Checks: README, \"Beds of several species\"." },
     Key { path: "particles.positions", unit: "list of [x, y, z], m, box frame", default: "unset: deposit a bed", about: "Given initial centres instead of a deposited bed. They may overlap by at most the static overlap of one contact carrying the whole bed's weight, (N m g/k_n)^(2/3); more is an error naming the pair." },
     Key { path: "material.young", unit: "Pa", default: "2.03e11 (Table 1)", about: "Young's modulus E of the spheres and the walls (the walls are of the particles' material)." },
     Key { path: "material.poisson", unit: "—", default: "0.28 (Table 1)", about: "Poisson's ratio ν, in (−1, 0.5)." },

@@ -11,6 +11,7 @@ use super::error::DemError;
 use super::handoff::EndState;
 use super::neighbor::NeighborLists;
 use super::params::{Drive, Params};
+use super::species::Sizes;
 use super::state::{BoxState, Particles, Scratch};
 
 impl Simulation {
@@ -119,9 +120,11 @@ impl Simulation {
         let vb = sim.boxs.v;
         sim.compute_forces(vb, 0.0)?;
         let h = 0.5 * sim.params.dt;
-        let (hm, hi, hg) = (h * sim.k.inv_m, h * sim.k.inv_i, h * sim.params.gravity);
-        let (p, f) = (&mut sim.particles, &sim.scratch.now);
+        let hg = h * sim.params.gravity;
+        let (p, f, sz) = (&mut sim.particles, &sim.scratch.now, &sim.sizes);
         for i in 0..n {
+            // each sphere's own 1/m and 1/I (one size: all equal to k's)
+            let (hm, hi) = (h * sz.inv_m[i], h * sz.inv_i[i]);
             p.hvx[i] -= hm * f.fx[i];
             p.hvy[i] -= hm * f.fy[i];
             p.hvz[i] -= hm * f.fz[i] - hg;
@@ -145,7 +148,7 @@ fn consts(params: &Params) -> Consts {
         mu: mat.friction,
         clamp: params.law.clamp_normal,
     };
-    Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i, m, i }
+    Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i }
 }
 
 impl Simulation {
@@ -160,6 +163,7 @@ impl Simulation {
             return Err(DemError::invalid("particles.n", params.n, &format!("the checkpoint holds {} spheres; resume it with the scene it was taken from", particles.len())));
         }
         let k = consts(&params);
+        let sizes = Sizes::of(&params);
         let dt = params.dt;
         Ok(Simulation {
             params,
@@ -173,6 +177,7 @@ impl Simulation {
             lists,
             scratch,
             k,
+            sizes,
             f_box: 0.0,
             f_spring: 0.0,
             du_now: 0.0,
@@ -198,7 +203,7 @@ pub fn linear_orbit(m: f64, c: f64, k: f64, u: f64, omega: f64) -> (f64, f64) {
 pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
     // 1% of R: the static overlaps of a settled bed of soft grains (about 0.1% of R
     // at the bottom of the paper's bed with E/1000) are contacts, not errors
-    check_positions_within(p, pos, 1e-2 * p.radius)
+    check_positions_within(p, pos, 1e-2 * p.r_min())
 }
 
 /// The overlap, m, that user-given positions (`particles.positions`) may
@@ -207,24 +212,33 @@ pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
 /// for the paper's 250 spheres), at most 1% of R. A larger overlap is stored
 /// elastic energy the run would release as a spurious kick.
 pub fn given_overlap_tolerance(p: &Params) -> f64 {
-    let w = p.n as f64 * p.particle_mass() * p.gravity.abs();
-    (w / p.kn_wall()).powf(2.0 / 3.0).min(1e-2 * p.radius)
+    let w = p.total_particle_mass() * p.gravity.abs();
+    // the softest wall contact: the smallest sphere's
+    let kn = match &p.species {
+        None => p.kn_wall(),
+        Some(list) => list.iter().map(|s| p.stiffness(s.radius)).fold(f64::INFINITY, f64::min),
+    };
+    (w / kn).powf(2.0 / 3.0).min(1e-2 * p.r_min())
 }
 
 /// As [`check_positions`] with overlaps (between spheres, and into a wall)
 /// of at most `tol` m.
 pub fn check_positions_within(p: &Params, pos: &[[f64; 3]], tol: f64) -> Result<(), DemError> {
-    let r = p.radius;
+    let radii = p.radii();
+    let rad = |i: usize| radii.get(i).copied().unwrap_or(p.radius);
     let g = p.geom;
-    let top = pos.iter().map(|q| q[2] + r).fold(f64::NEG_INFINITY, f64::max);
+    let top = pos.iter().enumerate().map(|(i, q)| q[2] + rad(i)).fold(f64::NEG_INFINITY, f64::max);
     // a bed whose top is above the lid: name box.lz whenever the spheres are
     // otherwise inside the side walls and above the floor
-    let inside_sides = pos.iter().all(|q| q[0] >= r - tol && q[0] <= g.lx - r + tol && q[1] >= r - tol && q[1] <= g.ly - r + tol && q[2] >= r - tol);
+    let inside_sides = pos.iter().enumerate().all(|(i, q)| {
+        let r = rad(i);
+        q[0] >= r - tol && q[0] <= g.lx - r + tol && q[1] >= r - tol && q[1] <= g.ly - r + tol && q[2] >= r - tol
+    });
     if top > g.lz + tol && inside_sides {
         return Err(DemError::LidBelowBed { lz: g.lz, bed_top: top });
     }
     for (i, q) in pos.iter().enumerate() {
-        let lo = r - tol;
+        let lo = rad(i) - tol;
         let ok = q.iter().all(|v| v.is_finite())
             && q[0] >= lo
             && q[0] <= g.lx - lo
@@ -236,12 +250,13 @@ pub fn check_positions_within(p: &Params, pos: &[[f64; 3]], tol: f64) -> Result<
             return Err(DemError::PositionOutsideBox { i, position: *q });
         }
     }
-    let d2 = 4.0 * r * r;
     for i in 0..pos.len() {
         for j in i + 1..pos.len() {
+            // (R_i + R_j)²: one size, (2R)² = 4R² to the bit
+            let d = rad(i) + rad(j);
             let dd = (pos[i][0] - pos[j][0]).powi(2) + (pos[i][1] - pos[j][1]).powi(2) + (pos[i][2] - pos[j][2]).powi(2);
-            if dd < d2 && 2.0 * r - dd.sqrt() > tol {
-                return Err(DemError::OverlappingPositions { i, j, overlap: 2.0 * r - dd.sqrt() });
+            if dd < d * d && d - dd.sqrt() > tol {
+                return Err(DemError::OverlappingPositions { i, j, overlap: d - dd.sqrt() });
             }
         }
     }

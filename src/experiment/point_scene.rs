@@ -85,7 +85,7 @@ pub(super) fn scene_of(ctx: &Ctx, base: &Mapping, coords: &Coords) -> Result<Sce
             crate::dem::scene::SceneError::Invalid(crate::dem::DemError::InvalidParameter { field, .. }) => Some(field.clone()),
             _ => None,
         };
-        let swept = field.as_ref().and_then(|f| coords.iter().find(|(p, _)| p == f));
+        let swept = field.as_ref().and_then(|f| coords.iter().find(|(p, _)| *p == super::sweep::dotted(f)));
         match (swept, &field) {
             (Some((p, v)), _) => ctx.err(&["sweep", p], &format!("sweep.{p}"), v, &e.to_string()),
             (None, Some(f)) => {

@@ -126,9 +126,9 @@ pub fn run_deposit(input: &DepositInput, guards: Guards, label: &str) -> Result<
 }
 
 /// The bed of a stored deposit entry.
-pub fn read_bed(files: &[Vec<u8>], radius: f64) -> Result<Bed, polars::error::PolarsError> {
+pub fn read_bed(files: &[Vec<u8>], params: &Params) -> Result<Bed, polars::error::PolarsError> {
     let positions = io::read_bed(&io::frame_from_bytes(&files[0])?)?;
-    let top = positions.iter().map(|q| q[2]).fold(f64::NEG_INFINITY, f64::max) + radius;
+    let top = params.bed_top(&positions);
     let mean = positions.iter().map(|q| q[2]).sum::<f64>() / positions.len().max(1) as f64;
     Ok(Bed { positions, top, height: 2.0 * mean, settle_time: f64::NAN, steps: 0, final_speed: f64::NAN })
 }
@@ -218,7 +218,7 @@ pub fn run_dem(
     summary.wall_time_s = 0.0;
     files.push(("summary.json", serde_json::to_vec_pretty(&summary).expect("summary serialises")));
     if let Some(s) = &out.snapshot {
-        files.push(("snapshot.parquet", io::parquet_bytes(&mut io::snapshot_frame(s).map_err(&t)?).map_err(&t)?));
+        files.push(("snapshot.parquet", io::parquet_bytes(&mut io::sized_snapshot_frame(s, &params).map_err(&t)?).map_err(&t)?));
     }
     if let Some(e) = &out.end {
         files.push((END_FILE, io::parquet_bytes(&mut io::end_state_frame(e).map_err(&t)?).map_err(&t)?));

@@ -75,22 +75,47 @@ pub struct Axis {
     pub values: Vec<AxisValue>,
 }
 
+/// Sets the value at a dotted scene path, making the sections it names. A
+/// part after a list is an index into it from 0 (`particles.species.1.radius`:
+/// the second species' radius), which must name an entry the list has.
 pub(crate) fn set_path(map: &mut Mapping, path: &str, v: Value) -> Result<(), String> {
     let parts: Vec<&str> = path.split('.').collect();
     let mut cur = map;
-    for (i, p) in parts.iter().enumerate() {
-        let k = Value::String(p.to_string());
+    let mut i = 0;
+    while i < parts.len() {
+        let k = Value::String(parts[i].to_string());
         if i + 1 == parts.len() {
             cur.insert(k, v);
             return Ok(());
         }
-        let next = cur.entry(k).or_insert_with(|| Value::Mapping(Mapping::new()));
+        let mut next = cur.entry(k).or_insert_with(|| Value::Mapping(Mapping::new()));
+        if let Value::Sequence(list) = next {
+            // the next part picks an entry
+            let n = list.len();
+            let at = parts[..=i].join(".");
+            let idx = parts[i + 1].parse::<usize>().ok().filter(|&j| j < n).ok_or_else(|| {
+                format!("`{at}` is a list of {n} entries: name one by its index from 0 (`{at}.0.{}`)", parts.get(i + 2).unwrap_or(&"…"))
+            })?;
+            i += 1;
+            if i + 1 == parts.len() {
+                list[idx] = v;
+                return Ok(());
+            }
+            next = &mut list[idx];
+        }
         cur = match next {
             Value::Mapping(m) => m,
             _ => return Err(format!("`{}` is a value, not a section", parts[..=i].join("."))),
         };
+        i += 1;
     }
     Ok(())
+}
+
+/// A field as a scene error names it (`particles.species[1].radius`) in the
+/// dotted form of a sweep path (`particles.species.1.radius`).
+pub(crate) fn dotted(field: &str) -> String {
+    field.replace('[', ".").replace(']', "")
 }
 
 /// Cleans a computed range value to 12 significant digits (so 0.1 + 2 × 0.1

@@ -123,6 +123,9 @@ pub struct Particles {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub z: Vec<f64>,
+    /// Each sphere's radius, m, where the table has the column (a bed of
+    /// several species); None: all of the system's radius.
+    pub radius: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -224,7 +227,11 @@ impl FigureData {
                 Err(_) => None,
             };
             let first = |n: &str| df.column(n).ok().and_then(|_| col(n).ok()).and_then(|v| v.first().copied()).unwrap_or(f64::NAN);
-            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), f: first("f"), group, x: col("x")?, y: col("y")?, z: col("z")? })
+            let radius = match df.column("radius") {
+                Ok(_) => Some(col("radius")?),
+                Err(_) => None,
+            };
+            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), f: first("f"), group, x: col("x")?, y: col("y")?, z: col("z")?, radius })
         } else {
             None
         };

@@ -54,7 +54,7 @@ impl Figure for Fig1b<'_> {
                 .axis_desc_style((style::FAMILY, style::LABEL))
                 .x_labels(3)
                 .draw()?;
-            let r_px = (k.radius * scale).round().max(1.0) as i32;
+            let r_px = |i: usize| (p.radius.as_ref().map_or(k.radius, |r| r[i]) * scale).round().max(1.0) as i32;
             // far spheres first so near ones are drawn over them
             let depth = if vi == 0 { &p.y } else { &p.x };
             let mut order: Vec<usize> = (0..hor.len()).collect();
@@ -63,7 +63,7 @@ impl Figure for Fig1b<'_> {
             c.draw_series(order.iter().map(|&i| {
                 let h = (p.z[i] / zmax).clamp(0.0, 1.0);
                 let col = RGBColor((70.0 + 150.0 * h) as u8, (90.0 + 60.0 * h) as u8, (200.0 - 120.0 * h) as u8);
-                EmptyElement::at((hor[i], p.z[i])) + Circle::new((0, 0), r_px, col.filled()) + Circle::new((0, 0), r_px, BLACK.stroke_width(1))
+                EmptyElement::at((hor[i], p.z[i])) + Circle::new((0, 0), r_px(i), col.filled()) + Circle::new((0, 0), r_px(i), BLACK.stroke_width(1))
             }))?;
             // the box as a path: plotters' SVG rectangles drop the stroke width
             c.draw_series([PathElement::new(vec![(0.0, 0.0), (width, 0.0), (width, p.lz), (0.0, p.lz), (0.0, 0.0)], BLACK.stroke_width(3))])?;

@@ -9,16 +9,18 @@ use std::path::Path;
 
 use polars::prelude::*;
 
-use super::{col, snapshot_frame, write_via_temp, IoError};
+use super::{col, sized_snapshot_frame, size_columns, write_via_temp, IoError};
+use crate::dem::Params;
 use crate::dem::frames::Frames;
 
 /// The frames as one table: `frame`, `step`, `t` (s), `box_z` (m, the floor
 /// in the lab frame), then the columns of `snapshot.parquet` (`id`, x…wz in
-/// the box frame, `q_*` when orientations are tracked), frame after frame.
-pub fn frames_frame(f: &Frames) -> PolarsResult<DataFrame> {
+/// the box frame, `species` and `radius` for a bed of several species,
+/// `q_*` when orientations are tracked), frame after frame.
+pub fn frames_frame(f: &Frames, params: &Params) -> PolarsResult<DataFrame> {
     let mut out: Option<DataFrame> = None;
     for (k, s) in f.snaps.iter().enumerate() {
-        let mut df = snapshot_frame(s)?;
+        let mut df = sized_snapshot_frame(s, params)?;
         let n = df.height();
         let head = [
             Column::new("frame".into(), vec![k as u32; n]),
@@ -60,20 +62,24 @@ pub fn frames_frame(f: &Frames) -> PolarsResult<DataFrame> {
 /// the lid, lab frame, `ff` walls) and the columns `id type x y z vx vy vz
 /// omegax omegay omegaz radius`, then `quatw quati quatj quatk` when
 /// orientations are tracked. SI units (LAMMPS `units si`); z in the lab
-/// frame (box frame plus the floor's position); ids from 1, type 1; floats
-/// in the shortest form that reads back to the same bits.
-pub fn write_dump(path: &Path, f: &Frames, geom: [f64; 3], radius: f64) -> Result<(), IoError> {
+/// frame (box frame plus the floor's position); ids from 1; type 1, or with
+/// species the species' place in `particles.species` from 1, and each
+/// sphere's radius; floats in the shortest form that reads back to the same
+/// bits.
+pub fn write_dump(path: &Path, f: &Frames, params: &Params) -> Result<(), IoError> {
     write_via_temp(path, |file| {
         let mut w = std::io::BufWriter::new(file);
-        dump_to(&mut w, f, geom, radius)?;
+        dump_to(&mut w, f, params)?;
         w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
         Ok(())
     })
 }
 
 /// The dump's text, written to `w` ([`write_dump`]).
-pub fn dump_to(w: &mut impl Write, f: &Frames, geom: [f64; 3], radius: f64) -> std::io::Result<()> {
-    let [lx, ly, lz] = geom;
+pub fn dump_to(w: &mut impl Write, f: &Frames, params: &Params) -> std::io::Result<()> {
+    let g = params.geom;
+    let [lx, ly, lz] = [g.lx, g.ly, g.lz];
+    let (kinds, radii) = size_columns(params).unwrap_or_else(|| (vec![0; params.n], vec![params.radius; params.n]));
     for (k, s) in f.snaps.iter().enumerate() {
         let zb = f.box_z[k];
         writeln!(w, "ITEM: TIME\n{:?}\nITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}", s.t, f.step[k], s.x.len())?;
@@ -83,8 +89,9 @@ pub fn dump_to(w: &mut impl Write, f: &Frames, geom: [f64; 3], radius: f64) -> s
         for i in 0..s.x.len() {
             write!(
                 w,
-                "{} 1 {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {radius:?}",
+                "{} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
                 i + 1,
+                kinds[i] + 1,
                 s.x[i],
                 s.y[i],
                 s.z[i] + zb,
@@ -93,7 +100,8 @@ pub fn dump_to(w: &mut impl Write, f: &Frames, geom: [f64; 3], radius: f64) -> s
                 s.vz[i],
                 s.wx[i],
                 s.wy[i],
-                s.wz[i]
+                s.wz[i],
+                radii[i]
             )?;
             if let Some(q) = &s.q {
                 write!(w, " {:?} {:?} {:?} {:?}", q[0][i], q[1][i], q[2][i], q[3][i])?;

@@ -15,6 +15,7 @@ use polars::prelude::*;
 
 use crate::dem::handoff::EndState;
 use crate::dem::record::{Snapshot, TimeSeries};
+use crate::dem::Params;
 
 /// Errors of reading or writing a table, with the path.
 #[derive(Debug, thiserror::Error)]
@@ -117,6 +118,27 @@ pub fn snapshot_frame(s: &Snapshot) -> PolarsResult<DataFrame> {
         }
     }
     DataFrame::new(cols)
+}
+
+/// The per-sphere size columns a bed of several species adds to a
+/// snapshot or a frame (`species`, from 0 in the order of
+/// `particles.species`, and `radius`, m); None for one size, whose tables
+/// keep their columns.
+pub fn size_columns(params: &Params) -> Option<(Vec<u32>, Vec<f64>)> {
+    params.species.as_ref()?;
+    let list = params.species_list();
+    let kinds = list.iter().enumerate().flat_map(|(k, s)| std::iter::repeat_n(k as u32, s.n)).collect();
+    Some((kinds, params.radii()))
+}
+
+/// [`snapshot_frame`] with the [`size_columns`] of `params` after `id`.
+pub fn sized_snapshot_frame(s: &Snapshot, params: &Params) -> PolarsResult<DataFrame> {
+    let mut df = snapshot_frame(s)?;
+    if let Some((kinds, radii)) = size_columns(params) {
+        df.insert_column(1, Column::new("species".into(), kinds))?;
+        df.insert_column(2, col("radius", &radii))?;
+    }
+    Ok(df)
 }
 
 /// A run's end state as a DataFrame: the [`snapshot_frame`] of its

@@ -7,8 +7,13 @@
 //!   viscoelastic restitution (reference from [`theory`]), rolling at 5/7 v₀.
 //! - [`system`]: the empty box against Eq. 5, energy conservation and the
 //!   driven energy balance, the weight of a static bed.
+//! - [`mixtures`]: beds of several species: unequal collisions against
+//!   Hertz and the viscoelastic theory with reduced mass and radius, angular
+//!   momentum of an oblique collision, energy of a bouncing mixture, the
+//!   weight of a binary bed.
 
 pub mod collisions;
+pub mod mixtures;
 pub mod system;
 pub mod theory;
 
@@ -83,6 +88,10 @@ pub fn run_all(res: Resolution) -> Result<Vec<Check>, DemError> {
         system::energy,
         system::static_bed,
         collisions::rolling,
+        mixtures::unequal_collisions,
+        mixtures::oblique,
+        mixtures::energy,
+        mixtures::static_bed,
     ];
     use rayon::prelude::*;
     let out: Result<Vec<Vec<Check>>, DemError> = cases.par_iter().map(|c| c(res)).collect();

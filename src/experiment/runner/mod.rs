@@ -222,15 +222,15 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
 /// Deposits: one per distinct input.
 fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunError> {
     let v = &cx.opts.versions;
-    let mut unique: BTreeMap<Hash, (DepositInput, String, f64, crate::dem::params::Guards)> = BTreeMap::new();
+    let mut unique: BTreeMap<Hash, (DepositInput, String, crate::dem::params::Guards)> = BTreeMap::new();
     for p in plan.points.iter().filter(|p| p.rigid.is_none()) {
         let input = DepositInput::of(&p.scene);
         let k = key(v, "deposit", &input, &[]);
-        unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.radius, p.scene.params.guards));
+        unique.entry(k).or_insert((input, p.label.clone(), p.scene.params.guards));
     }
     let done: Vec<Result<(Hash, (Hash, Bed)), RunError>> = unique
         .par_iter()
-        .map(|(k, (input, label, radius, guards))| {
+        .map(|(k, (input, label, guards))| {
             let (hash, files) = match cx.get("deposit", k) {
                 Got::Data(h, f) => {
                     cx.reused("deposit");
@@ -241,7 +241,7 @@ fn deposits(cx: &Ctx, plan: &Plan) -> Result<BTreeMap<Hash, (Hash, Bed)>, RunErr
                     cx.put("deposit", k, label, input, out?, wall)?
                 }
             };
-            let bed = stages::read_bed(&files, *radius).map_err(|e| RunError::Entry { stage: "deposit".into(), key: k.clone(), error: e })?;
+            let bed = stages::read_bed(&files, &input.params).map_err(|e| RunError::Entry { stage: "deposit".into(), key: k.clone(), error: e })?;
             Ok((k.clone(), (hash, bed)))
         })
         .collect();

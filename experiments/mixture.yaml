@@ -1,0 +1,33 @@
+# A binary mixture (README, "Beds of several species"): 125 steel spheres
+# of 3 mm and 125 of 2 mm (m_p = 0.147 kg) in the paper's box, on the
+# paper's primary system, at the shortcuts of `own-damper.yaml`: grains
+# 1000 times softer at 40 steps per contact of the smallest pair, 2 s runs
+# analysed over their second half, started on the steady orbit of the
+# linear system M + m_p. A sweep may vary one species' field by its index,
+# e.g. `particles.species.1.radius: [0.0015, 0.002]` (each value a curve
+# group of its own); another list of species is another file. The
+# shortcuts were checked against the paper's model for the paper's bed
+# only; check them for a bed of your own before trusting them (README,
+# "Speed against error").
+name: mixture
+description: >
+  125 steel spheres of 3 mm and 125 of 2 mm, three box heights, 10-20 Hz,
+  C = 7.6 N s/m: a damper of two sizes.
+scene:
+  particles:
+    species:
+      - {n: 125, radius: 0.003}
+      - {n: 125, radius: 0.002}
+  material: {softening: 1000}
+  time: {steps_per_contact: 40, duration: 2.0, linear_start: 1.0}
+  checks: {max_overlap: 0.45}           # soft grains overlap more
+sweep:
+  sdof.c: [7.6]
+  box.lz: [0.057, 0.1225, 0.222]
+  drive.f: {from: 10, to: 20, step: 1}
+record: {fraction: 0.5}
+analysis: {window: {fraction: 0.5}}
+figure_curves: {c: 7.6, lz: [0.057, 0.1225, 0.222]}
+figures: [fig1b, fig2, fig5, added-mass]
+publish:
+  snapshot: {c: 7.6, lz: 0.1225, f: 15}
