@@ -13,7 +13,9 @@
 //! the steps and the neighbour-list build alone, so the contact search's
 //! growth with N is measured, not assumed. The cost of a checkpoint of the
 //! coupled scene ([`checkpoint_cost`]) is measured the same way, against
-//! the same run without.
+//! the same run without. Two cases run the bed at rest and the coupled
+//! scene declared as two species of one size, on the contact loop of beds
+//! of several species, beside the same cases on the one-size loop.
 
 use std::time::Instant;
 
@@ -139,8 +141,27 @@ pub fn run(quick: bool) -> Result<(Bed, f64, Vec<BenchRow>), DemError> {
             seg,
             steps,
         )?,
+        time_case("bed at rest, two species of one size", two_species(base.clone()), &bed.positions, 0.0, seg, steps)?,
+        time_case(
+            "coupled 15 Hz, two species of one size",
+            two_species(Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 })),
+            &bed.positions,
+            warm,
+            seg,
+            steps,
+        )?,
     ];
     Ok((bed, dep, rows))
+}
+
+/// `p`'s bed declared as two species of its one size and density (125 +
+/// 125): the same physics on the contact loop of beds of several species
+/// (each sphere's radius, 1/m and 1/I, constants by species), so that its
+/// rows against the one-size rows measure what that path costs.
+fn two_species(mut p: Params) -> Params {
+    let half = crate::dem::species::Species { n: p.n / 2, radius: p.radius, density: p.density };
+    p.species = Some(vec![half, crate::dem::species::Species { n: p.n - half.n, ..half }]);
+    p
 }
 
 /// One row of the growth-with-N benchmark: the bed at rest tiled k × k.

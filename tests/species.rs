@@ -70,6 +70,7 @@ fn bad_species_are_refused_naming_the_key_and_the_fix() {
         (MIXTURE.replace("density: 2500", "density: 0"), "particles.species[1].density"),
         (MIXTURE.replace("density: 2500", "densty: 2500"), "density"),
         (format!("{MIXTURE}drive: {{mode: empty}}\n"), "mode `empty`"),
+        (MIXTURE.replace("  density: 7800\n", "  positions: [[0.01, 0.01, 0.01]]\n"), "one centre per sphere of particles.species (150)"),
     ];
     for (text, want) in cases {
         let e = parse_scene(&text).expect_err(&text).to_string();

@@ -107,8 +107,7 @@ impl Simulation {
             }
         }
         let g = self.params.geom;
-        for i in 0..p.len() {
-            let r = rad[i];
+        for (i, &r) in rad.iter().enumerate() {
             let zr = p.z[i] - self.boxs.z;
             for d in [p.x[i], g.lx - p.x[i], p.y[i], g.ly - p.y[i], zr, g.lz - zr] {
                 if d < r {

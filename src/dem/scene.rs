@@ -306,6 +306,16 @@ impl RawScene {
             Some(list) => list.iter().map(|s| s.n).sum(),
             None => self.particles.n.unwrap_or(250),
         };
+        if let (Some(p), Some(_)) = (&self.particles.positions, &species) {
+            if n != p.len() {
+                return Err(DemError::invalid(
+                    "particles.positions",
+                    format!("{} centres", p.len()),
+                    &format!("give one centre per sphere of particles.species ({n}), species by species in their order"),
+                )
+                .into());
+            }
+        }
         if let Some(p) = &self.particles.positions {
             if self.particles.n.is_some() && n != p.len() {
                 return Err(DemError::invalid(
