@@ -12,13 +12,11 @@ use pdlab::dem::species::Species;
 use pdlab::dem::start::check_positions;
 use pdlab::dem::{DemError, Drive, Params};
 use pdlab::io;
-use pdlab::validation::{mixtures, table, Check, Resolution};
+use pdlab::validation::{mixtures, Resolution};
 
-fn assert_all(name: &str, checks: Vec<Check>) {
-    assert!(!checks.is_empty(), "{name}: no checks");
-    let failed: Vec<&Check> = checks.iter().filter(|c| !c.pass()).collect();
-    assert!(failed.is_empty(), "{name} failed:\n{}", table(&checks));
-}
+mod common;
+use common::assert_all;
+
 
 #[test]
 fn unequal_spheres_collide_as_hertz_and_the_viscoelastic_theory_say() {

@@ -2,13 +2,11 @@
 //! resolution. Each case compares the engine with an analytic or independent
 //! result; the tolerances are stated in `src/validation`.
 
-use pdlab::validation::{collisions, system, table, Check, Resolution};
+use pdlab::validation::{collisions, system, Check, Resolution};
 
-fn assert_all(name: &str, checks: Vec<Check>) {
-    assert!(!checks.is_empty(), "{name}: no checks");
-    let failed: Vec<&Check> = checks.iter().filter(|c| !c.pass()).collect();
-    assert!(failed.is_empty(), "{name} failed:\n{}", table(&checks));
-}
+mod common;
+use common::assert_all;
+
 
 #[test]
 fn empty_box_matches_eq5() {

@@ -123,34 +123,8 @@ pub fn fill_height(p: &Params, fill: f64) -> f64 {
 /// With species, sphere i (in index order, species by species) is kept
 /// 1.05 (R_i + R_j) from every sphere j kept and 1.05 R_i from the walls.
 fn random_sequential(p: &Params, height: f64, rng: &mut crate::random::Stream, max_attempts: usize) -> Option<Vec<[f64; 3]>> {
-    if p.species.is_some() {
-        return random_sequential_mixed(p, height, rng, max_attempts);
-    }
-    let r = p.radius;
-    let m = 1.05 * r;
-    let dmin2 = (2.1 * r).powi(2);
-    let mut pos: Vec<[f64; 3]> = Vec::with_capacity(p.n);
-    let mut attempts = 0;
-    while pos.len() < p.n {
-        attempts += 1;
-        if attempts > max_attempts {
-            return None;
-        }
-        let q = [
-            rng.uniform(m, p.geom.lx - m),
-            rng.uniform(m, p.geom.ly - m),
-            rng.uniform(m, height - m),
-        ];
-        let free = pos.iter().all(|o| (o[0] - q[0]).powi(2) + (o[1] - q[1]).powi(2) + (o[2] - q[2]).powi(2) >= dmin2);
-        if free {
-            pos.push(q);
-        }
-    }
-    Some(pos)
-}
-
-/// [`random_sequential`] for spheres of several sizes.
-fn random_sequential_mixed(p: &Params, height: f64, rng: &mut crate::random::Stream, max_attempts: usize) -> Option<Vec<[f64; 3]>> {
+    // one size: 1.05 (R + R) is 2.1 R to the bit (2 × 1.05 is 2.1 in
+    // binary, and doubling is exact), so its beds are those it always placed
     let radii = p.radii();
     let mut pos: Vec<[f64; 3]> = Vec::with_capacity(p.n);
     let mut attempts = 0;
@@ -161,7 +135,11 @@ fn random_sequential_mixed(p: &Params, height: f64, rng: &mut crate::random::Str
         }
         let ri = radii[pos.len()];
         let m = 1.05 * ri;
-        let q = [rng.uniform(m, p.geom.lx - m), rng.uniform(m, p.geom.ly - m), rng.uniform(m, height - m)];
+        let q = [
+            rng.uniform(m, p.geom.lx - m),
+            rng.uniform(m, p.geom.ly - m),
+            rng.uniform(m, height - m),
+        ];
         let free = pos.iter().zip(&radii).all(|(o, &rj)| {
             let d = 1.05 * (ri + rj);
             (o[0] - q[0]).powi(2) + (o[1] - q[1]).powi(2) + (o[2] - q[2]).powi(2) >= d * d

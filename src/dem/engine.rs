@@ -39,7 +39,7 @@ use super::error::DemError;
 use super::neighbor::{NeighborLists, Radii};
 use super::species::Sizes;
 use super::params::{Drive, Params};
-use super::state::{BoxState, Particles, Scratch};
+use super::state::{BoxState, Forces, Particles, Scratch};
 
 /// Running totals of one simulation (reported in the summary).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -218,24 +218,11 @@ impl Simulation {
             // an untouched particle's force is exactly zero: v + 0 = v, so
             // both branches give the same bits
             for &i in f.touched() {
-                let i = i as usize;
-                let (dt_m, dt_i) = ks(i);
-                p.hvx[i] += dt_m * f.fx[i];
-                p.hvy[i] += dt_m * f.fy[i];
-                p.hvz[i] += dt_m * f.fz[i];
-                p.hwx[i] += dt_i * f.tx[i];
-                p.hwy[i] += dt_i * f.ty[i];
-                p.hwz[i] += dt_i * f.tz[i];
+                kick_one(p, f, i as usize, ks(i as usize));
             }
         } else if !sz.mono {
             for i in 0..n {
-                let (km, ki) = ks(i);
-                p.hvx[i] += km * f.fx[i];
-                p.hvy[i] += km * f.fy[i];
-                p.hvz[i] += km * f.fz[i];
-                p.hwx[i] += ki * f.tx[i];
-                p.hwy[i] += ki * f.ty[i];
-                p.hwz[i] += ki * f.tz[i];
+                kick_one(p, f, i, ks(i));
             }
         } else {
             for (v, a, k) in [
@@ -358,6 +345,19 @@ impl Simulation {
         Ok(self.steps % every == 0)
     }
 
+}
+
+/// Kicks sphere `i`'s half-step velocity and spin by its contact force and
+/// torque, `k` = (kdt/m, kdt/I).
+#[inline(always)]
+fn kick_one(p: &mut Particles, f: &Forces, i: usize, k: (f64, f64)) {
+    let (km, ki) = k;
+    p.hvx[i] += km * f.fx[i];
+    p.hvy[i] += km * f.fy[i];
+    p.hvz[i] += km * f.fz[i];
+    p.hwx[i] += ki * f.tx[i];
+    p.hwy[i] += ki * f.ty[i];
+    p.hwz[i] += ki * f.tz[i];
 }
 
 /// One sphere's gravity kick and drift, `k` = [δt, δt g, ż_box]: vz ← vz − δt g,

@@ -8,8 +8,9 @@ use super::{Check, Resolution};
 use crate::dem::checks::{hertz_contact_time, hertz_peak_overlap};
 use crate::dem::{DemError, Drive, Material, Params, Simulation};
 
-/// A fixed 0.1 m box without gravity, one or two paper spheres.
-fn two_body(n: usize, material: Material, v: f64, dt: f64) -> Params {
+/// A fixed 0.1 m box without gravity, one or two paper spheres, at step
+/// `dt`, impacts up to `v`.
+pub(super) fn two_body(n: usize, material: Material, v: f64, dt: f64) -> Params {
     let mut p = Params::paper(0.1, 7.6, Drive::Fixed);
     p.n = n;
     p.geom.lx = 0.1;

@@ -19,19 +19,12 @@ pub fn pair_species() -> [Species; 2] {
     [Species { n: 1, radius: 0.003, density: 8030.0 }, Species { n: 1, radius: 0.0015, density: 2500.0 }]
 }
 
-/// `species` in a fixed box (0.1 m cube unless `lz`) without gravity at
-/// step `dt`, impacts up to `v`.
+/// `species` in the fixed 0.1 m box without gravity of
+/// [`super::collisions::two_body`], at step `dt`, impacts up to `v`.
 pub fn mixed(species: &[Species], material: Material, v: f64, dt: f64) -> Params {
-    let mut p = Params::paper(0.1, 7.6, Drive::Fixed);
-    p.n = species.iter().map(|s| s.n).sum();
+    let mut p = super::collisions::two_body(species.iter().map(|s| s.n).sum(), material, v, dt);
     p.radius = species.iter().map(|s| s.radius).fold(0.0, f64::max);
     p.species = Some(species.to_vec());
-    p.geom.lx = 0.1;
-    p.geom.ly = 0.1;
-    p.material = material;
-    p.gravity = 0.0;
-    p.dt = dt;
-    p.guards.max_impact_speed = Some(v);
     p
 }
 

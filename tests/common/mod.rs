@@ -103,3 +103,10 @@ pub fn run_recorded(root: &Path, text: &str, file: &str) -> (Report, Events) {
     let e = rec.0.lock().unwrap().clone();
     (r, e)
 }
+
+/// Every check of a validation case passes; else the case's table.
+pub fn assert_all(name: &str, checks: Vec<pdlab::validation::Check>) {
+    assert!(!checks.is_empty(), "{name}: no checks");
+    let failed: Vec<&pdlab::validation::Check> = checks.iter().filter(|c| !c.pass()).collect();
+    assert!(failed.is_empty(), "{name} failed:\n{}", pdlab::validation::table(&checks));
+}
