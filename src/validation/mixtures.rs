@@ -20,7 +20,7 @@ pub fn pair_species() -> [Species; 2] {
 }
 
 /// `species` in the fixed 0.1 m box without gravity of
-/// [`super::collisions::two_body`], at step `dt`, impacts up to `v`.
+/// `collisions::two_body`, at step `dt`, impacts up to `v`.
 pub fn mixed(species: &[Species], material: Material, v: f64, dt: f64) -> Params {
     let mut p = super::collisions::two_body(species.iter().map(|s| s.n).sum(), material, v, dt);
     p.radius = species.iter().map(|s| s.radius).fold(0.0, f64::max);
