@@ -205,3 +205,25 @@ fn a_sweep_varies_a_species_field_by_its_index() {
     let e = pdlab::experiment::plan::from_text(&RATIO.replace("particles.species.1.radius: [0.0015, 0.002]", "particles.species: [[{n: 1, radius: 0.003}]]"), "ratio.yaml").unwrap_err().to_string();
     assert!(e.contains("sweep values are numbers"), "{e}");
 }
+
+#[test]
+fn the_lammps_dump_and_the_frames_name_each_spheres_species_and_radius() {
+    // the fixture `make interop` reads with ASE: 4 spheres of 3 mm, 4 of 2 mm
+    let s = parse_scene(include_str!("fixtures/frames-mixture.yaml")).unwrap();
+    let out = run_scene(&s.params, s.positions.as_ref().unwrap(), &s.run, |_| {}).unwrap();
+    assert!(out.frames.len() > 5);
+    let mut buf = Vec::new();
+    io::frames::dump_to(&mut buf, &out.frames, &s.params).unwrap();
+    let text = String::from_utf8(buf).unwrap();
+    let head = text.lines().find(|l| l.starts_with("ITEM: ATOMS")).unwrap();
+    assert_eq!(head, "ITEM: ATOMS id type x y z vx vy vz omegax omegay omegaz radius");
+    let rows: Vec<Vec<&str>> = text.lines().skip_while(|l| !l.starts_with("ITEM: ATOMS")).skip(1).take(8).map(|l| l.split(' ').collect()).collect();
+    for (i, r) in rows.iter().enumerate() {
+        let (ty, rad) = if i < 4 { ("1", "0.003") } else { ("2", "0.002") };
+        assert_eq!((r[0], r[1], r[11]), ((i + 1).to_string().as_str(), ty, rad), "row {i}: {r:?}");
+    }
+    let df = io::frames::frames_frame(&out.frames, &s.params).unwrap();
+    let names: Vec<String> = df.get_column_names().iter().map(|s| s.to_string()).collect();
+    assert_eq!(names[..7].join(" "), "frame step t box_z id species radius");
+    assert_eq!(df.height(), 8 * out.frames.len());
+}

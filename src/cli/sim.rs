@@ -162,7 +162,7 @@ fn write_outputs(out_path: &Path, scene: &Scene, out: &RunOutput) -> anyhow::Res
     }
     let summary = serde_json::to_string_pretty(&out.summary)?;
     let spath = out_path.with_extension("summary.json");
-    std::fs::write(&spath, &summary).with_context(|| format!("cannot write {}", spath.display()))?;
+    io::write_bytes(&spath, summary.as_bytes()).with_context(|| format!("cannot write {}", spath.display()))?;
     let mut sum_df = io::summary_frame(&out.summary)?;
     io::write_parquet(&out_path.with_extension("summary.parquet"), &mut sum_df)?;
     println!("{summary}");

@@ -195,6 +195,17 @@ pub(crate) fn write_via_temp(path: &Path, fill: impl FnOnce(File) -> Result<(), 
     res.map_err(werr)
 }
 
+/// Writes `bytes` to `path` atomically (temporary file, synced, then
+/// renamed): a crash leaves the old file or the new one, never a part.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    write_via_temp(path, |mut f| {
+        use std::io::Write;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        Ok(())
+    })
+}
+
 /// Writes `df` to `path` atomically (temporary file, then rename).
 pub fn write_parquet(path: &Path, df: &mut DataFrame) -> Result<(), IoError> {
     off_pool(|| {

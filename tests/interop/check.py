@@ -23,7 +23,11 @@ readers into a virtual environment). For every `results/<name>/manifest.json`:
    tests/fixtures/frames-scene.yaml writes `run.frames.parquet` and the
    LAMMPS text dump `run.lammpstrj`; ASE's LAMMPS dump reader and pyarrow
    must give the same frames: times, steps, box, ids, positions (lab frame)
-   to the bit, velocities within ASE's unit conversion.
+   to the bit, velocities within ASE's unit conversion; and the same for
+   tests/fixtures/frames-mixture.yaml, a bed of two species, whose dump's
+   types (as ASE's atomic numbers) must be the table's species + 1 and whose
+   radii (which ASE does not keep: read from the dump's text here) the
+   table's, to the bit (one size: type 1 and one radius).
 
 Exits 1 and names the table, row and column of any disagreement.
 """
@@ -232,6 +236,14 @@ def self_test(root):
             bad_z.loc[len(bad_z) // 2, "z"] = np.nextafter(bad_z.loc[len(bad_z) // 2, "z"], np.inf)
             cases.append(("a sphere's z one ulp off the LAMMPS dump", lambda: check_frames(bad_z, dump)))
             cases.append(("a frame missing from the dump", lambda: check_frames(table, dump[:-1])))
+        mix, mdump = read_frames(CSV_EXE, tmp.name, "frames-mixture.yaml")
+        if mix is not None:
+            bad_r = mix.copy()
+            bad_r.loc[5, "radius"] = np.nextafter(bad_r.loc[5, "radius"], np.inf)
+            cases.append(("a sphere's radius one ulp off the mixture's dump", lambda: check_frames(bad_r, mdump)))
+            bad_s = mix.copy()
+            bad_s.loc[2, "species"] = 1
+            cases.append(("a sphere's species off the mixture's dump", lambda: check_frames(bad_s, mdump)))
     global quiet
     quiet, ok = True, True
     for what, run in cases:
@@ -285,20 +297,42 @@ def check_csv(path, frame):
     return worst
 
 
-def read_frames(exe, workdir):
-    """`pdlab sim` of the frames fixture in `workdir`: the Parquet table and
+def read_frames(exe, workdir, fixture="frames-scene.yaml"):
+    """`pdlab sim` of a frames fixture in `workdir`: the Parquet table and
     the dump as ASE reads it."""
     from ase.io import read as ase_read
 
-    scene = Path(__file__).resolve().parents[1] / "fixtures" / "frames-scene.yaml"
+    scene = Path(__file__).resolve().parents[1] / "fixtures" / fixture
     out = Path(workdir) / "run.parquet"
     run = subprocess.run([str(exe), "sim", "--quiet", str(scene), "--out", str(out)], capture_output=True, check=False)
     if run.returncode != 0:
         fail(f"pdlab sim {scene}: {run.stderr.decode(errors='replace')}")
         return None, None
     table = pq.read_table(out.with_suffix(".frames.parquet")).to_pandas()
-    dump = ase_read(out.with_suffix(".lammpstrj"), index=":", format="lammps-dump-text", units="metal")
+    path = out.with_suffix(".lammpstrj")
+    dump = ase_read(path, index=":", format="lammps-dump-text", units="metal")
+    for atoms, radii in zip(dump, dump_radii(path)):
+        atoms.new_array("radius", radii)
     return table, dump
+
+
+def dump_radii(path):
+    """Each frame's `radius` column of a LAMMPS text dump, in id order, read
+    from its text (ASE keeps only the columns of fixes, variables and
+    computes)."""
+    lines = Path(path).read_text().splitlines()
+    out, k = [], 0
+    while k < len(lines):
+        if lines[k] == "ITEM: NUMBER OF ATOMS":
+            n = int(lines[k + 1])
+        if lines[k].startswith("ITEM: ATOMS "):
+            cols = lines[k].split()[2:]
+            rows = [lines[k + 1 + a].split() for a in range(n)]
+            ids = np.array([int(r[cols.index("id")]) for r in rows])
+            out.append(np.array([float(r[cols.index("radius")]) for r in rows])[np.argsort(ids)])
+            k += n
+        k += 1
+    return out
 
 
 def check_frames(table, dump):
@@ -326,6 +360,14 @@ def check_frames(table, dump):
             fail(f"frame {k}: velocities differ")
         if atoms.get_celldisp().ravel()[2] != zb[0]:
             fail(f"frame {k}: the box's floor {atoms.get_celldisp().ravel()[2]} in the dump, box_z {zb[0]}")
+        radius = atoms.get_array("radius")
+        if "radius" in rows.columns:
+            if not np.array_equal(atoms.numbers, rows["species"].to_numpy() + 1):
+                fail(f"frame {k}: the dump's types {list(atoms.numbers)}, the table's species + 1 {list(rows['species'] + 1)}")
+            if not np.array_equal(radius, rows["radius"].to_numpy()):
+                fail(f"frame {k}: radii differ by up to {np.abs(radius - rows['radius'].to_numpy()).max():.3e} m")
+        elif not (np.all(atoms.numbers == 1) and np.all(radius == radius[0])):
+            fail(f"frame {k}: a bed of one size with types {sorted(set(atoms.numbers))} and radii {sorted(set(radius))}")
     return len(frames)
 
 
@@ -366,6 +408,10 @@ def main(root):
             if table is not None:
                 n = check_frames(table, dump)
                 print(f"frames (pdlab sim, read by ASE {ase.__version__} and pyarrow): {n} frames of {table['id'].nunique()} spheres agree")
+            table, dump = read_frames(CSV_EXE, tmp, "frames-mixture.yaml")
+            if table is not None:
+                n = check_frames(table, dump)
+                print(f"frames of two species: {n} frames of {table['id'].nunique()} spheres agree, types and radii too")
     else:
         print("frames: skipped, target/release/pdlab not built")
     print(f"{len(failures)} failures" if failures else "all agree")
