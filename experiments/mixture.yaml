@@ -8,9 +8,11 @@
 # -j 2 on machine D from an empty cache. A sweep may vary one species'
 # field by its index, e.g. `particles.species.1.radius: [0.0015, 0.002]`
 # (each value a curve group of its own); another list of species is
-# another file. The shortcuts were checked against the paper's model for
-# the paper's bed only; check them for a bed of your own before trusting
-# them (README, "Speed against error").
+# another file. `experiments/mixture-check.yaml` checks these grains
+# against the paper's for this bed at 0.057 and 0.1225 m (within 0.072 m_p
+# and 1.4%); the other shortcuts were checked for the paper's bed only:
+# check them for a bed of your own before trusting them (README, "Speed
+# against error").
 name: mixture
 description: >
   125 steel spheres of 3 mm and 125 of 2 mm, three box heights, 10-20 Hz,
