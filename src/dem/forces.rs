@@ -6,6 +6,10 @@
 //! [`super::engine`] read), F_part (the z-sum of the wall forces on the box,
 //! paper Eq. 3), the force on the primary mass, and the energy dissipated.
 //! The guards on overlap and finiteness run here, on the step's own numbers.
+//! The loop is compiled twice, for a bed of one size (its constants in
+//! registers) and for one of several species ([`super::species`]: each
+//! sphere's radius, 1/m and 1/I, the constants by pair of species), through
+//! the small `Sizing` trait below.
 
 use nalgebra::Vector3;
 
