@@ -142,3 +142,35 @@ fn the_criterion_is_the_lid_list_of_the_build() {
     assert!(!lid_never_within_reach(lz, 0.047, r, skin));
     assert!(!lid_never_within_reach(lz, f64::INFINITY, r, skin));
 }
+
+/// The experiment above with a bed of two species (30 spheres of 3 mm and
+/// 30 of 1.5 mm), two heights.
+fn mixture(lz: &str) -> String {
+    experiment(lz).replace("particles: {n: 45}", "particles: {species: [{n: 30, radius: 0.003}, {n: 30, radius: 0.0015}]}")
+}
+
+#[test]
+fn a_mixture_stored_from_a_taller_run_is_the_run_it_would_have_made() {
+    // the lists' reach is each sphere's radius plus the skin, the
+    // criterion's the largest radius plus it: stored only where no sphere of
+    // either size was listed for the lower lid
+    let together = tmp("mix-together");
+    let r = run_in(&together, &mixture("0.2, 0.15"));
+    assert_eq!(r.ran("dem"), 6, "{r:?}");
+    assert!(r.lid_free >= 1, "off resonance the bed never reaches 0.15 m: {r:?}");
+    let alone = tmp("mix-alone");
+    for h in ["0.2", "0.15"] {
+        run_in(&alone, &mixture(h));
+    }
+    let (st, sa) = (Store::new(together.join("results/cache")), Store::new(alone.join("results/cache")));
+    let entries = st.entries().unwrap();
+    let dem: Vec<&String> = entries.iter().filter(|(s, _)| s == "dem").map(|(_, k)| k).collect();
+    assert_eq!(dem.len(), 6);
+    let mut stored = 0;
+    for k in &dem {
+        let (a, b) = (st.load("dem", k).unwrap(), sa.load("dem", k).unwrap());
+        assert_eq!(a.files, b.files, "dem entry {k}: stored and run differ");
+        stored += a.meta.extent.same_as.is_some() as usize;
+    }
+    assert_eq!(stored, r.lid_free);
+}
