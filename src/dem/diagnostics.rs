@@ -166,13 +166,7 @@ impl Simulation {
         let s = &self.sizes;
         let mut e = 0.0;
         self.for_each_overlap(|i, j, a, wall| {
-            let kn = if s.mono {
-                if wall { self.k.wall.kn } else { self.k.pair.kn }
-            } else if wall {
-                s.wall_consts(i).kn
-            } else {
-                s.pair_consts(i, j).kn
-            };
+            let kn = if wall { s.wall_consts(i).kn } else { s.pair_consts(i, j).kn };
             e += contact::elastic_energy(kn, a)
         });
         e

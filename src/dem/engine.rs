@@ -34,7 +34,6 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::contact::ContactConsts;
 use super::error::DemError;
 use super::neighbor::{NeighborLists, Radii};
 use super::species::Sizes;
@@ -72,16 +71,6 @@ pub struct Accumulators {
 }
 
 
-/// Derived constants of a run.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Consts {
-    pub(super) pair: ContactConsts,
-    pub(super) wall: ContactConsts,
-    pub(super) inv_m: f64,
-    pub(super) inv_i: f64,
-}
-
-
 /// One DEM run: parameters, state, lists, scratch and totals, kept apart.
 pub struct Simulation {
     pub params: Params,
@@ -98,10 +87,9 @@ pub struct Simulation {
     pub f_part: f64,
     pub(super) lists: NeighborLists,
     pub(super) scratch: Scratch,
-    pub(super) k: Consts,
     /// Every sphere's radius, mass and inertia, and the contact constants by
-    /// species; the contact loop and the kicks read them only where
-    /// `sizes.mono` is false (`k` holds the one size's).
+    /// species; the contact loop and the kicks read the per-sphere arrays
+    /// only where `sizes.mono` is false (else the one size's constants).
     pub(super) sizes: Sizes,
     /// Total force on the primary mass at the current step, N.
     pub(super) f_box: f64,
@@ -184,7 +172,7 @@ impl Simulation {
         let h = 0.5 * dt;
         let kdt = 0.5 * (self.dt_last + dt);
         let g = self.params.gravity;
-        let Consts { inv_m, inv_i, .. } = self.k;
+        let (inv_m, inv_i) = (self.sizes.inv_m1, self.sizes.inv_i1);
 
         // primary mass: half kick and drift (or prescribed motion)
         let zb_old = self.boxs.z;

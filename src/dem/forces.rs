@@ -205,7 +205,8 @@ impl Simulation {
         let lt = if self.sizes.mono {
             let r = self.params.radius;
             let d = 2.0 * r;
-            let one = One { r, d, d2: d * d, hm: hh * self.k.inv_m, hi: hh * self.k.inv_i, pair: self.k.pair, wall: self.k.wall };
+            let s = &self.sizes;
+            let one = One { r, d, d2: d * d, hm: hh * s.inv_m1, hi: hh * s.inv_i1, pair: s.pair[0], wall: s.wall[0] };
             self.contact_loop(&one, vb_eval, hh)
         } else {
             let sizes = std::mem::take(&mut self.sizes);

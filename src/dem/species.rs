@@ -70,9 +70,12 @@ pub struct Sizes {
     pub pair: Vec<ContactConsts>,
     /// Sphere–wall constants of each species.
     pub wall: Vec<ContactConsts>,
-    /// Smallest and largest radius, m.
+    /// 1/m and 1/I of the first species' spheres: the one size's, which
+    /// the one-size loop and kicks hold in registers (set with no sphere too).
+    pub inv_m1: f64,
+    pub inv_i1: f64,
+    /// Smallest radius, m: the R of `checks.max_overlap`.
     pub r_min: f64,
-    pub r_max: f64,
     /// One species: the run takes the monodisperse code path.
     pub mono: bool,
 }
@@ -94,13 +97,17 @@ impl Sizes {
             ns,
             pair: Vec::with_capacity(ns * ns),
             wall: Vec::with_capacity(ns),
+            inv_m1: 0.0,
+            inv_i1: 0.0,
             r_min: params.r_min(),
-            r_max: params.radius,
             mono: params.species.is_none(),
         };
         for (k, sp) in list.iter().enumerate() {
             let m = sp.mass();
             let i = 0.4 * m * sp.radius * sp.radius;
+            if k == 0 {
+                (s.inv_m1, s.inv_i1) = (1.0 / m, 1.0 / i);
+            }
             for _ in 0..sp.n {
                 s.radius.push(sp.radius);
                 s.mass.push(m);
@@ -160,7 +167,7 @@ mod tests {
         let s = Sizes::of(&p);
         assert!(!s.mono);
         assert_eq!(s.kind, [0, 0, 1, 1, 1]);
-        assert_eq!((s.r_min, s.r_max), (0.0015, 0.003));
+        assert_eq!(s.r_min, 0.0015);
         // R_eff of 3 mm against 1.5 mm is 1 mm; a wall's is the sphere's own
         assert_eq!(s.pair_consts(0, 2).kn, p.stiffness(0.003 * 0.0015 / 0.0045));
         assert_eq!(s.pair_consts(2, 0), s.pair_consts(0, 2));
@@ -177,5 +184,6 @@ mod tests {
         assert_eq!(s.pair[0].kn, p.kn_pair());
         assert_eq!(s.wall[0].kn, p.kn_wall());
         assert_eq!(s.inv_m[7], 1.0 / p.particle_mass());
+        assert_eq!((s.inv_m1, s.inv_i1), (s.inv_m[0], s.inv_i[0]));
     }
 }

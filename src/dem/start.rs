@@ -5,8 +5,7 @@
 //! half-step velocities the integrator of [`super::engine`] steps from.
 
 use super::checks;
-use super::contact::ContactConsts;
-use super::engine::{Accumulators, Consts, Simulation};
+use super::engine::{Accumulators, Simulation};
 use super::error::DemError;
 use super::handoff::EndState;
 use super::neighbor::NeighborLists;
@@ -136,21 +135,6 @@ impl Simulation {
     }
 }
 
-/// The constants of the contact loop and the kicks that `params` give.
-fn consts(params: &Params) -> Consts {
-    let m = params.particle_mass();
-    let i = 0.4 * m * params.radius * params.radius;
-    let mat = params.material;
-    let mk = |kn| ContactConsts {
-        kn,
-        gamma_n: mat.gamma_n,
-        gamma_s: mat.gamma_s,
-        mu: mat.friction,
-        clamp: params.law.clamp_normal,
-    };
-    Consts { pair: mk(params.kn_pair()), wall: mk(params.kn_wall()), inv_m: 1.0 / m, inv_i: 1.0 / i }
-}
-
 impl Simulation {
     /// A simulation of `params` from its parts, at t = 0 with no totals
     /// and no forces yet: the common ground of a start here (which then
@@ -162,7 +146,6 @@ impl Simulation {
         if particles.len() != params.n || scratch.now.fx.len() != params.n {
             return Err(DemError::invalid("particles.n", params.n, &format!("the checkpoint holds {} spheres; resume it with the scene it was taken from", particles.len())));
         }
-        let k = consts(&params);
         let sizes = Sizes::of(&params);
         let dt = params.dt;
         Ok(Simulation {
@@ -176,7 +159,6 @@ impl Simulation {
             f_part: 0.0,
             lists,
             scratch,
-            k,
             sizes,
             f_box: 0.0,
             f_spring: 0.0,
