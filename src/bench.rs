@@ -159,7 +159,7 @@ pub fn run(quick: bool) -> Result<(Bed, f64, Vec<BenchRow>), DemError> {
 /// (each sphere's radius, 1/m and 1/I, constants by species), so that its
 /// rows against the one-size rows measure what that path costs.
 fn two_species(mut p: Params) -> Params {
-    let half = crate::dem::species::Species { n: p.n / 2, radius: p.radius, density: p.density };
+    let half = crate::dem::species::Species { n: p.n / 2, radius: p.radius, density: p.density, material: None };
     p.species = Some(vec![half, crate::dem::species::Species { n: p.n - half.n, ..half }]);
     p
 }

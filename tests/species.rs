@@ -46,8 +46,8 @@ fn species_resolve_in_order_with_the_shared_density_as_default() {
     let p = &s.params;
     assert_eq!((p.n, p.radius, p.r_min()), (150, 0.003, 0.0015));
     let list = p.species.as_ref().unwrap();
-    assert_eq!(list[0], Species { n: 50, radius: 0.003, density: 7800.0 });
-    assert_eq!(list[1], Species { n: 100, radius: 0.0015, density: 2500.0 });
+    assert_eq!(list[0], Species { n: 50, radius: 0.003, density: 7800.0, material: None });
+    assert_eq!(list[1], Species { n: 100, radius: 0.0015, density: 2500.0, material: None });
     let radii = p.radii();
     assert_eq!(radii.len(), 150);
     assert!(radii[..50].iter().all(|&r| r == 0.003) && radii[50..].iter().all(|&r| r == 0.0015));
@@ -86,7 +86,7 @@ fn the_time_step_check_covers_the_smallest_species() {
     let p = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
     check_time_step(&p, 0.0).unwrap();
     let mut q = p.clone();
-    q.species = Some(vec![Species { n: 250, radius: 0.003, density: 8030.0 }, Species { n: 10, radius: 0.0002, density: 8030.0 }]);
+    q.species = Some(vec![Species { n: 250, radius: 0.003, density: 8030.0, material: None }, Species { n: 10, radius: 0.0002, density: 8030.0, material: None }]);
     q.n = 260;
     let e = check_time_step(&q, 0.0).unwrap_err();
     assert!(matches!(e, DemError::TimeStepTooLarge { .. }), "{e}");

@@ -63,9 +63,10 @@ pub fn contact_times(p: &Params, v: f64) -> (f64, f64) {
     let mut tc = f64::INFINITY;
     let mut tau = f64::INFINITY;
     // with species, every pair of them and each against a wall
-    for (m_eff, kn) in p.contact_kinds() {
+    for k in p.contact_kinds() {
+        let (m_eff, kn) = (k.m_eff, k.consts.kn);
         tc = tc.min(hertz_contact_time(m_eff, kn, v));
-        let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
+        let gs = k.consts.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {
             // tangential relaxation of a sphere (rolling-coupled mass 2/7 m_eff)
             tau = tau.min(2.0 / 7.0 * m_eff / gs);

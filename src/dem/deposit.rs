@@ -206,9 +206,10 @@ fn auto_step(p: &Params, height: f64) -> f64 {
     use super::checks::{hertz_contact_time, hertz_peak_overlap};
     let v = (2.0 * p.gravity * height).sqrt().max(1e-3);
     let mut dt = f64::INFINITY;
-    for (m_eff, kn) in p.contact_kinds() {
+    for k in p.contact_kinds() {
+        let (m_eff, kn) = (k.m_eff, k.consts.kn);
         dt = dt.min(hertz_contact_time(m_eff, kn, v) / SETTLE_STEPS_PER_CONTACT);
-        let gs = p.material.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
+        let gs = k.consts.gamma_s * hertz_peak_overlap(m_eff, kn, v).sqrt();
         if gs > 0.0 {
             dt = dt.min(0.5 * 2.0 / 7.0 * m_eff / gs);
         }

@@ -20,6 +20,7 @@ pub mod forces;
 pub mod frames;
 pub mod error;
 pub mod handoff;
+pub mod material;
 pub mod neighbor;
 pub mod params;
 pub mod record;

@@ -3,29 +3,21 @@
 //! code directly; consumed by [`super::engine`] and [`super::deposit`].
 
 use serde::Serialize;
+use super::contact::ContactConsts;
 use super::error::DemError;
+pub use super::material::Material;
+use super::material::mix;
 use super::species::{reduced, Species};
 
-/// Grain material (paper Table 1); the walls are made of the same material.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Material {
-    /// Young's modulus E, Pa.
-    pub young: f64,
-    /// Poisson's ratio ν, dimensionless, in (−1, 0.5).
-    pub poisson: f64,
-    /// Dynamic friction coefficient μ_d (Eq. 2).
-    pub friction: f64,
-    /// Normal damping γ_n, kg s⁻¹ m⁻¹ᐟ² (Eq. 1).
-    pub gamma_n: f64,
-    /// Shear damping γ_s, kg s⁻¹ m⁻¹ᐟ² (Eq. 2).
-    pub gamma_s: f64,
-}
-
-impl Material {
-    /// The paper's steel (Table 1).
-    pub fn paper() -> Self {
-        Material { young: 2.03e11, poisson: 0.28, friction: 0.3, gamma_n: 3.660e3, gamma_s: 1.098e4 }
-    }
+/// One kind of contact a bed can make ([`Params::contact_kinds`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactKind {
+    /// Reduced mass, kg (the sphere's own against a wall).
+    pub m_eff: f64,
+    /// A sphere against a wall.
+    pub wall: bool,
+    /// Its constants: k_n, damping, friction.
+    pub consts: ContactConsts,
 }
 
 /// How k_n of Eq. 1 is read. The paper prints k_n = (2/3) E √(R/2)/(1−ν²) but
@@ -216,7 +208,7 @@ impl Params {
     pub fn species_list(&self) -> Vec<Species> {
         match &self.species {
             Some(s) => s.clone(),
-            None => vec![Species { n: self.n, radius: self.radius, density: self.density }],
+            None => vec![Species { n: self.n, radius: self.radius, density: self.density, material: None }],
         }
     }
 
@@ -243,28 +235,38 @@ impl Params {
         }
     }
 
-    /// Every kind of contact the bed can make, as (reduced mass kg, k_n):
-    /// sphere–sphere for each pair of species, then sphere–wall for each
-    /// species (one size: R/2 and m/2 between spheres, R and m at a wall).
-    /// What the time-step checks take the shortest contact time over.
-    pub fn contact_kinds(&self) -> Vec<(f64, f64)> {
+    /// Every kind of contact the bed can make, with its reduced mass and
+    /// constants: sphere–sphere for each pair of species, then sphere–wall
+    /// for each species (one size: R/2 and m/2 between spheres, R and m at a
+    /// wall). What the time-step checks take the shortest contact time over.
+    pub fn contact_kinds(&self) -> Vec<ContactKind> {
+        let kind = |m_eff, wall, a: &Material, b: &Material, r| ContactKind { m_eff, wall, consts: self.contact(a, b, r) };
+        let w = &self.material;
         match &self.species {
             None => {
                 let m = self.particle_mass();
-                vec![(0.5 * m, self.kn_pair()), (m, self.kn_wall())]
+                vec![kind(0.5 * m, false, w, w, self.radius / 2.0), kind(m, true, w, w, self.radius)]
             }
             Some(list) => {
                 let mut out = Vec::new();
                 for (a, sa) in list.iter().enumerate() {
                     for sb in &list[a..] {
                         let (m, r) = reduced(sa.mass(), sa.radius, sb.mass(), sb.radius);
-                        out.push((m, self.stiffness(r)));
+                        out.push(kind(m, false, &sa.material_or(w), &sb.material_or(w), r));
                     }
                 }
-                out.extend(list.iter().map(|s| (s.mass(), self.stiffness(s.radius))));
+                out.extend(list.iter().map(|s| kind(s.mass(), true, &s.material_or(w), w, s.radius)));
                 out
             }
         }
+    }
+
+    /// The constants of a contact between bodies of materials `a` and `b`
+    /// (mixed by [`mix`]; a wall is of `self.material`) with reduced radius
+    /// `r_eff`, m.
+    pub fn contact(&self, a: &Material, b: &Material, r_eff: f64) -> ContactConsts {
+        let m = mix(a, b);
+        ContactConsts { kn: self.stiffness_with(m.plane_modulus, r_eff), gamma_n: m.gamma_n, gamma_s: m.gamma_s, mu: m.friction, clamp: self.law.clamp_normal }
     }
 
     /// Mass of one sphere, kg (of one size; see [`Self::species_list`]).
@@ -282,7 +284,13 @@ impl Params {
 
     /// Normal stiffness k_n, N m⁻³ᐟ², for reduced radius `r_eff` (Eq. 1).
     pub fn stiffness(&self, r_eff: f64) -> f64 {
-        let e = self.material.young / (1.0 - self.material.poisson.powi(2));
+        self.stiffness_with(self.material.plane_modulus(), r_eff)
+    }
+
+    /// Normal stiffness k_n, N m⁻³ᐟ², of a contact of plane modulus `e`, Pa
+    /// (E/(1−ν²) of one material, [`super::material::Mixed`] of two), and
+    /// reduced radius `r_eff`, m (Eq. 1, read as `contact.stiffness` says).
+    pub fn stiffness_with(&self, e: f64, r_eff: f64) -> f64 {
         let r = match self.law.stiffness {
             StiffnessModel::Hertz => r_eff,
             StiffnessModel::PaperLiteral => r_eff / 2.0,
@@ -335,14 +343,21 @@ impl Params {
                 return Err(DemError::invalid("particles.n", self.n, &format!("must equal the species' sum {total} (and particles.radius their largest radius {rmax} m): resolve the scene through Scene, or set both")));
             }
         }
-        pos("material.young", self.material.young)?;
-        let nu = self.material.poisson;
-        if !(nu > -1.0 && nu < 0.5) {
-            return Err(DemError::invalid("material.poisson", nu, "must lie in (-1, 0.5)"));
+        let material = |at: &str, m: &Material| -> Result<(), DemError> {
+            pos(&format!("{at}.young"), m.young)?;
+            if !(m.poisson > -1.0 && m.poisson < 0.5) {
+                return Err(DemError::invalid(&format!("{at}.poisson"), m.poisson, "must lie in (-1, 0.5)"));
+            }
+            nonneg(&format!("{at}.friction"), m.friction)?;
+            nonneg(&format!("{at}.gamma_n"), m.gamma_n)?;
+            nonneg(&format!("{at}.gamma_s"), m.gamma_s)
+        };
+        material("material", &self.material)?;
+        for (k, s) in self.species.iter().flatten().enumerate() {
+            if let Some(m) = &s.material {
+                material(&format!("particles.species[{k}].material"), m)?;
+            }
         }
-        nonneg("material.friction", self.material.friction)?;
-        nonneg("material.gamma_n", self.material.gamma_n)?;
-        nonneg("material.gamma_s", self.material.gamma_s)?;
         pos("box.lx", self.geom.lx)?;
         pos("box.ly", self.geom.ly)?;
         pos("box.lz", self.geom.lz)?;

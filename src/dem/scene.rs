@@ -62,6 +62,20 @@ pub struct RawSpecies {
     pub n: usize,
     pub radius: f64,
     pub density: Option<f64>,
+    pub material: Option<RawSpeciesMaterial>,
+}
+
+/// A species' own material (`particles.species[k].material`): each key it
+/// leaves out is the scene's `material` one; `material.softening` applies to
+/// it as to the walls (one factor for the whole scene, so it has none).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSpeciesMaterial {
+    pub young: Option<f64>,
+    pub poisson: Option<f64>,
+    pub friction: Option<f64>,
+    pub gamma_n: Option<f64>,
+    pub gamma_s: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -73,6 +87,21 @@ pub struct RawMaterial {
     pub gamma_n: Option<f64>,
     pub gamma_s: Option<f64>,
     pub softening: Option<f64>,
+}
+
+impl RawMaterial {
+    /// The material these keys give, the paper's steel where they are left
+    /// out, before `softening`.
+    fn unsoftened(&self) -> Material {
+        let pm = Material::paper();
+        Material {
+            young: self.young.unwrap_or(pm.young),
+            poisson: self.poisson.unwrap_or(pm.poisson),
+            friction: self.friction.unwrap_or(pm.friction),
+            gamma_n: self.gamma_n.unwrap_or(pm.gamma_n),
+            gamma_s: self.gamma_s.unwrap_or(pm.gamma_s),
+        }
+    }
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -273,7 +302,26 @@ impl RawScene {
             return Err(DemError::invalid("particles.species", "[]", "list at least one species, {n, radius, density}, or remove the key for one size").into());
         }
         let density = self.particles.density.unwrap_or(8030.0);
-        let out: Vec<Species> = list.iter().map(|s| Species { n: s.n, radius: s.radius, density: s.density.unwrap_or(density) }).collect();
+        // before softening, which resolve applies to the walls and species alike
+        let scene = self.material.unsoftened();
+        let own = |m: &RawSpeciesMaterial| Material {
+            young: m.young.unwrap_or(scene.young),
+            poisson: m.poisson.unwrap_or(scene.poisson),
+            friction: m.friction.unwrap_or(scene.friction),
+            gamma_n: m.gamma_n.unwrap_or(scene.gamma_n),
+            gamma_s: m.gamma_s.unwrap_or(scene.gamma_s),
+        };
+        let out: Vec<Species> = list
+            .iter()
+            .map(|s| Species {
+                n: s.n,
+                radius: s.radius,
+                density: s.density.unwrap_or(density),
+                // the scene's own material is no material of its own: the same
+                // constants and the same cache key as leaving it out
+                material: s.material.as_ref().map(own).filter(|m| *m != scene),
+            })
+            .collect();
         let total: usize = out.iter().map(|s| s.n).sum();
         if let Some(n) = self.particles.n {
             if n != total {
@@ -290,8 +338,7 @@ impl RawScene {
 
     pub fn resolve(self) -> Result<Scene, SceneError> {
         let d = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
-        let pm = Material::paper();
-        let species = self.species()?;
+        let mut species = self.species()?;
         let m = self.material;
         let stiffness = match self.contact.stiffness.as_deref() {
             None | Some("hertz") => StiffnessModel::Hertz,
@@ -352,6 +399,9 @@ impl RawScene {
             return Err(DemError::invalid("material.softening", s, "use a factor > 0 (1 = the given stiffness; 1000 = grains 1000 times softer)").into());
         }
         let damping = s.powf(-0.6);
+        for sp in species.iter_mut().flatten() {
+            sp.material = sp.material.map(|own| own.softened(s, damping));
+        }
         let radius = match &species {
             Some(list) => list.iter().map(|s| s.radius).fold(0.0, f64::max),
             None => self.particles.radius.unwrap_or(d.radius),
@@ -360,13 +410,7 @@ impl RawScene {
             n,
             radius,
             density: self.particles.density.unwrap_or(d.density),
-            material: Material {
-                young: m.young.unwrap_or(pm.young) / s,
-                poisson: m.poisson.unwrap_or(pm.poisson),
-                friction: m.friction.unwrap_or(pm.friction),
-                gamma_n: m.gamma_n.unwrap_or(pm.gamma_n) * damping,
-                gamma_s: m.gamma_s.unwrap_or(pm.gamma_s) * damping,
-            },
+            material: m.unsoftened().softened(s, damping),
             law: ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) },
             geom: BoxGeom {
                 lx: self.geom.lx.unwrap_or(d.geom.lx),

@@ -1,9 +1,10 @@
-//! Sphere species: beds of several sizes and densities (`particles.species`,
-//! a binary mixture or a size distribution in classes), one material for
-//! all. [`Species`] is what a scene declares; [`Sizes`] is what a run derives
-//! from it: every sphere's radius, mass and moment of inertia, and the
-//! contact constants of every pair of species and of each species against a
-//! wall, which the contact loop of [`super::forces`] looks up by species.
+//! Sphere species: beds of several sizes, densities and materials
+//! (`particles.species`, a binary mixture or a size distribution in
+//! classes). [`Species`] is what a scene declares; [`Sizes`] is what a run
+//! derives from it: every sphere's radius, mass and moment of inertia, and
+//! the contact constants of every pair of species and of each species
+//! against a wall (materials mixed by [`super::material::mix`]), which the
+//! contact loop of [`super::forces`] looks up by species.
 //!
 //! A bed of one size (the paper's, and every scene without `species`) keeps
 //! its own code path with the constants in registers, so adding species
@@ -17,6 +18,7 @@
 use serde::Serialize;
 
 use super::contact::ContactConsts;
+use super::material::Material;
 use super::params::Params;
 
 /// One species of spheres.
@@ -28,12 +30,22 @@ pub struct Species {
     pub radius: f64,
     /// Density, kg/m³.
     pub density: f64,
+    /// Its own material; None: the scene's `material` (the walls'). Left
+    /// out of the serialized scene when None, so the cache keys of beds of
+    /// one material stay what they were.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub material: Option<Material>,
 }
 
 impl Species {
     /// Mass of one sphere, kg: ρ (4/3) π R³.
     pub fn mass(&self) -> f64 {
         self.density * 4.0 / 3.0 * std::f64::consts::PI * self.radius.powi(3)
+    }
+
+    /// Its material: its own, else `scene` (the scene's, the walls').
+    pub fn material_or(&self, scene: &Material) -> Material {
+        self.material.unwrap_or(*scene)
     }
 
     /// Volume of one sphere, m³.
@@ -84,8 +96,6 @@ impl Sizes {
     /// The sizes `params` declare (one species without `particles.species`).
     pub fn of(params: &Params) -> Self {
         let list = params.species_list();
-        let mat = params.material;
-        let mk = |kn| ContactConsts { kn, gamma_n: mat.gamma_n, gamma_s: mat.gamma_s, mu: mat.friction, clamp: params.law.clamp_normal };
         let ns = list.len();
         let mut s = Sizes {
             radius: Vec::with_capacity(params.n),
@@ -117,15 +127,17 @@ impl Sizes {
                 s.kind.push(k as u16);
             }
         }
+        let w = &params.material;
         if s.mono {
-            s.pair.push(mk(params.kn_pair()));
-            s.wall.push(mk(params.kn_wall()));
+            s.pair.push(params.contact(w, w, params.radius / 2.0));
+            s.wall.push(params.contact(w, w, params.radius));
         } else {
             for a in &list {
                 for b in &list {
-                    s.pair.push(mk(params.stiffness(reduced(a.mass(), a.radius, b.mass(), b.radius).1)));
+                    let r = reduced(a.mass(), a.radius, b.mass(), b.radius).1;
+                    s.pair.push(params.contact(&a.material_or(w), &b.material_or(w), r));
                 }
-                s.wall.push(mk(params.stiffness(a.radius)));
+                s.wall.push(params.contact(&a.material_or(w), w, a.radius));
             }
         }
         s
@@ -161,7 +173,7 @@ mod tests {
     #[test]
     fn a_binary_mixture_has_its_constants_by_species() {
         let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
-        p.species = Some(vec![Species { n: 2, radius: 0.003, density: 8030.0 }, Species { n: 3, radius: 0.0015, density: 2500.0 }]);
+        p.species = Some(vec![Species { n: 2, radius: 0.003, density: 8030.0, material: None }, Species { n: 3, radius: 0.0015, density: 2500.0, material: None }]);
         p.n = 5;
         p.radius = 0.003;
         let s = Sizes::of(&p);

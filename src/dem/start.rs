@@ -198,7 +198,7 @@ pub fn given_overlap_tolerance(p: &Params) -> f64 {
     // the softest wall contact: the smallest sphere's
     let kn = match &p.species {
         None => p.kn_wall(),
-        Some(list) => list.iter().map(|s| p.stiffness(s.radius)).fold(f64::INFINITY, f64::min),
+        Some(_) => p.contact_kinds().iter().filter(|k| k.wall).map(|k| k.consts.kn).fold(f64::INFINITY, f64::min),
     };
     (w / kn).powf(2.0 / 3.0).min(1e-2 * p.r_min())
 }

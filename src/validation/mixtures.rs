@@ -16,7 +16,7 @@ use crate::dem::{DemError, Drive, Material, Params, Simulation};
 /// The large and small species of the cases: the paper's 3 mm steel and a
 /// 1.5 mm sphere of density 2500 kg/m³ (glass), one material for both.
 pub fn pair_species() -> [Species; 2] {
-    [Species { n: 1, radius: 0.003, density: 8030.0 }, Species { n: 1, radius: 0.0015, density: 2500.0 }]
+    [Species { n: 1, radius: 0.003, density: 8030.0, material: None }, Species { n: 1, radius: 0.0015, density: 2500.0, material: None }]
 }
 
 /// `species` in the fixed 0.1 m box without gravity of
@@ -28,25 +28,32 @@ pub fn mixed(species: &[Species], material: Material, v: f64, dt: f64) -> Params
     p
 }
 
-/// Outcome of a head-on collision of the two species.
-struct Collision {
-    contact_time: f64,
-    peak_overlap: f64,
-    restitution: f64,
+/// Outcome of a head-on collision of two species.
+pub(super) struct Collision {
+    pub contact_time: f64,
+    pub peak_overlap: f64,
+    pub restitution: f64,
     /// Total momentum after, over m_eff v.
-    momentum: f64,
-    m_eff: f64,
-    kn: f64,
+    pub momentum: f64,
+    pub m_eff: f64,
+    pub kn: f64,
 }
 
 /// The large sphere against the small one head-on at relative speed `v`,
 /// centre of mass at rest, `steps` steps per Hertz contact time.
 fn head_on(material: Material, v: f64, steps: f64) -> Result<Collision, DemError> {
     let [a, b] = pair_species();
-    let probe = mixed(&[a, b], material, v, 1.0);
+    let r_eff = reduced(a.mass(), a.radius, b.mass(), b.radius).1;
+    let kn = mixed(&[a, b], material, v, 1.0).stiffness(r_eff);
+    head_on_of([a, b], material, kn, v, steps)
+}
+
+/// Sphere `a` against sphere `b` head-on at relative speed `v` in a scene of
+/// `material`, centre of mass at rest, `steps` steps per the Hertz contact
+/// time of stiffness `kn` (the reference's, N m⁻³ᐟ²).
+pub(super) fn head_on_of([a, b]: [Species; 2], material: Material, kn: f64, v: f64, steps: f64) -> Result<Collision, DemError> {
     let (ma, mb) = (a.mass(), b.mass());
-    let (m_eff, r_eff) = reduced(ma, a.radius, mb, b.radius);
-    let kn = probe.stiffness(r_eff);
+    let m_eff = reduced(ma, a.radius, mb, b.radius).0;
     let dt = hertz_contact_time(m_eff, kn, v) / steps;
     let gap = 5.0 * v * dt;
     let pos = [[0.05 - a.radius - gap / 2.0, 0.05, 0.05], [0.05 + b.radius + gap / 2.0, 0.05, 0.05]];
@@ -148,11 +155,18 @@ pub fn oblique(res: Resolution) -> Result<Vec<Check>, DemError> {
 /// energy within 1e-5 of the initial kinetic energy at every step.
 pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
     let [a, b] = pair_species();
-    let sp = [Species { n: 20, ..a }, Species { n: 40, ..b }];
     let mat = Material { gamma_n: 0.0, gamma_s: 0.0, friction: 0.0, ..Material::paper() };
+    bouncing([Species { n: 20, ..a }, Species { n: 40, ..b }], mat, "conservative bouncing mixture", 50.0, res)
+}
+
+/// As [`energy`] for the species `sp` (20 and 40 of them) in a scene of
+/// `mat` (conservative: every material involved without damping or
+/// friction), at 1/`per_contact` of the shortest contact time, checks named
+/// after `what`.
+pub(super) fn bouncing(sp: [Species; 2], mat: Material, what: &str, per_contact: f64, res: Resolution) -> Result<Vec<Check>, DemError> {
     let probe = mixed(&sp, mat, 1.0, 1.0);
     let tc = crate::dem::checks::contact_times(&probe, 1.0).0;
-    let mut p = mixed(&sp, mat, 1.0, tc / 50.0);
+    let mut p = mixed(&sp, mat, 1.0, tc / per_contact);
     p.geom = crate::dem::params::BoxGeom { lx: 0.03, ly: 0.03, lz: 0.03 };
     let mut rng = crate::random::Stream::seeded(5);
     // a 4 x 4 x 4 lattice of 7 mm spacing: no sphere touches another or a wall
@@ -165,9 +179,9 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
     sim.run(steps, 1, |s| worst = worst.max((s.energy().total() - e0.total()).abs()))?;
     let collisions = sim.acc.contact_evals;
     Ok(vec![
-        Check::abs(format!("conservative bouncing mixture, {steps} steps (every step): max |dE| / E_kin(0)"), worst / e0.kinetic, 0.0, 1e-5),
+        Check::abs(format!("{what}, {steps} steps (every step): max |dE| / E_kin(0)"), worst / e0.kinetic, 0.0, 1e-5),
         // the spheres must have met for the check to mean anything
-        Check::rel("conservative bouncing mixture: contact evaluations, at least 100", (collisions as f64).min(100.0), 100.0, 1e-9),
+        Check::rel(format!("{what}: contact evaluations, at least 100"), (collisions as f64).min(100.0), 100.0, 1e-9),
     ])
 }
 
@@ -178,22 +192,31 @@ pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
 /// at a step 1000^(2/5) times longer, which leave the weight unchanged.
 pub fn static_bed(res: Resolution) -> Result<Vec<Check>, DemError> {
     let [a, b] = pair_species();
+    settled(vec![Species { n: 40, ..a }, Species { n: 80, ..b }], "static binary bed of 40 + 80", res)
+}
+
+/// As [`static_bed`] for the species `sp` in the paper's box and steel
+/// walls, softened alike at the test suite's resolution; the check named
+/// after `what`.
+pub(super) fn settled(mut sp: Vec<Species>, what: &str, res: Resolution) -> Result<Vec<Check>, DemError> {
     let mut p = Params::paper(0.1225, 7.6, Drive::Fixed);
-    p.species = Some(vec![Species { n: 40, ..a }, Species { n: 80, ..b }]);
-    p.n = 120;
+    p.n = sp.iter().map(|s| s.n).sum();
     if res == Resolution::Quick {
         let s: f64 = 1000.0;
-        p.material.young /= s;
-        p.material.gamma_n *= s.powf(-0.6);
-        p.material.gamma_s *= s.powf(-0.6);
+        p.material = p.material.softened(s, s.powf(-0.6));
+        for x in &mut sp {
+            x.material = x.material.map(|m| m.softened(s, s.powf(-0.6)));
+        }
         p.dt *= s.powf(0.4);
         p.guards.max_overlap = 0.45;
     }
+    p.radius = sp.iter().map(|s| s.radius).fold(0.0, f64::max);
+    p.species = Some(sp);
     let bed = deposit(&p, &DepositionParams::default())?;
     let mut sim = Simulation::new(p.clone(), &bed.positions)?;
     let t = 0.02;
     sim.run((t / p.dt).round() as u64, u64::MAX, |_| {})?;
     let mean = sim.acc.impulse_part / sim.t;
     let weight = p.total_particle_mass() * p.gravity;
-    Ok(vec![Check::rel("static binary bed of 40 + 80: mean F_part / (-m_p g)", -mean / weight, 1.0, 1e-3)])
+    Ok(vec![Check::rel(format!("{what}: mean F_part / (-m_p g)"), -mean / weight, 1.0, 1e-3)])
 }

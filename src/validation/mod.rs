@@ -11,8 +11,13 @@
 //!   Hertz and the viscoelastic theory with reduced mass and radius, angular
 //!   momentum of an oblique collision, energy of a bouncing mixture, the
 //!   weight of a binary bed.
+//! - [`materials`]: beds of two materials: steel against glass and glass on
+//!   the steel walls against Hertz with the two-body modulus and the
+//!   viscoelastic theory at the mixed damping, sliding at the mixed
+//!   friction, energy and weight of a steel-glass bed.
 
 pub mod collisions;
+pub mod materials;
 pub mod mixtures;
 pub mod system;
 pub mod theory;
@@ -92,6 +97,11 @@ pub fn run_all(res: Resolution) -> Result<Vec<Check>, DemError> {
         mixtures::oblique,
         mixtures::energy,
         mixtures::static_bed,
+        materials::unlike_collisions,
+        materials::on_steel,
+        materials::sliding,
+        materials::energy,
+        materials::static_bed,
     ];
     use rayon::prelude::*;
     let out: Result<Vec<Vec<Check>>, DemError> = cases.par_iter().map(|c| c(res)).collect();
