@@ -82,6 +82,7 @@ fn fixture() -> FigureData {
         y: (0..n).map(|i| 0.004 + 0.006 * ((i / 5) % 5) as f64).collect(),
         z: (0..n).map(|i| 0.003 + 0.006 * (i / 25) as f64).collect(),
         radius: None,
+        species: None,
     });
     let setting = |s: &str, role: &str, cost: f64, dm: f64, dc: f64| SettingPoint {
         setting: s.into(),
@@ -188,6 +189,8 @@ fn every_figure_draws_its_data() {
         ("fig6", moved(&|d| d.series[0].f_part.rotate_left(34))),
         // half the particles 2 mm along x
         ("fig1b", moved(&|d| d.snapshot.as_mut().unwrap().x.iter_mut().step_by(2).for_each(|x| *x += 0.002))),
+        // the same spheres as two species: coloured by species
+        ("fig1b", moved(&|d| d.snapshot.as_mut().unwrap().species = Some((0..60).map(|i| i % 2).collect()))),
         ("speed-error", moved(&|d| d.comparison.as_mut().unwrap()[2].dc_rel = 0.045)),
     ];
     for (figure, other) in &cases {

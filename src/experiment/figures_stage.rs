@@ -58,7 +58,17 @@ struct FiguresInput<'a> {
     /// the paper's, or no figure draws them).
     #[serde(skip_serializing_if = "Option::is_none")]
     frf_curves: Option<&'a FrfCurves>,
+    /// Fig. 1b of a bed of several species, coloured by species since
+    /// 2026-12-24 ([`SPECIES_COLOURS`]; left out for a bed of one species,
+    /// so no other key changed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    species_colours: Option<u32>,
 }
+
+/// The version of Fig. 1b's colouring by species, in the key of the figures
+/// of a bed of several species that draw Fig. 1b (1: a colour per species,
+/// lighter with height, and a legend).
+const SPECIES_COLOURS: u32 = 1;
 
 fn numbers(k: &Constants) -> [f64; 7] {
     [k.m, k.k, k.u, k.mp, k.radius, k.lx, k.ly]
@@ -110,6 +120,7 @@ fn key_of(plan: &Plan, published: &Published, g: &Groups) -> (String, serde_json
         group: if draws_curves { &g.names[0] } else { "" },
         others: g.names.iter().zip(&g.consts).skip(1).filter(|_| draws_curves).map(|(n, k)| (n.as_str(), numbers(k))).collect(),
         frf_curves: Some(&plan.figure_curves).filter(|c| draws_curves && **c != FrfCurves::default()),
+        species_colours: Some(SPECIES_COLOURS).filter(|_| plan.figures.iter().any(|f| f == "fig1b") && plan.points.iter().any(|p| p.scene.params.species.is_some())),
     };
     let value = canon::value(&input);
     (canon::hash_bytes(canon::text(&value).as_bytes()), value)

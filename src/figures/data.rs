@@ -126,6 +126,9 @@ pub struct Particles {
     /// Each sphere's radius, m, where the table has the column (a bed of
     /// several species); None: all of the system's radius.
     pub radius: Option<Vec<f64>>,
+    /// Each sphere's species (from 0), where the table has the column (a
+    /// bed of several species, sizes or materials); None: one species.
+    pub species: Option<Vec<u32>>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -231,7 +234,11 @@ impl FigureData {
                 Ok(_) => Some(col("radius")?),
                 Err(_) => None,
             };
-            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), f: first("f"), group, x: col("x")?, y: col("y")?, z: col("z")?, radius })
+            let species = match df.column("species") {
+                Ok(c) => Some(c.u32().map_err(|x| e(x.to_string()))?.into_no_null_iter().collect()),
+                Err(_) => None,
+            };
+            Some(Particles { lz: col("lz")?.first().copied().unwrap_or(f64::NAN), f: first("f"), group, x: col("x")?, y: col("y")?, z: col("z")?, radius, species })
         } else {
             None
         };

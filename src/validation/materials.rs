@@ -139,14 +139,16 @@ pub fn sliding(res: Resolution) -> Result<Vec<Check>, DemError> {
 }
 
 /// A conservative bouncing bed of 20 steel and 40 glass spheres (every
-/// material without damping or friction): energy kept within 1e-5, at 1/100
-/// of the shortest contact time (at 1/50, the mixture of sizes' step, it
-/// drifts by 3.5e-5; 5.0e-6 at 1/100 and 1.0e-6 at 1/200: Verlet's error,
-/// converging).
+/// material without damping or friction): energy kept within 1e-5, at 1/200
+/// of the shortest contact time, about the paper's δt for its steel at 1
+/// m/s. Over 2e4 steps it drifts by 3.5e-5 at 1/50 (the mixture of sizes'
+/// step, whose energetic large spheres have longer contacts than its
+/// shortest), 5.0e-6 at 1/100 and 1.0e-6 at 1/200: Verlet's error,
+/// converging; over 1e5 steps at 1/100, 1.03e-5.
 pub fn energy(res: Resolution) -> Result<Vec<Check>, DemError> {
     let none = |m: Material| Material { gamma_n: 0.0, gamma_s: 0.0, friction: 0.0, ..m };
     let [a, b] = steel_and(none(glass()));
-    bouncing([Species { n: 20, ..a }, Species { n: 40, ..b }], none(Material::paper()), "conservative bouncing steel-glass bed", 100.0, res)
+    bouncing([Species { n: 20, ..a }, Species { n: 40, ..b }], none(Material::paper()), "conservative bouncing steel-glass bed", 200.0, res)
 }
 
 /// A settled bed of 60 steel and 60 glass spheres weighs its weight within 0.1%.
