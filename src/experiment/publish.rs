@@ -169,7 +169,8 @@ fn tagged(df: DataFrame, c: f64, lz: f64, f: f64) -> PolarsResult<DataFrame> {
 
 /// A recorded tail tagged with its point and with what sets its fidelity,
 /// so that a dataset that mixes settings says which run each row is:
-/// `young` (Pa, after any softening), `dt` (s), `duration` (s, the run's
+/// `young` (Pa, after any softening; the scene's material, the walls'),
+/// `dt` (s), `duration` (s, the run's
 /// length) and `seed` (the deposition's); and with the steadiness of its
 /// own analysis window (`steady`, `spread`, as in the frf table: this run's,
 /// a dedicated longer one where `publish.timeseries_duration` asks).
