@@ -6,10 +6,12 @@
 # `experiments/mixture.yaml`: grains 100 times softer (every material
 # alike), 40 steps per contact of the stiffest pair, 2 s runs analysed over
 # their second half, started on the steady orbit of the linear system
-# M + m_p. These shortcuts were checked against the paper's model for the
-# paper's bed and for a mixture of sizes, not for two materials: check them
-# for a bed of your own before trusting them (README, "Speed against
-# error"). A sweep may vary the glass by its index, e.g.
+# M + m_p. `experiments/steel-glass-check.yaml` checks these grains
+# against the given materials at the paper's time step for this bed at
+# 0.057 and 0.1225 m (within 0.010 m_p and 1.4%); the other shortcuts were
+# checked for the paper's bed only: check them for a bed of your own before
+# trusting them (README, "Speed against error"). A sweep may vary the
+# glass by its index, e.g.
 # `particles.species.1.material.young: [6.3e10, 1.0e11]`.
 name: steel-glass
 description: >
