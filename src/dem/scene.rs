@@ -62,20 +62,9 @@ pub struct RawSpecies {
     pub n: usize,
     pub radius: f64,
     pub density: Option<f64>,
-    pub material: Option<RawSpeciesMaterial>,
-}
-
-/// A species' own material (`particles.species[k].material`): each key it
-/// leaves out is the scene's `material` one; `material.softening` applies to
-/// it as to the walls (one factor for the whole scene, so it has none).
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawSpeciesMaterial {
-    pub young: Option<f64>,
-    pub poisson: Option<f64>,
-    pub friction: Option<f64>,
-    pub gamma_n: Option<f64>,
-    pub gamma_s: Option<f64>,
+    /// The species' own material: the keys of `material` but `softening`
+    /// (each one left out is the scene's; the scene's softening applies).
+    pub material: Option<RawMaterial>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -90,16 +79,15 @@ pub struct RawMaterial {
 }
 
 impl RawMaterial {
-    /// The material these keys give, the paper's steel where they are left
+    /// The material these keys give, `base`'s values where they are left
     /// out, before `softening`.
-    fn unsoftened(&self) -> Material {
-        let pm = Material::paper();
+    fn over(&self, base: &Material) -> Material {
         Material {
-            young: self.young.unwrap_or(pm.young),
-            poisson: self.poisson.unwrap_or(pm.poisson),
-            friction: self.friction.unwrap_or(pm.friction),
-            gamma_n: self.gamma_n.unwrap_or(pm.gamma_n),
-            gamma_s: self.gamma_s.unwrap_or(pm.gamma_s),
+            young: self.young.unwrap_or(base.young),
+            poisson: self.poisson.unwrap_or(base.poisson),
+            friction: self.friction.unwrap_or(base.friction),
+            gamma_n: self.gamma_n.unwrap_or(base.gamma_n),
+            gamma_s: self.gamma_s.unwrap_or(base.gamma_s),
         }
     }
 }
@@ -303,14 +291,12 @@ impl RawScene {
         }
         let density = self.particles.density.unwrap_or(8030.0);
         // before softening, which resolve applies to the walls and species alike
-        let scene = self.material.unsoftened();
-        let own = |m: &RawSpeciesMaterial| Material {
-            young: m.young.unwrap_or(scene.young),
-            poisson: m.poisson.unwrap_or(scene.poisson),
-            friction: m.friction.unwrap_or(scene.friction),
-            gamma_n: m.gamma_n.unwrap_or(scene.gamma_n),
-            gamma_s: m.gamma_s.unwrap_or(scene.gamma_s),
-        };
+        let scene = self.material.over(&Material::paper());
+        for (k, s) in list.iter().enumerate() {
+            if let Some(f) = s.material.as_ref().and_then(|m| m.softening) {
+                return Err(DemError::invalid(&format!("particles.species[{k}].material.softening"), f, "softening is the scene's, one factor for every material and the walls: set material.softening instead").into());
+            }
+        }
         let out: Vec<Species> = list
             .iter()
             .map(|s| Species {
@@ -319,7 +305,7 @@ impl RawScene {
                 density: s.density.unwrap_or(density),
                 // the scene's own material is no material of its own: the same
                 // constants and the same cache key as leaving it out
-                material: s.material.as_ref().map(own).filter(|m| *m != scene),
+                material: s.material.as_ref().map(|m| m.over(&scene)).filter(|m| *m != scene),
             })
             .collect();
         let total: usize = out.iter().map(|s| s.n).sum();
@@ -410,7 +396,7 @@ impl RawScene {
             n,
             radius,
             density: self.particles.density.unwrap_or(d.density),
-            material: m.unsoftened().softened(s, damping),
+            material: m.over(&Material::paper()).softened(s, damping),
             law: ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) },
             geom: BoxGeom {
                 lx: self.geom.lx.unwrap_or(d.geom.lx),

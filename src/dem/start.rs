@@ -195,11 +195,8 @@ pub fn check_positions(p: &Params, pos: &[[f64; 3]]) -> Result<(), DemError> {
 /// elastic energy the run would release as a spurious kick.
 pub fn given_overlap_tolerance(p: &Params) -> f64 {
     let w = p.total_particle_mass() * p.gravity.abs();
-    // the softest wall contact: the smallest or softest species'
-    let kn = match &p.species {
-        None => p.kn_wall(),
-        Some(_) => p.contact_kinds().iter().filter(|k| k.wall).map(|k| k.consts.kn).fold(f64::INFINITY, f64::min),
-    };
+    // the softest wall contact: the smallest or softest species' (one size: k_n at R)
+    let kn = p.contact_kinds().iter().filter(|k| k.wall).map(|k| k.consts.kn).fold(f64::INFINITY, f64::min);
     (w / kn).powf(2.0 / 3.0).min(1e-2 * p.r_min())
 }
 

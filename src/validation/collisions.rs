@@ -65,10 +65,19 @@ fn collide_law(material: Material, clamp: bool, wall: bool, v: f64, steps: f64) 
             2.0 * r - (q.x[1] - q.x[0]).abs()
         }
     };
+    let (n_in, peak) = through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
+    let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
+    Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn })
+}
+
+/// Steps `sim` through one collision, at most `max_steps`: until `overlap`
+/// (m, positive in contact) has been positive and is no longer. Returns the
+/// steps in contact and the peak overlap, m.
+pub(super) fn through_contact(sim: &mut Simulation, max_steps: u64, overlap: impl Fn(&Simulation) -> f64) -> Result<(u64, f64), DemError> {
     let (mut inside, mut n_in, mut peak) = (false, 0u64, 0.0f64);
-    for _ in 0..(10.0 * steps) as u64 {
+    for _ in 0..max_steps {
         sim.step()?;
-        let a = overlap(&sim);
+        let a = overlap(sim);
         if a > 0.0 {
             inside = true;
             n_in += 1;
@@ -77,8 +86,7 @@ fn collide_law(material: Material, clamp: bool, wall: bool, v: f64, steps: f64) 
             break;
         }
     }
-    let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
-    Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn })
+    Ok((n_in, peak))
 }
 
 /// Elastic head-on collisions at 1 m/s: t_c and α_max within 0.5%, ε = 1 within 1e-5.

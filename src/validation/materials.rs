@@ -10,6 +10,7 @@
 //! energy of a conservative bouncing bed of both and the weight of a
 //! settled one.
 
+use super::collisions::through_contact;
 use super::mixtures::{bouncing, head_on_of, mixed, settled};
 use super::theory::{damping_parameter, restitution};
 use super::{Check, Resolution};
@@ -80,16 +81,7 @@ pub fn on_steel(res: Resolution) -> Result<Vec<Check>, DemError> {
         let dt = hertz_contact_time(g.mass(), kn, v) / steps;
         let gap = 5.0 * v * dt;
         let mut sim = Simulation::with_velocities(mixed(&[g], steel, v, dt), &[[0.05, 0.05, g.radius + gap]], Some(&[[0.0, 0.0, -v]]))?;
-        let (mut inside, mut n_in) = (false, 0u64);
-        for _ in 0..(10.0 * steps) as u64 {
-            sim.step()?;
-            if sim.particles.z[0] < g.radius {
-                inside = true;
-                n_in += 1;
-            } else if inside {
-                break;
-            }
-        }
+        let (n_in, _) = through_contact(&mut sim, (10.0 * steps) as u64, |s| g.radius - s.particles.z[0])?;
         let e = sim.velocity(0).0[2] / v;
         if elastic {
             out.push(Check::rel("glass on a steel wall, elastic v=1: contact time [s]", n_in as f64 * dt, hertz_contact_time(g.mass(), kn, v), 5e-3));

@@ -60,18 +60,7 @@ pub(super) fn head_on_of([a, b]: [Species; 2], material: Material, kn: f64, v: f
     let (va, vb) = (v * mb / (ma + mb), -v * ma / (ma + mb));
     let mut sim = Simulation::with_velocities(mixed(&[a, b], material, v, dt), &pos, Some(&[[va, 0.0, 0.0], [vb, 0.0, 0.0]]))?;
     let overlap = |s: &Simulation| (a.radius + b.radius) - (s.particles.x[1] - s.particles.x[0]);
-    let (mut inside, mut n_in, mut peak) = (false, 0u64, 0.0f64);
-    for _ in 0..(10.0 * steps) as u64 {
-        sim.step()?;
-        let al = overlap(&sim);
-        if al > 0.0 {
-            inside = true;
-            n_in += 1;
-            peak = peak.max(al);
-        } else if inside {
-            break;
-        }
-    }
+    let (n_in, peak) = super::collisions::through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
     let (ua, ub) = (sim.velocity(0).0[0], sim.velocity(1).0[0]);
     Ok(Collision {
         contact_time: n_in as f64 * dt,
