@@ -49,6 +49,9 @@ fn start_label(scene: &Scene) -> String {
 pub fn run(a: SimArgs) -> anyhow::Result<()> {
     let text = std::fs::read_to_string(&a.scene).with_context(|| format!("cannot read scene {}", a.scene.display()))?;
     let scene = parse_scene(&text).with_context(|| format!("in scene {}", a.scene.display()))?;
+    for note in &scene.notes {
+        eprintln!("{note}");
+    }
     // refuse a bad time step before spending minutes on the deposition
     pdlab::dem::checks::check_time_step(&scene.params, 0.0).with_context(|| format!("in scene {}", a.scene.display()))?;
     let out = match a.checkpoint_every {

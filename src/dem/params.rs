@@ -34,6 +34,18 @@ pub enum StiffnessModel {
     PaperLiteral,
 }
 
+impl StiffnessModel {
+    /// Normal stiffness k_n, N m⁻³ᐟ², of a contact of plane modulus `e`, Pa,
+    /// and reduced radius `r_eff`, m, as this reading of Eq. 1 has it.
+    pub fn kn(self, e: f64, r_eff: f64) -> f64 {
+        let r = match self {
+            StiffnessModel::Hertz => r_eff,
+            StiffnessModel::PaperLiteral => r_eff / 2.0,
+        };
+        2.0 / 3.0 * e * r.sqrt()
+    }
+}
+
 /// Contact-law options that change results.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ContactLaw {
@@ -291,11 +303,7 @@ impl Params {
     /// (E/(1−ν²) of one material, [`super::material::Mixed`] of two), and
     /// reduced radius `r_eff`, m (Eq. 1, read as `contact.stiffness` says).
     pub fn stiffness_with(&self, e: f64, r_eff: f64) -> f64 {
-        let r = match self.law.stiffness {
-            StiffnessModel::Hertz => r_eff,
-            StiffnessModel::PaperLiteral => r_eff / 2.0,
-        };
-        2.0 / 3.0 * e * r.sqrt()
+        self.law.stiffness.kn(e, r_eff)
     }
 
     /// Sphere–sphere k_n (R_eff = R/2).

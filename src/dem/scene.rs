@@ -15,6 +15,8 @@ use super::error::DemError;
 use super::params::{Adaptive, BoxGeom, ContactLaw, Drive, Guards, Material, Params, Sdof, StiffnessModel};
 use super::frames::{FrameFormat, FrameSpec};
 use super::record::{RunSpec, SteadyStop, StopRule};
+use super::scene_material::{self as materials, Sphere};
+pub use super::scene_material::{RawMaterial, RawRestitution};
 use super::species::Species;
 
 #[derive(Debug, Default, Deserialize)]
@@ -65,31 +67,6 @@ pub struct RawSpecies {
     /// The species' own material: the keys of `material` but `softening`
     /// (each one left out is the scene's; the scene's softening applies).
     pub material: Option<RawMaterial>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawMaterial {
-    pub young: Option<f64>,
-    pub poisson: Option<f64>,
-    pub friction: Option<f64>,
-    pub gamma_n: Option<f64>,
-    pub gamma_s: Option<f64>,
-    pub softening: Option<f64>,
-}
-
-impl RawMaterial {
-    /// The material these keys give, `base`'s values where they are left
-    /// out, before `softening`.
-    fn over(&self, base: &Material) -> Material {
-        Material {
-            young: self.young.unwrap_or(base.young),
-            poisson: self.poisson.unwrap_or(base.poisson),
-            friction: self.friction.unwrap_or(base.friction),
-            gamma_n: self.gamma_n.unwrap_or(base.gamma_n),
-            gamma_s: self.gamma_s.unwrap_or(base.gamma_s),
-        }
-    }
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -252,6 +229,9 @@ pub struct Scene {
     /// The files the frames of `run.frames` go to (empty without frames),
     /// sorted, each once.
     pub frame_formats: Vec<FrameFormat>,
+    /// What the reader derived rather than read (each γ_n it derived from a
+    /// restitution), one line each, for `pdlab sim` to print.
+    pub notes: Vec<String>,
 }
 
 /// Scene-file errors: YAML syntax or types (with line and column), or a
@@ -278,36 +258,68 @@ impl RawScene {
         Ok(serde_yaml::from_str(text)?)
     }
 
-    /// `particles.species` resolved: each entry's density defaults to
-    /// `particles.density` (else the paper's steel); `particles.radius` and a
-    /// `particles.n` other than the species' sum are errors.
-    fn species(&self) -> Result<Option<Vec<Species>>, SceneError> {
-        let Some(list) = &self.particles.species else { return Ok(None) };
+    /// The contact law's options (`contact`).
+    fn law(&self) -> Result<ContactLaw, SceneError> {
+        let stiffness = match self.contact.stiffness.as_deref() {
+            None | Some("hertz") => StiffnessModel::Hertz,
+            Some("paper-literal") => StiffnessModel::PaperLiteral,
+            Some(other) => return Err(DemError::invalid("contact.stiffness", other, "use `hertz` or `paper-literal`").into()),
+        };
+        Ok(ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) })
+    }
+
+    /// The scene's material and `particles.species` resolved (materials
+    /// before softening; [`super::scene_material`]), with a line for each γ_n
+    /// derived from a restitution. Each species' density defaults to
+    /// `particles.density` (else the paper's steel); `particles.radius` and
+    /// a `particles.n` other than the species' sum are errors.
+    fn materials(&self, law: ContactLaw) -> Result<(Material, Option<Vec<Species>>, Vec<String>), SceneError> {
+        let paper = Params::paper(0.1225, 7.6, Drive::Fixed);
+        let density = self.particles.density.unwrap_or(paper.density);
+        let scene_sphere = match &self.particles.species {
+            None => Ok(Sphere { radius: self.particles.radius.unwrap_or(paper.radius), density }),
+            Some(list) => {
+                let plain: Vec<Sphere> = list.iter().filter(|s| s.material.is_none()).map(|s| Sphere { radius: s.radius, density: s.density.unwrap_or(density) }).collect();
+                match plain.first() {
+                    Some(first) if plain.iter().all(|s| s == first) => Ok(*first),
+                    _ => Err(DemError::invalid(
+                        "material.restitution",
+                        if plain.is_empty() { "no species of this material".to_string() } else { format!("{} species of this material, of different sizes or densities", plain.len()) },
+                        "its reference spheres are the species that give no material of their own, of one radius and density: give the walls a material.gamma_n and each species its own particles.species[k].material.restitution",
+                    )),
+                }
+            }
+        };
+        let (scene, scene_spec) = materials::resolve(&self.material, &Material::paper(), None, None, scene_sphere, None, law, "material")?;
+        let mut notes: Vec<String> = scene.note.into_iter().collect();
+        let scene = scene.material;
+        let Some(list) = &self.particles.species else { return Ok((scene, None, notes)) };
         if let Some(r) = self.particles.radius {
             return Err(DemError::invalid("particles.radius", r, "is each species' own with particles.species: remove it, or give one size without species").into());
         }
         if list.is_empty() {
             return Err(DemError::invalid("particles.species", "[]", "list at least one species, {n, radius, density}, or remove the key for one size").into());
         }
-        let density = self.particles.density.unwrap_or(8030.0);
-        // before softening, which resolve applies to the walls and species alike
-        let scene = self.material.over(&Material::paper());
+        let mut out = Vec::with_capacity(list.len());
         for (k, s) in list.iter().enumerate() {
-            if let Some(f) = s.material.as_ref().and_then(|m| m.softening) {
-                return Err(DemError::invalid(&format!("particles.species[{k}].material.softening"), f, "softening is the scene's, one factor for every material and the walls: set material.softening instead").into());
-            }
+            let at = format!("particles.species[{k}].material");
+            let density = s.density.unwrap_or(density);
+            let material = match &s.material {
+                None => None,
+                Some(m) => {
+                    if let Some(f) = m.softening {
+                        return Err(DemError::invalid(&format!("{at}.softening"), f, "softening is the scene's, one factor for every material and the walls: set material.softening instead").into());
+                    }
+                    let sphere = Ok(Sphere { radius: s.radius, density });
+                    let (own, _) = materials::resolve(m, &scene, scene_spec, self.material.gamma_s, sphere, Some(&scene), law, &at)?;
+                    notes.extend(own.note);
+                    // the scene's own material is no material of its own: the
+                    // same constants and the same cache key as leaving it out
+                    Some(own.material).filter(|m| *m != scene)
+                }
+            };
+            out.push(Species { n: s.n, radius: s.radius, density, material });
         }
-        let out: Vec<Species> = list
-            .iter()
-            .map(|s| Species {
-                n: s.n,
-                radius: s.radius,
-                density: s.density.unwrap_or(density),
-                // the scene's own material is no material of its own: the same
-                // constants and the same cache key as leaving it out
-                material: s.material.as_ref().map(|m| m.over(&scene)).filter(|m| *m != scene),
-            })
-            .collect();
         let total: usize = out.iter().map(|s| s.n).sum();
         if let Some(n) = self.particles.n {
             if n != total {
@@ -319,20 +331,14 @@ impl RawScene {
                 return Err(DemError::invalid(&format!("particles.species[{k}].n"), 0, "give each species at least one sphere, or remove the entry").into());
             }
         }
-        Ok(Some(out))
+        Ok((scene, Some(out), notes))
     }
 
     pub fn resolve(self) -> Result<Scene, SceneError> {
         let d = Params::paper(0.1225, 7.6, Drive::Coupled { f: 15.0, u: 0.0045 });
-        let mut species = self.species()?;
+        let law = self.law()?;
+        let (material, mut species, notes) = self.materials(law)?;
         let m = self.material;
-        let stiffness = match self.contact.stiffness.as_deref() {
-            None | Some("hertz") => StiffnessModel::Hertz,
-            Some("paper-literal") => StiffnessModel::PaperLiteral,
-            Some(other) => {
-                return Err(DemError::invalid("contact.stiffness", other, "use `hertz` or `paper-literal`").into())
-            }
-        };
         let f = self.drive.f.unwrap_or(15.0);
         let mode = self.drive.mode.as_deref().unwrap_or("coupled");
         let mut n = match &species {
@@ -396,8 +402,8 @@ impl RawScene {
             n,
             radius,
             density: self.particles.density.unwrap_or(d.density),
-            material: m.over(&Material::paper()).softened(s, damping),
-            law: ContactLaw { stiffness, clamp_normal: self.contact.clamp_normal.unwrap_or(true) },
+            material: material.softened(s, damping),
+            law,
             geom: BoxGeom {
                 lx: self.geom.lx.unwrap_or(d.geom.lx),
                 ly: self.geom.ly.unwrap_or(d.geom.ly),
@@ -499,7 +505,7 @@ impl RawScene {
             params.validate()?;
             super::start::check_positions_within(&params, pos, super::start::given_overlap_tolerance(&params))?;
         }
-        Ok(Scene { params, deposition, run, positions, frame_formats })
+        Ok(Scene { params, deposition, run, positions, frame_formats, notes })
     }
 }
 

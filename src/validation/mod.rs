@@ -15,10 +15,15 @@
 //!   the steel walls against Hertz with the two-body modulus and the
 //!   viscoelastic theory at the mixed damping, sliding at the mixed
 //!   friction, energy and weight of a steel-glass bed.
+//! - [`restitution`]: stated restitutions (`material.restitution`), read
+//!   by the scene reader and measured in the engine's collisions, under
+//!   each option that enters the derivation, and the paper's steel's round
+//!   trip.
 
 pub mod collisions;
 pub mod materials;
 pub mod mixtures;
+pub mod restitution;
 pub mod system;
 pub mod theory;
 
@@ -102,6 +107,7 @@ pub fn run_all(res: Resolution) -> Result<Vec<Check>, DemError> {
         materials::sliding,
         materials::energy,
         materials::static_bed,
+        restitution::stated,
     ];
     use rayon::prelude::*;
     let out: Result<Vec<Vec<Check>>, DemError> = cases.par_iter().map(|c| c(res)).collect();

@@ -1,0 +1,97 @@
+//! Stated restitutions (`material.restitution`): each scene is read by the
+//! scene reader, which derives γ_n from the stated e and impact speed
+//! ([`crate::dem::scene_material`]); the engine then collides the scene's
+//! spheres head-on at that speed with velocity Verlet, and the restitution
+//! it measures must be the stated e within 1e-3 (the tolerance of the
+//! viscoelastic checks). So the chain read → inverted theory → derived
+//! γ_n → integrated collision is checked as a user meets it, under each
+//! option that enters the derivation: the reference pair (two spheres, a
+//! sphere on a wall), the contact end (clamped or not), the stiffness
+//! reading, softened grains, and a species' own material against the walls
+//! of another. A round trip closes it: the paper's steel, its restitution
+//! measured at 0.5 m/s, stated back, must give back its γ_n.
+
+use super::collisions::through_contact;
+use super::{Check, Resolution};
+use crate::dem::checks::hertz_contact_time;
+use crate::dem::scene::{parse_scene, SceneError};
+use crate::dem::species::Sizes;
+use crate::dem::{DemError, Params, Simulation};
+
+/// The scene `keys` (YAML lines: material, contact, particles) in a fixed
+/// 0.1 m box without gravity, impacts up to `v`.
+fn scene(keys: &str, v: f64) -> Result<Params, DemError> {
+    let text = format!("{keys}\ndrive: {{mode: fixed}}\ngravity: 0\nbox: {{lx: 0.1, ly: 0.1, lz: 0.1}}\ntime: {{max_impact_speed: {v}}}\n");
+    parse_scene(&text).map(|s| s.params).map_err(|e| match e {
+        SceneError::Invalid(d) => d,
+        SceneError::Yaml { message } => DemError::invalid("validation scene", message, "a bug in the validation case"),
+    })
+}
+
+/// Two spheres of species `k` (of `p`'s list) head-on (`wall` false), or
+/// one on the floor, at relative speed `v`, `steps` steps per Hertz contact
+/// time: the measured restitution and the γ_n of the contact.
+fn collide(mut p: Params, k: usize, wall: bool, v: f64, steps: f64) -> Result<(f64, f64), DemError> {
+    let mut sp = p.species_list()[k];
+    sp.n = if wall { 1 } else { 2 };
+    let r = sp.radius;
+    p.n = sp.n;
+    p.radius = r;
+    if p.species.is_some() {
+        p.species = Some(vec![sp]);
+    }
+    let sizes = Sizes::of(&p);
+    let (c, m_eff) = if wall { (sizes.wall[0], sp.mass()) } else { (sizes.pair[0], 0.5 * sp.mass()) };
+    p.dt = hertz_contact_time(m_eff, c.kn, v) / steps;
+    let gap = 5.0 * v * p.dt;
+    let (pos, vel) = if wall {
+        (vec![[0.05, 0.05, r + gap]], vec![[0.0, 0.0, -v]])
+    } else {
+        (vec![[0.05 - r - gap / 2.0, 0.05, 0.05], [0.05 + r + gap / 2.0, 0.05, 0.05]], vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]])
+    };
+    let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
+    let overlap = move |s: &Simulation| if wall { r - s.particles.z[0] } else { 2.0 * r - (s.particles.x[1] - s.particles.x[0]) };
+    through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
+    let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
+    Ok((e, c.gamma_n))
+}
+
+/// Each stated restitution, measured (module docs).
+pub fn stated(res: Resolution) -> Result<Vec<Check>, DemError> {
+    let steps = if res == Resolution::Full { 2000.0 } else { 400.0 };
+    let glass = "young: 6.3e10, poisson: 0.23";
+    let cases: [(&str, String, f64, f64, usize, bool); 7] = [
+        ("two steel spheres", "material: {restitution: {e: 0.9, speed: 0.5}}".into(), 0.9, 0.5, 0, false),
+        ("steel on a steel wall", "material: {restitution: {e: 0.8, speed: 1.0, against: wall}}".into(), 0.8, 1.0, 0, true),
+        ("two steel spheres, unclamped law", "material: {restitution: {e: 0.7, speed: 0.2}}\ncontact: {clamp_normal: false}".into(), 0.7, 0.2, 0, false),
+        ("two steel spheres, paper-literal k_n", "material: {restitution: {e: 0.9, speed: 0.5}}\ncontact: {stiffness: paper-literal}".into(), 0.9, 0.5, 0, false),
+        ("two steel spheres at E/1000", "material: {restitution: {e: 0.9, speed: 0.5}, softening: 1000}".into(), 0.9, 0.5, 0, false),
+        (
+            "glass species on a steel wall",
+            format!("particles: {{species: [{{n: 1, radius: 0.003}}, {{n: 1, radius: 0.003, density: 2500, material: {{{glass}, restitution: {{e: 0.95, speed: 1.0, against: wall}}}}}}]}}"),
+            0.95,
+            1.0,
+            1,
+            true,
+        ),
+        (
+            "two 2 mm glass spheres of a steel bed",
+            format!("particles: {{species: [{{n: 1, radius: 0.003}}, {{n: 1, radius: 0.002, density: 2500, material: {{{glass}, restitution: {{e: 0.85, speed: 0.3}}}}}}]}}"),
+            0.85,
+            0.3,
+            1,
+            false,
+        ),
+    ];
+    let mut out = Vec::new();
+    for (what, keys, e, v, k, wall) in cases {
+        let (measured, _) = collide(scene(&keys, v)?, k, wall, v, steps)?;
+        out.push(Check::abs(format!("stated e={e} at v={v}, {what}: restitution"), measured, e, 1e-3));
+    }
+    // the round trip: the paper's steel's own restitution, stated back
+    let v = 0.5;
+    let (e_paper, g_paper) = collide(scene("", v)?, 0, false, v, steps)?;
+    let (_, g_back) = collide(scene(&format!("material: {{restitution: {{e: {e_paper}, speed: {v}}}}}"), v)?, 0, false, v, steps)?;
+    out.push(Check::rel(format!("paper steel's measured e={e_paper:.5} at v={v} stated back: gamma_n"), g_back, g_paper, 1e-3));
+    Ok(out)
+}
