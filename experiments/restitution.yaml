@@ -4,12 +4,16 @@
 # there), each value a curve group of its own. gamma_s is held at the
 # paper's 10980, so that only the normal dissipation changes (left out it
 # would follow gamma_n at the paper's ratio 3, and at e = 0.5 its
-# relaxation time would call for a step shorter than 40 per contact). The shortcuts are those of `own-damper.yaml` (grains
-# 1000 times softer, which keeps every binary collision's restitution;
-# 40 steps per contact; 2 s runs analysed over their second half, started
-# on the steady orbit of the linear system M + m_p); they were checked
-# against the paper's model for the paper's restitution only (README,
-# "Speed against error"), not at e = 0.5 or 0.7.
+# relaxation time would call for a step shorter than 40 per contact).
+# 2 s runs analysed over their second half, started on the steady orbit
+# of the linear system M + m_p, at 40 steps per contact; grains 1000 times
+# softer (which keeps every binary collision's restitution), but 10 times
+# near the optimal height, where E/1000 reads M_eff 0.150 m_p low at
+# e = 0.5 (and 0.09-0.19 m_p at the paper's restitution) and E/10 is
+# within the goal (`experiments/restitution-check.yaml`). The gas heights
+# (0.172, 0.222 m) are not checked at these e: at the paper's restitution
+# the default study runs its gas 8 s at the resonance (README, "Speed
+# against error").
 name: restitution
 description: >
   250 steel spheres of 3 mm whose restitution is stated (0.5, 0.7, 0.9 at
@@ -17,7 +21,6 @@ description: >
   the damper depends on the grains' dissipation.
 scene:
   material:
-    softening: 1000
     restitution: {speed: 0.5, against: sphere}
     gamma_s: 10980
   time: {steps_per_contact: 40, duration: 2.0, linear_start: 1.0}
@@ -28,6 +31,15 @@ sweep:
   sdof.c: [7.6]
   box.lz: [0.057, 0.087, 0.1225, 0.172, 0.222]
   drive.f: {from: 10, to: 20, step: 1}
+regimes:
+  soft:
+    description: grains 1000 times softer (the dense bed and the gas)
+    scene: {material: {softening: 1000}}
+    sweep: {sdof.c: [7.6], box.lz: [0.057, 0.172, 0.222]}
+  chaotic:
+    description: grains 10 times softer near the optimal height, where E/1000 biases M_eff
+    scene: {material: {softening: 10}}
+    sweep: {sdof.c: [7.6], box.lz: [0.087, 0.1225]}
 record: {fraction: 0.5}
 analysis: {window: {fraction: 0.5}}
 figure_curves: {c: 7.6, lz: [0.057, 0.1225, 0.222]}

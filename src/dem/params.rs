@@ -7,6 +7,7 @@ use super::contact::ContactConsts;
 use super::error::DemError;
 pub use super::material::Material;
 use super::material::mix;
+use super::pairs::{self, PairOverride};
 use super::species::{reduced, Species};
 
 /// One kind of contact a bed can make ([`Params::contact_kinds`]).
@@ -189,6 +190,12 @@ pub struct Params {
     /// keep their cache keys.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub linear_start: Option<f64>,
+    /// Contacts whose constants are set apart from the mixing rules
+    /// (`contact.pairs`, [`super::pairs`]), at most one per kind of contact.
+    /// Left out of the serialisation when empty, so runs without them keep
+    /// their cache keys.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pairs: Vec<PairOverride>,
 }
 
 impl Params {
@@ -212,6 +219,7 @@ impl Params {
             adaptive: None,
             linear_start: None,
             species: None,
+            pairs: Vec::new(),
         }
     }
 
@@ -252,22 +260,26 @@ impl Params {
     /// for each species (one size: R/2 and m/2 between spheres, R and m at a
     /// wall). What the time-step checks take the shortest contact time over.
     pub fn contact_kinds(&self) -> Vec<ContactKind> {
-        let kind = |m_eff, wall, a: &Material, b: &Material, r| ContactKind { m_eff, wall, consts: self.contact(a, b, r) };
         let w = &self.material;
+        let kind = |m_eff, (ka, kb): (usize, Option<usize>), a: &Material, b: &Material, r| ContactKind {
+            m_eff,
+            wall: kb.is_none(),
+            consts: pairs::apply(&self.pairs, ka, kb, self.contact(a, b, r)),
+        };
         match &self.species {
             None => {
                 let m = self.particle_mass();
-                vec![kind(0.5 * m, false, w, w, self.radius / 2.0), kind(m, true, w, w, self.radius)]
+                vec![kind(0.5 * m, (0, Some(0)), w, w, self.radius / 2.0), kind(m, (0, None), w, w, self.radius)]
             }
             Some(list) => {
                 let mut out = Vec::new();
                 for (a, sa) in list.iter().enumerate() {
-                    for sb in &list[a..] {
+                    for (b, sb) in list.iter().enumerate().skip(a) {
                         let (m, r) = reduced(sa.mass(), sa.radius, sb.mass(), sb.radius);
-                        out.push(kind(m, false, &sa.material_or(w), &sb.material_or(w), r));
+                        out.push(kind(m, (a, Some(b)), &sa.material_or(w), &sb.material_or(w), r));
                     }
                 }
-                out.extend(list.iter().map(|s| kind(s.mass(), true, &s.material_or(w), w, s.radius)));
+                out.extend(list.iter().enumerate().map(|(a, s)| kind(s.mass(), (a, None), &s.material_or(w), w, s.radius)));
                 out
             }
         }
@@ -364,6 +376,21 @@ impl Params {
         for (k, s) in self.species.iter().flatten().enumerate() {
             if let Some(m) = &s.material {
                 material(&format!("particles.species[{k}].material"), m)?;
+            }
+        }
+        let ns = self.species.as_ref().map_or(1, Vec::len);
+        for (k, p) in self.pairs.iter().enumerate() {
+            let at = format!("contact.pairs[{k}]");
+            if p.a >= ns || p.b.is_some_and(|b| b >= ns) {
+                return Err(DemError::invalid(&format!("{at}.between"), p.name(), &format!("name species by their index, 0 to {} (or `wall`)", ns - 1)));
+            }
+            if self.pairs[..k].iter().any(|q| q.is(p.a, p.b)) {
+                return Err(DemError::invalid(&format!("{at}.between"), p.name(), "each kind of contact once: merge the two entries"));
+            }
+            for (key, v) in [("friction", p.friction), ("gamma_n", p.gamma_n), ("gamma_s", p.gamma_s)] {
+                if let Some(v) = v {
+                    nonneg(&format!("{at}.{key}"), v)?;
+                }
             }
         }
         pos("box.lx", self.geom.lx)?;

@@ -17,6 +17,7 @@ use super::frames::{FrameFormat, FrameSpec};
 use super::record::{RunSpec, SteadyStop, StopRule};
 use super::scene_material::{self as materials, Sphere};
 pub use super::scene_material::{RawMaterial, RawRestitution};
+pub use super::scene_pairs::{RawBody, RawPair};
 use super::species::Species;
 
 #[derive(Debug, Default, Deserialize)]
@@ -74,6 +75,7 @@ pub struct RawSpecies {
 pub struct RawContact {
     pub stiffness: Option<String>,
     pub clamp_normal: Option<bool>,
+    pub pairs: Option<Vec<RawPair>>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -391,6 +393,17 @@ impl RawScene {
             return Err(DemError::invalid("material.softening", s, "use a factor > 0 (1 = the given stiffness; 1000 = grains 1000 times softer)").into());
         }
         let damping = s.powf(-0.6);
+        let mut notes = notes;
+        let mut pairs = Vec::new();
+        if let Some(raw) = &self.contact.pairs {
+            let list = match &species {
+                Some(l) => l.clone(),
+                None => vec![Species { n, radius: self.particles.radius.unwrap_or(d.radius), density: self.particles.density.unwrap_or(d.density), material: None }],
+            };
+            let (p, more) = super::scene_pairs::resolve(raw, &list, &material, law, damping)?;
+            pairs = p;
+            notes.extend(more);
+        }
         for sp in species.iter_mut().flatten() {
             sp.material = sp.material.map(|own| own.softened(s, damping));
         }
@@ -427,6 +440,7 @@ impl RawScene {
             adaptive: self.time.adaptive.map(RawAdaptive::resolve),
             linear_start: self.time.linear_start,
             species,
+            pairs,
         };
         if let Some(steps) = self.time.steps_per_contact {
             if self.time.dt.is_some() {

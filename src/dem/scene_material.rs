@@ -73,7 +73,7 @@ pub struct Restitution {
 }
 
 impl RawRestitution {
-    fn resolve(&self, at: &str) -> Result<Restitution, DemError> {
+    pub(super) fn resolve(&self, at: &str) -> Result<Restitution, DemError> {
         let e = self.e.ok_or_else(|| DemError::invalid(&format!("{at}.e"), "missing", "give the coefficient of restitution, e.g. e: 0.9"))?;
         if !(MIN_RESTITUTION..=1.0).contains(&e) {
             return Err(DemError::invalid(&format!("{at}.e"), e, &format!("use a coefficient in [{MIN_RESTITUTION}, 1], e.g. 0.9 (1: no normal damping)")));

@@ -3,7 +3,8 @@
 //! classes). [`Species`] is what a scene declares; [`Sizes`] is what a run
 //! derives from it: every sphere's radius, mass and moment of inertia, and
 //! the contact constants of every pair of species and of each species
-//! against a wall (materials mixed by [`super::material::mix`]), which the
+//! against a wall (materials mixed by [`super::material::mix`], then the
+//! pair's own constants of `contact.pairs`, [`super::pairs`]), which the
 //! contact loop of [`super::forces`] looks up by species.
 //!
 //! A bed of one size (the paper's, and every scene without `species`) keeps
@@ -19,6 +20,7 @@ use serde::Serialize;
 
 use super::contact::ContactConsts;
 use super::material::Material;
+use super::pairs;
 use super::params::Params;
 
 /// One species of spheres.
@@ -128,16 +130,17 @@ impl Sizes {
             }
         }
         let w = &params.material;
+        let over = |a, b, c| pairs::apply(&params.pairs, a, b, c);
         if s.mono {
-            s.pair.push(params.contact(w, w, params.radius / 2.0));
-            s.wall.push(params.contact(w, w, params.radius));
+            s.pair.push(over(0, Some(0), params.contact(w, w, params.radius / 2.0)));
+            s.wall.push(over(0, None, params.contact(w, w, params.radius)));
         } else {
-            for a in &list {
-                for b in &list {
+            for (ka, a) in list.iter().enumerate() {
+                for (kb, b) in list.iter().enumerate() {
                     let r = reduced(a.mass(), a.radius, b.mass(), b.radius).1;
-                    s.pair.push(params.contact(&a.material_or(w), &b.material_or(w), r));
+                    s.pair.push(over(ka, Some(kb), params.contact(&a.material_or(w), &b.material_or(w), r)));
                 }
-                s.wall.push(params.contact(&a.material_or(w), w, a.radius));
+                s.wall.push(over(ka, None, params.contact(&a.material_or(w), w, a.radius)));
             }
         }
         s

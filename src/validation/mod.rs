@@ -108,6 +108,7 @@ pub fn run_all(res: Resolution) -> Result<Vec<Check>, DemError> {
         materials::energy,
         materials::static_bed,
         restitution::stated,
+        restitution::pairs,
     ];
     use rayon::prelude::*;
     let out: Result<Vec<Vec<Check>>, DemError> = cases.par_iter().map(|c| c(res)).collect();

@@ -15,7 +15,9 @@ use super::collisions::through_contact;
 use super::{Check, Resolution};
 use crate::dem::checks::hertz_contact_time;
 use crate::dem::scene::{parse_scene, SceneError};
-use crate::dem::species::Sizes;
+use crate::dem::pairs::PairOverride;
+use crate::dem::restitution::{damping_parameter, restitution};
+use crate::dem::species::{reduced, Sizes};
 use crate::dem::{DemError, Params, Simulation};
 
 /// The scene `keys` (YAML lines: material, contact, particles) in a fixed
@@ -39,6 +41,9 @@ fn collide(mut p: Params, k: usize, wall: bool, v: f64, steps: f64) -> Result<(f
     p.radius = r;
     if p.species.is_some() {
         p.species = Some(vec![sp]);
+        // the species is now the only one, 0: so are its pairs' overrides
+        let b = if wall { None } else { Some(k) };
+        p.pairs = p.pairs.iter().filter(|q| q.is(k, b)).map(|q| PairOverride { a: 0, b: q.b.map(|_| 0), ..*q }).collect();
     }
     let sizes = Sizes::of(&p);
     let (c, m_eff) = if wall { (sizes.wall[0], sp.mass()) } else { (sizes.pair[0], 0.5 * sp.mass()) };
@@ -93,5 +98,44 @@ pub fn stated(res: Resolution) -> Result<Vec<Check>, DemError> {
     let (e_paper, g_paper) = collide(scene("", v)?, 0, false, v, steps)?;
     let (_, g_back) = collide(scene(&format!("material: {{restitution: {{e: {e_paper}, speed: {v}}}}}"), v)?, 0, false, v, steps)?;
     out.push(Check::rel(format!("paper steel's measured e={e_paper:.5} at v={v} stated back: gamma_n"), g_back, g_paper, 1e-3));
+    Ok(out)
+}
+
+/// Sphere 0 against sphere 1 of a scene of two spheres of two species,
+/// head-on at relative speed `v`, centre of mass at rest, `steps` steps per
+/// Hertz contact time: the measured restitution.
+fn collide_two(mut p: Params, v: f64, steps: f64) -> Result<f64, DemError> {
+    let list = p.species_list();
+    let (a, b) = (list[0], list[1]);
+    let (ma, mb) = (a.mass(), b.mass());
+    let m_eff = reduced(ma, a.radius, mb, b.radius).0;
+    p.dt = hertz_contact_time(m_eff, Sizes::of(&p).pair[1].kn, v) / steps;
+    let gap = 5.0 * v * p.dt;
+    let pos = [[0.05 - a.radius - gap / 2.0, 0.05, 0.05], [0.05 + b.radius + gap / 2.0, 0.05, 0.05]];
+    let vel = [[v * mb / (ma + mb), 0.0, 0.0], [-v * ma / (ma + mb), 0.0, 0.0]];
+    let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
+    through_contact(&mut sim, (10.0 * steps) as u64, |s| (a.radius + b.radius) - (s.particles.x[1] - s.particles.x[0]))?;
+    Ok((sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v)
+}
+
+/// A pair's own stated restitution (`contact.pairs`), measured: steel
+/// against glass (e = 0.7 at 1 m/s, where the mixing rule alone gives
+/// 0.87), glass on the steel walls (0.6 at 0.5 m/s), and the walls of a bed
+/// of one size (0.6 at 1 m/s) while its sphere–sphere contacts keep the
+/// paper's γ_n (against the theory at 3660).
+pub fn pairs(res: Resolution) -> Result<Vec<Check>, DemError> {
+    let steps = if res == Resolution::Full { 2000.0 } else { 400.0 };
+    let two = "particles: {species: [{n: 1, radius: 0.003}, {n: 1, radius: 0.003, density: 2500, material: {young: 6.3e10, poisson: 0.23, gamma_n: 1000}}]}";
+    let mut out = Vec::new();
+    let p = scene(&format!("{two}\ncontact: {{pairs: [{{between: [0, 1], restitution: {{e: 0.7, speed: 1.0}}}}]}}"), 1.0)?;
+    out.push(Check::abs("pair's stated e=0.7 at v=1, steel against glass: restitution", collide_two(p, 1.0, steps)?, 0.7, 1e-3));
+    let p = scene(&format!("{two}\ncontact: {{pairs: [{{between: [wall, 1], restitution: {{e: 0.6, speed: 0.5}}}}]}}"), 0.5)?;
+    out.push(Check::abs("pair's stated e=0.6 at v=0.5, glass on the steel walls: restitution", collide(p, 1, true, 0.5, steps)?.0, 0.6, 1e-3));
+    let p = scene("contact: {pairs: [{between: [0, wall], restitution: {e: 0.6, speed: 1.0}}]}", 1.0)?;
+    out.push(Check::abs("pair's stated e=0.6 at v=1, steel on the walls of a bed of one size: restitution", collide(p.clone(), 0, true, 1.0, steps)?.0, 0.6, 1e-3));
+    let (e_ss, g_ss) = collide(p.clone(), 0, false, 1.0, steps)?;
+    let d = damping_parameter(g_ss, p.kn_pair(), 0.5 * p.particle_mass(), 1.0);
+    out.push(Check::abs(format!("same bed, two spheres at v=1 (gamma_n {g_ss}, D={d:.4}): restitution"), e_ss, restitution(d, true), 1e-3));
+    out.push(Check::abs("same bed, two spheres: gamma_n kept [kg s^-1 m^-1/2]", g_ss, 3660.0, 0.0));
     Ok(out)
 }

@@ -10,7 +10,7 @@ fn every_shipped_experiment_resolves() {
     let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments"));
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.ends_with(".yaml") && !n.starts_with("scene-")).collect();
     names.sort();
-    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-c26-check.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "mixture-check.yaml", "mixture.yaml", "own-damper.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "resonance-check.yaml", "restitution.yaml", "speed-vs-error.yaml", "split-check.yaml", "steel-glass-check.yaml", "steel-glass.yaml", "step-check.yaml", "tall-bed-check.yaml"]);
+    assert_eq!(names, ["dense-check.yaml", "end-to-end.yaml", "gas-tall-c26-check.yaml", "gas-tall-check.yaml", "grid.yaml", "length-check.yaml", "linear-start.yaml", "mixture-check.yaml", "mixture.yaml", "own-damper.yaml", "paper.yaml", "quick.yaml", "regime-check.yaml", "resonance-check.yaml", "restitution-check.yaml", "restitution.yaml", "speed-vs-error.yaml", "split-check.yaml", "steel-glass-check.yaml", "steel-glass.yaml", "step-check.yaml", "tall-bed-check.yaml"]);
     for n in &names {
         let p = pdlab::experiment::plan::load(&dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
         assert!(!p.points.is_empty(), "{n}");
