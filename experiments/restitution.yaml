@@ -10,10 +10,11 @@
 # softer (which keeps every binary collision's restitution), but 10 times
 # near the optimal height, where E/1000 reads M_eff 0.150 m_p low at
 # e = 0.5 (and 0.09-0.19 m_p at the paper's restitution) and E/10 is
-# within the goal (`experiments/restitution-check.yaml`). The gas heights
-# (0.172, 0.222 m) are not checked at these e: at the paper's restitution
-# the default study runs its gas 8 s at the resonance (README, "Speed
-# against error").
+# within the goal (`experiments/restitution-check.yaml`, which also finds
+# E/1000 within the goals at 0.057 and 0.222 m, at e = 0.5). In the gas
+# 2 s runs are short: there the paper model's two beds differ by 5.8% in
+# C_eff, and the default study runs its gas 8 s at the resonance (README,
+# "Speed against error").
 name: restitution
 description: >
   250 steel spheres of 3 mm whose restitution is stated (0.5, 0.7, 0.9 at
