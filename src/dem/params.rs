@@ -260,29 +260,35 @@ impl Params {
     /// for each species (one size: R/2 and m/2 between spheres, R and m at a
     /// wall). What the time-step checks take the shortest contact time over.
     pub fn contact_kinds(&self) -> Vec<ContactKind> {
-        let w = &self.material;
-        let kind = |m_eff, (ka, kb): (usize, Option<usize>), a: &Material, b: &Material, r| ContactKind {
-            m_eff,
-            wall: kb.is_none(),
-            consts: pairs::apply(&self.pairs, ka, kb, self.contact(a, b, r)),
+        let kind = |a, b: Option<usize>| {
+            let (m_eff, consts) = self.kind_consts(a, b);
+            ContactKind { m_eff, wall: b.is_none(), consts }
         };
-        match &self.species {
-            None => {
-                let m = self.particle_mass();
-                vec![kind(0.5 * m, (0, Some(0)), w, w, self.radius / 2.0), kind(m, (0, None), w, w, self.radius)]
+        let ns = self.species.as_ref().map_or(1, Vec::len);
+        let mut out: Vec<ContactKind> = (0..ns).flat_map(|a| (a..ns).map(move |b| (a, b))).map(|(a, b)| kind(a, Some(b))).collect();
+        out.extend((0..ns).map(|a| kind(a, None)));
+        out
+    }
+
+    /// The contact of species `a` with species `b` (None: a wall): its
+    /// reduced mass, kg, and its constants, the materials mixed and then
+    /// `contact.pairs` applied. One size: m/2 and R/2 between spheres, m and
+    /// R at a wall; species: [`reduced`] between spheres, the sphere's own
+    /// at a wall, of the walls' material. What [`super::species::Sizes`]
+    /// tabulates and the time-step checks read.
+    pub fn kind_consts(&self, a: usize, b: Option<usize>) -> (f64, ContactConsts) {
+        let w = &self.material;
+        let (m_eff, r, ma, mb) = match (&self.species, b) {
+            (None, Some(_)) => (0.5 * self.particle_mass(), self.radius / 2.0, *w, *w),
+            (None, None) => (self.particle_mass(), self.radius, *w, *w),
+            (Some(l), Some(b)) => {
+                let (sa, sb) = (&l[a], &l[b]);
+                let (m, r) = reduced(sa.mass(), sa.radius, sb.mass(), sb.radius);
+                (m, r, sa.material_or(w), sb.material_or(w))
             }
-            Some(list) => {
-                let mut out = Vec::new();
-                for (a, sa) in list.iter().enumerate() {
-                    for (b, sb) in list.iter().enumerate().skip(a) {
-                        let (m, r) = reduced(sa.mass(), sa.radius, sb.mass(), sb.radius);
-                        out.push(kind(m, (a, Some(b)), &sa.material_or(w), &sb.material_or(w), r));
-                    }
-                }
-                out.extend(list.iter().enumerate().map(|(a, s)| kind(s.mass(), (a, None), &s.material_or(w), w, s.radius)));
-                out
-            }
-        }
+            (Some(l), None) => (l[a].mass(), l[a].radius, l[a].material_or(w), *w),
+        };
+        (m_eff, pairs::apply(&self.pairs, a, b, self.contact(&ma, &mb, r)))
     }
 
     /// The constants of a contact between bodies of materials `a` and `b`

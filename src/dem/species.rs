@@ -3,8 +3,8 @@
 //! classes). [`Species`] is what a scene declares; [`Sizes`] is what a run
 //! derives from it: every sphere's radius, mass and moment of inertia, and
 //! the contact constants of every pair of species and of each species
-//! against a wall (materials mixed by [`super::material::mix`], then the
-//! pair's own constants of `contact.pairs`, [`super::pairs`]), which the
+//! against a wall ([`Params::kind_consts`]: materials mixed by
+//! [`super::material::mix`], then `contact.pairs`), which the
 //! contact loop of [`super::forces`] looks up by species.
 //!
 //! A bed of one size (the paper's, and every scene without `species`) keeps
@@ -20,7 +20,6 @@ use serde::Serialize;
 
 use super::contact::ContactConsts;
 use super::material::Material;
-use super::pairs;
 use super::params::Params;
 
 /// One species of spheres.
@@ -129,19 +128,9 @@ impl Sizes {
                 s.kind.push(k as u16);
             }
         }
-        let w = &params.material;
-        let over = |a, b, c| pairs::apply(&params.pairs, a, b, c);
-        if s.mono {
-            s.pair.push(over(0, Some(0), params.contact(w, w, params.radius / 2.0)));
-            s.wall.push(over(0, None, params.contact(w, w, params.radius)));
-        } else {
-            for (ka, a) in list.iter().enumerate() {
-                for (kb, b) in list.iter().enumerate() {
-                    let r = reduced(a.mass(), a.radius, b.mass(), b.radius).1;
-                    s.pair.push(over(ka, Some(kb), params.contact(&a.material_or(w), &b.material_or(w), r)));
-                }
-                s.wall.push(over(ka, None, params.contact(&a.material_or(w), w, a.radius)));
-            }
+        for a in 0..ns {
+            s.pair.extend((0..ns).map(|b| params.kind_consts(a, Some(b)).1));
+            s.wall.push(params.kind_consts(a, None).1);
         }
         s
     }

@@ -23,12 +23,14 @@ pub(super) fn two_body(n: usize, material: Material, v: f64, dt: f64) -> Params 
 }
 
 /// Outcome of one head-on collision.
-struct Collision {
-    contact_time: f64,
-    peak_overlap: f64,
-    restitution: f64,
-    m_eff: f64,
-    kn: f64,
+pub(super) struct Collision {
+    pub contact_time: f64,
+    pub peak_overlap: f64,
+    pub restitution: f64,
+    pub m_eff: f64,
+    pub kn: f64,
+    /// The contact's γ_n, kg s⁻¹ m⁻¹ᐟ².
+    pub gamma_n: f64,
 }
 
 /// Collides two spheres head-on (`wall` = false) or a sphere with the floor
@@ -39,23 +41,26 @@ fn collide(material: Material, wall: bool, v: f64, steps: f64) -> Result<Collisi
 
 /// As [`collide`], with the normal force clamped at zero (`clamp`) or not.
 fn collide_law(material: Material, clamp: bool, wall: bool, v: f64, steps: f64) -> Result<Collision, DemError> {
-    let probe = two_body(1, material, v, 1.0);
-    let m = probe.particle_mass();
-    let (m_eff, kn) = if wall { (m, probe.kn_wall()) } else { (0.5 * m, probe.kn_pair()) };
-    let dt = hertz_contact_time(m_eff, kn, v) / steps;
-    let r = probe.radius;
-    let gap = 5.0 * v * dt;
-    let (p, pos, vel) = if wall {
-        (two_body(1, material, v, dt), vec![[0.05, 0.05, r + gap]], vec![[0.0, 0.0, -v]])
-    } else {
-        (
-            two_body(2, material, v, dt),
-            vec![[0.05 - r - gap / 2.0, 0.05, 0.05], [0.05 + r + gap / 2.0, 0.05, 0.05]],
-            vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]],
-        )
-    };
-    let mut p = p;
+    let mut p = two_body(if wall { 1 } else { 2 }, material, v, 1.0);
     p.law.clamp_normal = clamp;
+    collide_scene(p, wall, v, steps)
+}
+
+/// Two spheres of `p`'s first species head-on (`wall` = false), or one on
+/// the floor, in `p`'s box, at relative speed `v`, `steps` steps per Hertz
+/// contact time of the contact's own constants (its δt is set here).
+pub(super) fn collide_scene(mut p: Params, wall: bool, v: f64, steps: f64) -> Result<Collision, DemError> {
+    let sp = p.species_list()[0];
+    let (m_eff, c) = p.kind_consts(0, if wall { None } else { Some(0) });
+    p.dt = hertz_contact_time(m_eff, c.kn, v) / steps;
+    let r = sp.radius;
+    let gap = 5.0 * v * p.dt;
+    let (pos, vel) = if wall {
+        (vec![[0.05, 0.05, r + gap]], vec![[0.0, 0.0, -v]])
+    } else {
+        (vec![[0.05 - r - gap / 2.0, 0.05, 0.05], [0.05 + r + gap / 2.0, 0.05, 0.05]], vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]])
+    };
+    let dt = p.dt;
     let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
     let overlap = |s: &Simulation| -> f64 {
         let q = &s.particles;
@@ -67,7 +72,7 @@ fn collide_law(material: Material, clamp: bool, wall: bool, v: f64, steps: f64) 
     };
     let (n_in, peak) = through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
     let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
-    Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn })
+    Ok(Collision { contact_time: n_in as f64 * dt, peak_overlap: peak, restitution: e, m_eff, kn: c.kn, gamma_n: c.gamma_n })
 }
 
 /// Steps `sim` through one collision, at most `max_steps`: until `overlap`

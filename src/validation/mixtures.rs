@@ -52,13 +52,20 @@ fn head_on(material: Material, v: f64, steps: f64) -> Result<Collision, DemError
 /// `material`, centre of mass at rest, `steps` steps per the Hertz contact
 /// time of stiffness `kn` (the reference's, N m⁻³ᐟ²).
 pub(super) fn head_on_of([a, b]: [Species; 2], material: Material, kn: f64, v: f64, steps: f64) -> Result<Collision, DemError> {
+    head_on_scene(mixed(&[a, b], material, v, 1.0), [a, b], kn, v, steps)
+}
+
+/// As [`head_on_of`], in the scene `p` of the two spheres of `a` and `b`
+/// (its δt is set here).
+pub(super) fn head_on_scene(mut p: Params, [a, b]: [Species; 2], kn: f64, v: f64, steps: f64) -> Result<Collision, DemError> {
     let (ma, mb) = (a.mass(), b.mass());
     let m_eff = reduced(ma, a.radius, mb, b.radius).0;
     let dt = hertz_contact_time(m_eff, kn, v) / steps;
+    p.dt = dt;
     let gap = 5.0 * v * dt;
     let pos = [[0.05 - a.radius - gap / 2.0, 0.05, 0.05], [0.05 + b.radius + gap / 2.0, 0.05, 0.05]];
     let (va, vb) = (v * mb / (ma + mb), -v * ma / (ma + mb));
-    let mut sim = Simulation::with_velocities(mixed(&[a, b], material, v, dt), &pos, Some(&[[va, 0.0, 0.0], [vb, 0.0, 0.0]]))?;
+    let mut sim = Simulation::with_velocities(p, &pos, Some(&[[va, 0.0, 0.0], [vb, 0.0, 0.0]]))?;
     let overlap = |s: &Simulation| (a.radius + b.radius) - (s.particles.x[1] - s.particles.x[0]);
     let (n_in, peak) = super::collisions::through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
     let (ua, ub) = (sim.velocity(0).0[0], sim.velocity(1).0[0]);

@@ -11,14 +11,13 @@
 //! of another. A round trip closes it: the paper's steel, its restitution
 //! measured at 0.5 m/s, stated back, must give back its γ_n.
 
-use super::collisions::through_contact;
+use super::collisions::collide_scene;
+use super::mixtures::head_on_scene;
 use super::{Check, Resolution};
-use crate::dem::checks::hertz_contact_time;
 use crate::dem::scene::{parse_scene, SceneError};
 use crate::dem::pairs::PairOverride;
 use crate::dem::restitution::{damping_parameter, restitution};
-use crate::dem::species::{reduced, Sizes};
-use crate::dem::{DemError, Params, Simulation};
+use crate::dem::{DemError, Params};
 
 /// The scene `keys` (YAML lines: material, contact, particles) in a fixed
 /// 0.1 m box without gravity, impacts up to `v`.
@@ -36,29 +35,16 @@ fn scene(keys: &str, v: f64) -> Result<Params, DemError> {
 fn collide(mut p: Params, k: usize, wall: bool, v: f64, steps: f64) -> Result<(f64, f64), DemError> {
     let mut sp = p.species_list()[k];
     sp.n = if wall { 1 } else { 2 };
-    let r = sp.radius;
     p.n = sp.n;
-    p.radius = r;
+    p.radius = sp.radius;
     if p.species.is_some() {
         p.species = Some(vec![sp]);
         // the species is now the only one, 0: so are its pairs' overrides
         let b = if wall { None } else { Some(k) };
         p.pairs = p.pairs.iter().filter(|q| q.is(k, b)).map(|q| PairOverride { a: 0, b: q.b.map(|_| 0), ..*q }).collect();
     }
-    let sizes = Sizes::of(&p);
-    let (c, m_eff) = if wall { (sizes.wall[0], sp.mass()) } else { (sizes.pair[0], 0.5 * sp.mass()) };
-    p.dt = hertz_contact_time(m_eff, c.kn, v) / steps;
-    let gap = 5.0 * v * p.dt;
-    let (pos, vel) = if wall {
-        (vec![[0.05, 0.05, r + gap]], vec![[0.0, 0.0, -v]])
-    } else {
-        (vec![[0.05 - r - gap / 2.0, 0.05, 0.05], [0.05 + r + gap / 2.0, 0.05, 0.05]], vec![[v / 2.0, 0.0, 0.0], [-v / 2.0, 0.0, 0.0]])
-    };
-    let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
-    let overlap = move |s: &Simulation| if wall { r - s.particles.z[0] } else { 2.0 * r - (s.particles.x[1] - s.particles.x[0]) };
-    through_contact(&mut sim, (10.0 * steps) as u64, overlap)?;
-    let e = if wall { sim.velocity(0).0[2] / v } else { (sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v };
-    Ok((e, c.gamma_n))
+    let c = collide_scene(p, wall, v, steps)?;
+    Ok((c.restitution, c.gamma_n))
 }
 
 /// Each stated restitution, measured (module docs).
@@ -104,18 +90,10 @@ pub fn stated(res: Resolution) -> Result<Vec<Check>, DemError> {
 /// Sphere 0 against sphere 1 of a scene of two spheres of two species,
 /// head-on at relative speed `v`, centre of mass at rest, `steps` steps per
 /// Hertz contact time: the measured restitution.
-fn collide_two(mut p: Params, v: f64, steps: f64) -> Result<f64, DemError> {
+fn collide_two(p: Params, v: f64, steps: f64) -> Result<f64, DemError> {
     let list = p.species_list();
-    let (a, b) = (list[0], list[1]);
-    let (ma, mb) = (a.mass(), b.mass());
-    let m_eff = reduced(ma, a.radius, mb, b.radius).0;
-    p.dt = hertz_contact_time(m_eff, Sizes::of(&p).pair[1].kn, v) / steps;
-    let gap = 5.0 * v * p.dt;
-    let pos = [[0.05 - a.radius - gap / 2.0, 0.05, 0.05], [0.05 + b.radius + gap / 2.0, 0.05, 0.05]];
-    let vel = [[v * mb / (ma + mb), 0.0, 0.0], [-v * ma / (ma + mb), 0.0, 0.0]];
-    let mut sim = Simulation::with_velocities(p, &pos, Some(&vel))?;
-    through_contact(&mut sim, (10.0 * steps) as u64, |s| (a.radius + b.radius) - (s.particles.x[1] - s.particles.x[0]))?;
-    Ok((sim.velocity(1).0[0] - sim.velocity(0).0[0]) / v)
+    let kn = p.kind_consts(0, Some(1)).1.kn;
+    Ok(head_on_scene(p, [list[0], list[1]], kn, v, steps)?.restitution)
 }
 
 /// A pair's own stated restitution (`contact.pairs`), measured: steel
